@@ -1,0 +1,286 @@
+"""The driving task every backend shares: the car, its three sensors, the goal shuttle, the reward.
+
+The original program's rules (``SPEC.md``) are written here once. A backend (the sand map, a SUMO
+road network, ...) subclasses :class:`DrivingEnv` and says only what its world is: where the
+obstacles are, what a sensor reads, how big the world is, and what happens after the car moves.
+Everything is in world *cells* (one sand-map pixel); a backend with metres converts at its edge.
+
+One tick, in the original's order:
+
+1. ``position += velocity`` (the velocity chosen at the end of the previous tick),
+2. ``heading += rotation(action)``,
+3. the backend's world reacts (:meth:`DrivingEnv._after_move`: SUMO places the car and steps),
+4. the three sensors and the distance to the goal are read at the moved position,
+5. speed becomes ``obstacle_speed`` on an obstacle, else ``road_speed``, along the new heading,
+6. the reward term is chosen (table below), then the position is clamped to the border margin,
+7. the goal flips to the other end when the distance fell below ``flip_distance``.
+
+Reward terms (exactly one fires per tick; each is visible in ``info["rewards"]``):
+
+=========  ==================================================================  =======
+term       when                                                                default
+=========  ==================================================================  =======
+obstacle   the car's cell is an obstacle (sand; off-road or a vehicle)         -1.0
+closer     on the road, distance to the goal strictly smaller than last tick   +0.1
+away       on the road, otherwise                                              -0.2
+border     within ``border_margin`` of an edge (overrides the rows above)      -1.0
+=========  ==================================================================  =======
+
+The remembered distance starts at 0, so the first reward of an episode is ``away`` (or worse), and on
+the tick after a flip it still refers to the old goal, as in the original.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from traffic_dqn.config import ConfigError
+
+REWARD_TERMS = ("obstacle", "closer", "away", "border")
+ACTION_NAMES = ("straight", "left", "right")
+
+#: ``info`` keys every backend reports each step, and what they mean (tested against the envs).
+INFO_KEYS = {
+    "reward_term": "name of the reward term that fired this tick (one of REWARD_TERMS; None at reset)",
+    "rewards": "dict term -> reward it contributed this tick (0.0 for the terms that did not fire)",
+    "distance": "distance from the car to the current goal after the move, in cells",
+    "on_obstacle": "the car's cell is an obstacle (sand on the sand map)",
+    "at_border": "the car was within border_margin of an edge and was clamped",
+    "goal_reached": "the goal flipped this tick",
+    "goals_reached": "goals reached since reset",
+    "goal": "(x, y) of the goal the car now drives to",
+    "position": "(x, y) of the car after the tick",
+    "heading": "heading in degrees, counter-clockwise from +x",
+    "tick": "ticks since reset",
+}
+
+
+@dataclass(frozen=True)
+class DrivingConfig:
+    """The car, its sensors and its reward: SPEC.md's numbers are the defaults.
+
+    ``max_ticks`` truncates an episode (the original task never ended); 0 means never.
+    """
+
+    road_speed: float = 6.0
+    obstacle_speed: float = 1.0
+    turn_degrees: float = 20.0
+    sensor_distance: float = 30.0
+    sensor_angles: tuple[float, float, float] = (0.0, 30.0, -30.0)
+    sensor_window: int = 20
+    border_margin: float = 10.0
+    flip_distance: float = 100.0
+    reward_obstacle: float = -1.0
+    reward_closer: float = 0.1
+    reward_away: float = -0.2
+    reward_border: float = -1.0
+    max_ticks: int = 10_000
+
+    def __post_init__(self) -> None:
+        if self.sensor_window < 1:
+            raise ConfigError(f"sensor_window must be at least 1 cell, got {self.sensor_window}")
+        if self.max_ticks < 0:
+            raise ConfigError(f"max_ticks must be >= 0 (0 = never truncate), got {self.max_ticks}")
+        if self.road_speed <= 0 or self.obstacle_speed < 0:
+            raise ConfigError("road_speed must be > 0 and obstacle_speed >= 0")
+
+
+def split_config(kwargs: dict[str, Any], own_cls: type, where: str):
+    """Split flat env keyword arguments into the backend's own config and the DrivingConfig.
+
+    Unknown keys are an error listing every valid key of both.
+    """
+    from traffic_dqn.config import from_dict, unknown_key_message
+
+    own_keys = [f.name for f in dataclasses.fields(own_cls)]
+    driving_keys = [f.name for f in dataclasses.fields(DrivingConfig)]
+    for key in kwargs:
+        if key not in own_keys and key not in driving_keys:
+            raise ConfigError(unknown_key_message(key, own_keys + driving_keys, where))
+    own = from_dict(own_cls, {k: v for k, v in kwargs.items() if k in own_keys}, where)
+    driving = from_dict(DrivingConfig, {k: v for k, v in kwargs.items() if k in driving_keys}, where)
+    return own, driving
+
+
+def heading_error(vx: float, vy: float, dx: float, dy: float) -> float:
+    """Signed angle from the velocity (vx, vy) to the vector (dx, dy), in degrees / 180.
+
+    Kivy's ``Vector.angle`` as the original used it: in (-1, 1], negative when the goal is to the
+    left (counter-clockwise), 0 when heading straight at it.
+    """
+    o = -math.atan2(vx * dy - vy * dx, vx * dx + vy * dy) / math.pi
+    return 1.0 if o <= -1.0 else o
+
+
+@dataclass
+class CarState:
+    """The mutable state of the car and its task; reset at every episode."""
+
+    x: float = 0.0
+    y: float = 0.0
+    heading: float = 0.0
+    vx: float = 0.0
+    vy: float = 0.0
+    goal: tuple[float, float] = (0.0, 0.0)
+    last_distance: float = 0.0
+    goals_reached: int = 0
+    tick: int = 0
+    signals: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    sensor_points: list[tuple[float, float]] = field(default_factory=list)
+
+
+class DrivingEnv(gym.Env):
+    """Gymnasium env of the shared driving task; a backend fills in its world.
+
+    Subclasses set ``self.driving`` (a :class:`DrivingConfig`), ``self.world_width`` /
+    ``self.world_height`` (cells) and ``self.goal_a`` / ``self.goal_b``, and implement
+    :meth:`_obstacle_at`, :meth:`_signal` and :meth:`_start_pose`.
+    """
+
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 60}
+
+    observation_space = gym.spaces.Box(-1.0, 1.0, shape=(5,), dtype=np.float32)
+    action_space = gym.spaces.Discrete(3)
+
+    driving: DrivingConfig
+    world_width: float
+    world_height: float
+    goal_a: tuple[float, float]
+    goal_b: tuple[float, float]
+
+    def __init__(self) -> None:
+        self.car = CarState()
+        d = self.driving
+        self._rotations = (0.0, d.turn_degrees, -d.turn_degrees)
+        self._sensor_offsets = tuple(math.radians(a) for a in d.sensor_angles)
+        self._term_rewards = {
+            "obstacle": d.reward_obstacle,
+            "closer": d.reward_closer,
+            "away": d.reward_away,
+            "border": d.reward_border,
+        }
+
+    # --- what a backend provides -------------------------------------------------------------
+    def _obstacle_at(self, x: float, y: float) -> bool:
+        raise NotImplementedError
+
+    def _signal(self, x: float, y: float) -> float:
+        """Share of obstacle in the sensor window centred on (x, y), in [0, 1]."""
+        raise NotImplementedError
+
+    def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
+        """(x, y, heading in degrees) of the car at reset."""
+        raise NotImplementedError
+
+    def _after_move(self) -> None:
+        """Hook: the car has moved and turned; a simulated world catches up here."""
+
+    def _extra_info(self, info: dict[str, Any]) -> None:
+        """Hook: add backend-specific facts to ``info``."""
+
+    # --- the task ----------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        options = dict(options or {})
+        x, y, heading = self._start_pose(options)
+        car = self.car = CarState(x=x, y=y, heading=heading, goal=self.goal_a)
+        rad = math.radians(heading)
+        car.vx = self.driving.road_speed * math.cos(rad)
+        car.vy = self.driving.road_speed * math.sin(rad)
+        self._after_move()
+        self._read_sensors()
+        distance = math.hypot(car.goal[0] - x, car.goal[1] - y)
+        on_obstacle = self._obstacle_at(x, y)
+        return self._observation(), self._info(None, on_obstacle, False, False, distance)
+
+    def _read_sensors(self) -> None:
+        car = self.car
+        rad = math.radians(car.heading)
+        dist = self.driving.sensor_distance
+        points = [
+            (car.x + dist * math.cos(rad + off), car.y + dist * math.sin(rad + off))
+            for off in self._sensor_offsets
+        ]
+        car.sensor_points = points
+        car.signals = tuple(self._signal(px, py) for px, py in points)
+
+    def _observation(self) -> np.ndarray:
+        car = self.car
+        o = heading_error(car.vx, car.vy, car.goal[0] - car.x, car.goal[1] - car.y)
+        front, left, right = car.signals
+        return np.array((front, left, right, o, -o), dtype=np.float32)
+
+    def step(self, action):
+        car, d = self.car, self.driving
+        car.tick += 1
+        car.x += car.vx
+        car.y += car.vy
+        car.heading = (car.heading + self._rotations[int(action)]) % 360.0
+        self._after_move()
+        self._read_sensors()
+
+        gx, gy = car.goal
+        distance = math.hypot(gx - car.x, gy - car.y)
+        on_obstacle = self._obstacle_at(car.x, car.y)
+        speed = d.obstacle_speed if on_obstacle else d.road_speed
+        rad = math.radians(car.heading)
+        car.vx, car.vy = speed * math.cos(rad), speed * math.sin(rad)
+        if on_obstacle:
+            term = "obstacle"
+        elif distance < car.last_distance:
+            term = "closer"
+        else:
+            term = "away"
+
+        margin = d.border_margin
+        at_border = False
+        if car.x < margin:
+            car.x, at_border = margin, True
+        elif car.x > self.world_width - margin:
+            car.x, at_border = self.world_width - margin, True
+        if car.y < margin:
+            car.y, at_border = margin, True
+        elif car.y > self.world_height - margin:
+            car.y, at_border = self.world_height - margin, True
+        if at_border:
+            term = "border"
+
+        goal_reached = distance < d.flip_distance
+        if goal_reached:
+            car.goal = self.goal_b if car.goal == self.goal_a else self.goal_a
+            car.goals_reached += 1
+        car.last_distance = distance
+
+        reward = self._term_rewards[term]
+        info = self._info(term, on_obstacle, at_border, goal_reached, distance)
+        truncated = d.max_ticks > 0 and car.tick >= d.max_ticks
+        if self.render_mode == "human":
+            self.render()
+        return self._observation(), reward, False, truncated, info
+
+    def _info(self, term, on_obstacle, at_border, goal_reached, distance) -> dict[str, Any]:
+        car = self.car
+        rewards = dict.fromkeys(REWARD_TERMS, 0.0)
+        if term is not None:  # None at reset: no reward yet
+            rewards[term] = self._term_rewards[term]
+        info = {
+            "reward_term": term,
+            "rewards": rewards,
+            "distance": distance,
+            "on_obstacle": on_obstacle,
+            "at_border": at_border,
+            "goal_reached": goal_reached,
+            "goals_reached": car.goals_reached,
+            "goal": car.goal,
+            "position": (car.x, car.y),
+            "heading": car.heading,
+            "tick": car.tick,
+        }
+        self._extra_info(info)
+        return info

@@ -1,0 +1,1 @@
+"""The original program's sand map: the env, its maps and its renderer."""

@@ -1,0 +1,176 @@
+"""The sand map of the original program, as a Gymnasium env (``traffic_dqn/Sand-v0``).
+
+A car drives over an 800 x 600 map of cells; painted cells are sand. It shuttles between goal A
+(top-left) and goal B (bottom-right), steering left, straight or right, with three sand sensors and
+the heading to the goal as its only inputs. Every number is the original's (``SPEC.md``); they live
+in :class:`~traffic_dqn.driving.DrivingConfig` (car, sensors, reward) and :class:`SandConfig` (map).
+
+Coordinates: ``sand[x, y]``, y grows up, origin bottom-left; headings in degrees counter-clockwise
+from +x.
+
+Observation, ``Box(-1, 1, (5,), float32)``:
+
+=====  ======  ===========================================================================
+index  name    meaning
+=====  ======  ===========================================================================
+0      front   sand share in the 20 x 20 window 30 cells ahead (heading + 0 deg); 1.0 when
+               the window would leave the map (the sensor is within 10 cells of an edge)
+1      left    the same at heading + 30 deg
+2      right   the same at heading - 30 deg
+3      o       signed angle from the car's velocity to (goal - car), degrees / 180, in
+               (-1, 1]; negative when the goal is to the left, 0 when dead ahead
+4      -o      minus index 3
+=====  ======  ===========================================================================
+
+Action, ``Discrete(3)``:
+
+=====  ========  ===================================
+index  name      effect on the heading (after moving)
+=====  ========  ===================================
+0      straight  + 0 deg
+1      left      + 20 deg (counter-clockwise)
+2      right     - 20 deg (clockwise)
+=====  ========  ===================================
+
+Reward: one named term per tick, see :mod:`traffic_dqn.driving` (``obstacle`` is sand here):
+
+=========  ============================================================  ======
+term       when                                                          reward
+=========  ============================================================  ======
+obstacle   the car's cell is sand (the car also slows to 1 cell/tick)    -1.0
+closer     road, distance to the goal strictly smaller than last tick's  +0.1
+away       road, otherwise                                               -0.2
+border     within 10 cells of an edge (the position is clamped)          -1.0
+=========  ============================================================  ======
+
+Termination: never; the original task is continuous.
+Truncation: after ``max_ticks`` ticks (default 10,000; 0 = never).
+
+Start: the map's centre heading +x at speed 6, as the original; ``random_start=True`` (or
+``reset(options={"random_start": True})``) draws a road cell and a heading from the reset seed.
+The goal is A at reset; it flips to the other end when the distance falls below 100.
+
+Deliberate detail kept from the original: the sensors, the sand test and the distance are read at
+the moved position *before* the border clamp, and the observation's ``o`` uses the clamped one.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from traffic_dqn.config import ConfigError
+from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
+from traffic_dqn.sand_env import maps
+
+
+@dataclass(frozen=True)
+class SandConfig:
+    """The sand world (the car and reward are in :class:`DrivingConfig`).
+
+    ``goal_margin``: goal A is (m, H - m), goal B (W - m, m); the original used 10, its course
+    version 20. ``random_start``: draw the start pose from the reset seed instead of the centre.
+    """
+
+    goal_margin: float = 10.0
+    random_start: bool = False
+
+
+class SandEnv(DrivingEnv):
+    """The original sand-map car; see the module docstring for spaces and rewards."""
+
+    def __init__(
+        self,
+        map: str | os.PathLike | np.ndarray = "task1",  # noqa: A002 - the issue's keyword
+        render_mode: str | None = None,
+        **config: Any,
+    ) -> None:
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ConfigError(
+                f"render_mode {render_mode!r} is not one of {self.metadata['render_modes']}"
+            )
+        self.render_mode = render_mode
+        self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
+        self.map_name = map if isinstance(map, str) else "custom"
+        self._renderer = None
+        self.set_map(maps.load_map(map) if not isinstance(map, np.ndarray) else map)
+        super().__init__()
+
+    # --- the map -----------------------------------------------------------------------------
+    def set_map(self, sand: np.ndarray) -> None:
+        """Replace the map (the app paints into it); the sensors see the change on the next tick."""
+        sand = np.asarray(sand)
+        if sand.ndim != 2 or sand.shape[0] < 64 or sand.shape[1] < 64:
+            raise maps.MapError(f"a sand map must be a 2-D array of at least 64 x 64 cells, "
+                                f"got shape {sand.shape}")
+        self.sand = (sand != 0).astype(np.uint8)
+        self.world_width, self.world_height = self.sand.shape
+        m = self.sand_config.goal_margin
+        self.goal_a = (m, self.world_height - m)
+        self.goal_b = (self.world_width - m, m)
+        self.refresh_sand()
+
+    def refresh_sand(self) -> None:
+        """Rebuild the lookup tables after ``self.sand`` was changed in place."""
+        w, h = self.sand.shape
+        # Summed-area table with a zero first row and column: any window sum costs 4 lookups.
+        # Plain Python lists index several times faster than numpy scalars.
+        table = np.zeros((w + 1, h + 1), dtype=np.int64)
+        table[1:, 1:] = self.sand.cumsum(0).cumsum(1)
+        self._sat = table.ravel().tolist()
+        self._sat_stride = h + 1
+        self._sand_bytes = self.sand.tobytes()
+
+    # --- what DrivingEnv asks of a backend ---------------------------------------------------
+    def _obstacle_at(self, x: float, y: float) -> bool:
+        ix, iy = int(x), int(y)
+        if not (0 <= ix < self.world_width and 0 <= iy < self.world_height):
+            return True
+        return self._sand_bytes[ix * self.world_height + iy] != 0
+
+    def _signal(self, x: float, y: float) -> float:
+        window = self.driving.sensor_window
+        half = window // 2
+        if x < half or y < half or x > self.world_width - half or y > self.world_height - half:
+            return 1.0
+        x0, y0 = int(x) - half, int(y) - half
+        x1, y1 = x0 + window, y0 + window
+        s, stride = self._sat, self._sat_stride
+        count = s[x1 * stride + y1] - s[x0 * stride + y1] - s[x1 * stride + y0] + s[x0 * stride + y0]
+        return count / (window * window)
+
+    def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
+        unknown = set(options) - {"random_start"}
+        if unknown:
+            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; valid: ['random_start']")
+        if not options.get("random_start", self.sand_config.random_start):
+            return self.world_width / 2, self.world_height / 2, 0.0
+        m = int(self.driving.border_margin)
+        road = np.argwhere(self.sand[m:-m, m:-m] == 0)
+        if len(road) == 0:
+            return self.world_width / 2, self.world_height / 2, 0.0
+        ix, iy = road[self.np_random.integers(len(road))] + m
+        heading = float(self.np_random.uniform(0.0, 360.0))
+        return float(ix) + 0.5, float(iy) + 0.5, heading
+
+    # --- rendering ---------------------------------------------------------------------------
+    def render(self):
+        if self.render_mode is None:
+            return None
+        if self._renderer is None:
+            from traffic_dqn.sand_env.render import SandRenderer
+
+            self._renderer = SandRenderer(self, human=self.render_mode == "human")
+        return self._renderer.draw()
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        super().close()
+
+
+__all__ = ["SandEnv", "SandConfig", "DrivingConfig"]
