@@ -1,0 +1,340 @@
+"""Sand maps: the built-in maps of the original program and the files a map can be read from.
+
+Coordinates
+    A map is a ``numpy.uint8`` array ``sand`` of shape ``(width, height)`` (800 x 600 by default,
+    one cell per pixel of the original window), indexed ``sand[x, y]`` with ``y`` growing **up**
+    (origin bottom-left, as in Kivy). 1 = sand (slows the car), 0 = road. Images store rows from
+    the top down, so reading and writing a PNG flips ``y``.
+
+Painting
+    The original stamped a 20 x 20 square of sand centred on the pointer once per mouse event, so
+    a fast stroke left gaps and a stroke within 10 cells of the left or bottom border stamped
+    nothing (a negative slice start). :func:`stamp_stroke` stamps at every cell along the whole
+    polyline and clips the brush at the borders instead.
+
+Map sources accepted by :func:`load_map`
+    * a built-in name, one of :data:`BUILTIN_MAPS`: ``task1`` (empty), ``task2`` (S-shaped
+      corridor), ``task3`` (open field with seven wall strokes), ``complex`` (winding corridors).
+      They are stroke sources under ``maps/`` next to this module, traced from the paper's
+      screenshots (no map data of the original exists).
+    * ``.toml`` -- a stroke source, small and hand-editable::
+
+          width = 800          # the size the points are given in (default 800 x 600); a map of
+          height = 600         # another size gets the points scaled, the brush unscaled
+          brush = 20           # default brush side for every stroke, in cells (default 20)
+          [[stroke]]
+          points = [[0, 420], [60, 410], [150, 350]]   # map coordinates, y up; may leave the map
+          brush = 24           # optional, this stroke only
+
+      The only keys are ``width``, ``height``, ``brush`` and ``stroke``; a stroke has only
+      ``points`` and ``brush``.
+    * ``.png`` -- exactly ``width`` x ``height`` pixels. A pixel is **road** if it is fully
+      transparent or every one of its R, G and B channels is below 64 (black-ish); anything else
+      is sand. :func:`save_map` writes sand as green (64, 255, 64), the colour of the original's
+      strokes, and road as black, so that save -> load gives back the same array.
+    * ``.npy`` -- a 2-D array of shape ``(width, height)`` (indexed ``[x, y]``, y up) with bool or
+      integer dtype and only the values 0 and 1.
+
+Every problem with a map source raises :class:`MapError`, whose message names the file, what is
+wrong and how to fix it.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+import tomllib
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+__all__ = [
+    "BRUSH",
+    "BUILTIN_MAPS",
+    "MapError",
+    "builtin_map",
+    "load_map",
+    "save_map",
+    "stamp",
+    "stamp_stroke",
+]
+
+
+class MapError(ValueError):
+    """A map source that cannot be used; the message names the file, the problem and the fix."""
+
+
+BUILTIN_MAPS: tuple[str, ...] = ("task1", "task2", "task3", "complex")
+BRUSH = 20
+"""Side of the square sand brush in cells, as in the original."""
+
+DEFAULT_WIDTH = 800
+DEFAULT_HEIGHT = 600
+BUILTIN_DIR = Path(__file__).parent / "maps"
+
+ROAD_MAX_CHANNEL = 64
+"""A PNG pixel whose R, G and B are all below this (or whose alpha is 0) is road."""
+SAND_RGB = (64, 255, 64)
+ROAD_RGB = (0, 0, 0)
+
+MAP_SUFFIXES = (".png", ".npy", ".toml")
+SOURCE_KEYS = ("width", "height", "brush", "stroke")
+STROKE_KEYS = ("points", "brush")
+
+
+def stamp(sand: np.ndarray, x: float, y: float, brush: int = BRUSH, value: int = 1) -> None:
+    """Set the ``brush`` x ``brush`` square centred on cell ``(x, y)`` to ``value``, clipped.
+
+    The square covers ``x - brush // 2`` up to ``x - brush // 2 + brush - 1`` (the original's
+    ``sand[x - 10 : x + 10]`` for the 20-cell brush); ``brush=1`` sets the single cell.
+    """
+    if brush < 1:
+        raise ValueError(f"brush must be at least 1 cell, got {brush}")
+    width, height = sand.shape
+    left = math.floor(x) - brush // 2
+    bottom = math.floor(y) - brush // 2
+    # Clip both ends: a negative start would make numpy count from the far end (the original's bug).
+    x0, x1 = max(left, 0), min(left + brush, width)
+    y0, y1 = max(bottom, 0), min(bottom + brush, height)
+    if x0 < x1 and y0 < y1:
+        sand[x0:x1, y0:y1] = value
+
+
+def stamp_stroke(
+    sand: np.ndarray,
+    points: Iterable[Sequence[float]],
+    brush: int = BRUSH,
+    value: int = 1,
+) -> None:
+    """Stamp the brush along the polyline through ``points``, at most one cell apart, so no gaps.
+
+    A single point stamps once; no points stamp nothing. Parts off the map are clipped.
+    """
+    vertices = np.asarray(list(points), dtype=float).reshape(-1, 2)
+    if len(vertices) == 0:
+        return
+    centres = [vertices[:1]]
+    for start, end in zip(vertices[:-1], vertices[1:], strict=True):
+        steps = max(1, math.ceil(np.abs(end - start).max()))
+        fractions = np.arange(1, steps + 1)[:, None] / steps
+        centres.append(start + fractions * (end - start))
+    cells = np.floor(np.concatenate(centres)).astype(np.int64)
+    # Close vertices give repeated cells; stamping a cell again changes nothing.
+    keep = np.ones(len(cells), dtype=bool)
+    keep[1:] = np.any(cells[1:] != cells[:-1], axis=1)
+    for x, y in cells[keep]:
+        stamp(sand, int(x), int(y), brush, value)
+
+
+def builtin_map(name: str, width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEIGHT) -> np.ndarray:
+    """Render the built-in map ``name`` (one of :data:`BUILTIN_MAPS`) at ``width`` x ``height``."""
+    if name not in BUILTIN_MAPS:
+        raise MapError(
+            f"unknown built-in map {name!r}; the built-in maps are {', '.join(BUILTIN_MAPS)}"
+        )
+    return _load_stroke_source(BUILTIN_DIR / f"{name}.toml", width, height)
+
+
+def load_map(
+    spec: str | os.PathLike[str], width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEIGHT
+) -> np.ndarray:
+    """Load a map from a built-in name or a ``.png``, ``.npy`` or stroke-source ``.toml`` file.
+
+    Returns a new ``uint8`` array of shape ``(width, height)``; raises :class:`MapError` for any
+    unusable source.
+    """
+    if isinstance(spec, str) and spec in BUILTIN_MAPS:
+        return builtin_map(spec, width, height)
+    path = Path(spec)
+    suffix = path.suffix.lower()
+    if suffix not in MAP_SUFFIXES:
+        raise MapError(
+            f"{path}: not a map source; give a built-in map name ({', '.join(BUILTIN_MAPS)}) "
+            f"or a file ending in {', '.join(MAP_SUFFIXES)}"
+        )
+    if not path.is_file():
+        raise MapError(f"{path}: map file not found; check the path")
+    if suffix == ".png":
+        return _load_png(path, width, height)
+    if suffix == ".npy":
+        return _load_npy(path, width, height)
+    return _load_stroke_source(path, width, height)
+
+
+def save_map(sand: np.ndarray, path: str | os.PathLike[str]) -> Path:
+    """Write ``sand`` to ``path`` as ``.png`` or ``.npy`` (by suffix) and return the path.
+
+    Missing folders are created. The array goes to a temporary file in the same folder that is
+    then moved into place, so a reader never sees half a file and an invalid array never
+    replaces an existing good one.
+    """
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in (".png", ".npy"):
+        raise MapError(f"{path}: cannot save a map as {suffix or 'no suffix'!r}; use .png or .npy")
+    _check_sand_values(np.asarray(sand), path, expected_shape=None)
+    sand = np.asarray(sand).astype(np.uint8)
+    temp_path = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(
+            dir=path.parent, prefix=f".{path.name}.", suffix=".tmp", delete=False
+        ) as temp:
+            temp_path = Path(temp.name)
+            if suffix == ".png":
+                _sand_to_image(sand).save(temp, format="PNG")
+            else:
+                np.save(temp, sand, allow_pickle=False)
+            temp.flush()
+            os.fsync(temp.fileno())
+        # tempfile creates the file private (0600); a map is ordinary data.
+        temp_path.chmod(0o644)
+        os.replace(temp_path, path)
+    except OSError as error:
+        raise MapError(
+            f"{path}: cannot write the map ({error}); check that the folder is writable"
+        ) from None
+    finally:
+        if temp_path is not None:
+            temp_path.unlink(missing_ok=True)
+    return path
+
+
+def _load_png(path: Path, width: int, height: int) -> np.ndarray:
+    try:
+        with Image.open(path) as image:
+            image.load()
+            rgba = np.asarray(image.convert("RGBA"))
+    except (OSError, ValueError, SyntaxError, Image.DecompressionBombError) as error:
+        raise MapError(f"{path}: not a readable PNG image ({error}); re-export it as PNG") from None
+    rows, columns = rgba.shape[:2]
+    if (columns, rows) != (width, height):
+        raise MapError(
+            f"{path}: image is {columns} x {rows} pixels, expected {width} x {height} "
+            "(one pixel per map cell); resize or crop it to the map size"
+        )
+    road = (rgba[..., :3].max(axis=2) < ROAD_MAX_CHANNEL) | (rgba[..., 3] == 0)
+    # Image row 0 is the top (y = height - 1): flip rows, then make x the first index.
+    return np.ascontiguousarray((~road)[::-1].T, dtype=np.uint8)
+
+
+def _sand_to_image(sand: np.ndarray) -> Image.Image:
+    rgb = np.where(sand.T[::-1, :, None] == 1, SAND_RGB, ROAD_RGB).astype(np.uint8)
+    return Image.fromarray(rgb)
+
+
+def _load_npy(path: Path, width: int, height: int) -> np.ndarray:
+    try:
+        array = np.load(path, allow_pickle=False)
+    except (OSError, ValueError, EOFError) as error:
+        raise MapError(
+            f"{path}: not a readable .npy array ({error}); write it with numpy.save"
+        ) from None
+    _check_sand_values(array, path, expected_shape=(width, height))
+    return array.astype(np.uint8)
+
+
+def _check_sand_values(
+    array: np.ndarray, path: Path, expected_shape: tuple[int, int] | None
+) -> None:
+    """Raise MapError unless ``array`` is a 2-D 0/1 array of bool or integer dtype (and shape)."""
+    if array.ndim != 2:
+        raise MapError(
+            f"{path}: map array has {array.ndim} dimensions, shape {array.shape}; "
+            "a map is 2-D, indexed [x, y]"
+        )
+    if expected_shape is not None and array.shape != expected_shape:
+        hint = (
+            " (it looks transposed: index it [x, y], not [row, column])"
+            if array.shape == expected_shape[::-1]
+            else ""
+        )
+        raise MapError(
+            f"{path}: map array has shape {array.shape}, expected (width, height) = "
+            f"{expected_shape}{hint}"
+        )
+    if array.dtype.kind not in "biu":
+        raise MapError(
+            f"{path}: map array has dtype {array.dtype}; use bool or an integer dtype (uint8)"
+        )
+    if array.size and not np.isin(array, (0, 1)).all():
+        unexpected = np.unique(array[~np.isin(array, (0, 1))])[:5].tolist()
+        raise MapError(
+            f"{path}: map array holds values other than 0 and 1 (for example {unexpected}); "
+            "use 1 for sand and 0 for road"
+        )
+
+
+def _load_stroke_source(path: Path, width: int, height: int) -> np.ndarray:
+    try:
+        with path.open("rb") as file:
+            source = tomllib.load(file)
+    except FileNotFoundError:
+        raise MapError(f"{path}: map file not found; check the path") from None
+    except OSError as error:
+        raise MapError(f"{path}: cannot read the stroke source ({error})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
+        raise MapError(f"{path}: not valid TOML ({error}); fix the syntax there") from None
+
+    _check_keys(source, SOURCE_KEYS, path, "the file")
+    source_width = _positive_int(source, "width", DEFAULT_WIDTH, path, "the file")
+    source_height = _positive_int(source, "height", DEFAULT_HEIGHT, path, "the file")
+    default_brush = _positive_int(source, "brush", BRUSH, path, "the file")
+    strokes = source.get("stroke", [])
+    if not isinstance(strokes, list) or not all(isinstance(s, dict) for s in strokes):
+        raise MapError(f"{path}: 'stroke' must be a list of [[stroke]] tables")
+
+    sand = np.zeros((width, height), dtype=np.uint8)
+    scale = np.array([width / source_width, height / source_height])
+    for number, stroke in enumerate(strokes, start=1):
+        where = f"stroke {number}"
+        _check_keys(stroke, STROKE_KEYS, path, where)
+        points = _stroke_points(stroke, path, where)
+        brush = _positive_int(stroke, "brush", default_brush, path, where)
+        stamp_stroke(sand, points * scale, brush)
+    return sand
+
+
+def _check_keys(table: dict, valid: tuple[str, ...], path: Path, where: str) -> None:
+    unknown = sorted(set(table) - set(valid))
+    if unknown:
+        raise MapError(
+            f"{path}: unknown key(s) {', '.join(map(repr, unknown))} in {where}; "
+            f"the valid keys are {', '.join(valid)}"
+        )
+
+
+def _positive_int(table: dict, key: str, default: int, path: Path, where: str) -> int:
+    value = table.get(key, default)
+    # bool is an int subclass; 'brush = true' is a mistake, not 1.
+    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+        raise MapError(f"{path}: {key!r} in {where} must be a positive whole number, got {value!r}")
+    return value
+
+
+def _stroke_points(stroke: dict, path: Path, where: str) -> np.ndarray:
+    points = stroke.get("points")
+    if points is None:
+        raise MapError(f"{path}: {where} has no 'points'; give points = [[x, y], ...]")
+    valid = isinstance(points, list) and len(points) > 0 and all(map(_is_point, points))
+    if not valid:
+        raise MapError(
+            f"{path}: 'points' in {where} must be a non-empty list of [x, y] number pairs, "
+            f"e.g. points = [[0, 420], [60, 410]]"
+        )
+    return np.array(points, dtype=float)
+
+
+def _is_point(point: object) -> bool:
+    return (
+        isinstance(point, list)
+        and len(point) == 2
+        # bool is an int subclass, and TOML allows inf and nan.
+        and all(
+            isinstance(c, int | float) and not isinstance(c, bool) and math.isfinite(c)
+            for c in point
+        )
+    )
