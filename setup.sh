@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Create (or reuse) the virtual environment .venv and install traffic_dqn into it, with the exact
+# versions of constraints.txt. Torch goes first, pinned: a bare `torch` requirement would pull the
+# newest multi-GB CUDA build. Re-running is instant while constraints.txt and pyproject.toml are
+# unchanged.
+set -euo pipefail
+cd "$(dirname "$0")"
+venv=${TRAFFIC_DQN_VENV:-.venv}
+python=$(command -v python3.11 || command -v python3)
+stamp="$venv/.traffic_dqn-setup"
+wanted=$(cat constraints.txt pyproject.toml | sha256sum | cut -d' ' -f1)
+if [[ -f $stamp && $(cat "$stamp") == "$wanted" && -x $venv/bin/traffic-dqn ]]; then
+    exit 0
+fi
+echo "setup: installing traffic_dqn into $venv (first time: a few minutes)" >&2
+[[ -x $venv/bin/python ]] || "$python" -m venv "$venv"
+"$venv/bin/python" -m pip install -q --disable-pip-version-check "$(grep '^torch==' constraints.txt)"
+"$venv/bin/python" -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[dev,highway]"
+echo "$wanted" > "$stamp"

@@ -1,0 +1,1 @@
+"""DQN training on TorchRL, shared by every backend."""
