@@ -42,7 +42,10 @@ class SandRenderer:
         pygame = self.pygame
         self.env = env
         self.human = human
-        pygame.init()
+        # Only what drawing needs: pygame.init() would also open the audio device (ALSA errors and
+        # a slow start on a headless machine) and the joystick subsystem.
+        pygame.display.init()
+        pygame.font.init()
         self.size = (int(env.world_width), int(env.world_height))
         if human:
             self.window = pygame.display.set_mode(self.size)
