@@ -1,0 +1,5 @@
+"""Test-wide environment: pygame renders headless (no window, no display needed)."""
+
+import os
+
+os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
