@@ -26,8 +26,8 @@ away       on the road, otherwise                                              -
 border     within ``border_margin`` of an edge (overrides the rows above)      -1.0
 =========  ==================================================================  =======
 
-The remembered distance starts at 0, so the first reward of an episode is ``away`` (or worse), and on
-the tick after a flip it still refers to the old goal, as in the original.
+The remembered distance starts at 0, so the first reward of an episode is ``away`` (or worse),
+and on the tick after a flip it still refers to the old goal, as in the original.
 """
 
 from __future__ import annotations
@@ -46,16 +46,19 @@ REWARD_TERMS = ("obstacle", "closer", "away", "border")
 ACTION_NAMES = ("straight", "left", "right")
 
 #: ``info`` keys every backend reports each step, and what they mean (tested against the envs).
+#: Values are scalars (or the flat ``rewards`` dict) so that vectorised envs can stack them.
 INFO_KEYS = {
-    "reward_term": "name of the reward term that fired this tick (one of REWARD_TERMS; None at reset)",
+    "reward_term": "the reward term that fired this tick (one of REWARD_TERMS; '' at reset)",
     "rewards": "dict term -> reward it contributed this tick (0.0 for the terms that did not fire)",
     "distance": "distance from the car to the current goal after the move, in cells",
     "on_obstacle": "the car's cell is an obstacle (sand on the sand map)",
     "at_border": "the car was within border_margin of an edge and was clamped",
     "goal_reached": "the goal flipped this tick",
     "goals_reached": "goals reached since reset",
-    "goal": "(x, y) of the goal the car now drives to",
-    "position": "(x, y) of the car after the tick",
+    "goal_x": "x of the goal the car now drives to",
+    "goal_y": "y of the goal the car now drives to",
+    "x": "x of the car after the tick (clamped)",
+    "y": "y of the car after the tick (clamped)",
     "heading": "heading in degrees, counter-clockwise from +x",
     "tick": "ticks since reset",
 }
@@ -104,7 +107,8 @@ def split_config(kwargs: dict[str, Any], own_cls: type, where: str):
         if key not in own_keys and key not in driving_keys:
             raise ConfigError(unknown_key_message(key, own_keys + driving_keys, where))
     own = from_dict(own_cls, {k: v for k, v in kwargs.items() if k in own_keys}, where)
-    driving = from_dict(DrivingConfig, {k: v for k, v in kwargs.items() if k in driving_keys}, where)
+    driving_kwargs = {k: v for k, v in kwargs.items() if k in driving_keys}
+    driving = from_dict(DrivingConfig, driving_kwargs, where)
     return own, driving
 
 
@@ -197,7 +201,7 @@ class DrivingEnv(gym.Env):
         self._read_sensors()
         distance = math.hypot(car.goal[0] - x, car.goal[1] - y)
         on_obstacle = self._obstacle_at(x, y)
-        return self._observation(), self._info(None, on_obstacle, False, False, distance)
+        return self._observation(), self._info("", on_obstacle, False, False, distance)
 
     def _read_sensors(self) -> None:
         car = self.car
@@ -267,7 +271,7 @@ class DrivingEnv(gym.Env):
     def _info(self, term, on_obstacle, at_border, goal_reached, distance) -> dict[str, Any]:
         car = self.car
         rewards = dict.fromkeys(REWARD_TERMS, 0.0)
-        if term is not None:  # None at reset: no reward yet
+        if term:  # "" at reset: no reward yet
             rewards[term] = self._term_rewards[term]
         info = {
             "reward_term": term,
@@ -277,8 +281,10 @@ class DrivingEnv(gym.Env):
             "at_border": at_border,
             "goal_reached": goal_reached,
             "goals_reached": car.goals_reached,
-            "goal": car.goal,
-            "position": (car.x, car.y),
+            "goal_x": car.goal[0],
+            "goal_y": car.goal[1],
+            "x": car.x,
+            "y": car.y,
             "heading": car.heading,
             "tick": car.tick,
         }

@@ -143,7 +143,8 @@ class SandEnv(DrivingEnv):
         x0, y0 = int(x) - half, int(y) - half
         x1, y1 = x0 + window, y0 + window
         s, stride = self._sat, self._sat_stride
-        count = s[x1 * stride + y1] - s[x0 * stride + y1] - s[x1 * stride + y0] + s[x0 * stride + y0]
+        row0, row1 = x0 * stride, x1 * stride
+        count = s[row1 + y1] - s[row0 + y1] - s[row1 + y0] + s[row0 + y0]
         return count / (window * window)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:

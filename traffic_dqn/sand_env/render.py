@@ -1,9 +1,9 @@
 """Pygame drawing of a driving env: the map, the car, its three sensors and goals A and B.
 
 Imported only when something is rendered, so the env itself never needs pygame. Any env built on
-:class:`~traffic_dqn.driving.DrivingEnv` with a ``sand`` array (the sand map, or a backend's obstacle
-raster) can be drawn. Colours follow the original program: red front sensor, cyan left, yellow
-right, white car, on a black road with green sand.
+:class:`~traffic_dqn.driving.DrivingEnv` with a ``sand`` array (the sand map, or a backend's
+obstacle raster) can be drawn. Colours follow the original program: red front sensor, cyan
+left, yellow right, white car, on a black road with green sand.
 """
 
 from __future__ import annotations
@@ -97,7 +97,7 @@ class SandRenderer:
             )
         ]
         pygame.draw.polygon(surface, CAR, corners)
-        for (px, py), colour in zip(car.sensor_points, SENSOR_COLOURS):
+        for (px, py), colour in zip(car.sensor_points, SENSOR_COLOURS, strict=True):
             pygame.draw.circle(surface, colour, self._to_screen(px, py), 5)
 
     def draw(self, trace: Sequence[tuple[float, float]] = ()):

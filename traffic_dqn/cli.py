@@ -1,0 +1,153 @@
+"""``traffic-dqn``: train, evaluate and compare driving agents.
+
+    traffic-dqn train RECIPE [--set section.key=value ...] [--name NAME] [--resume]
+    traffic-dqn evaluate BRAIN [--env BACKEND:WORLD] [--episodes N] [--ticks T] [--video F]
+    traffic-dqn compare RUN [RUN ...] [-o curves.png]
+    traffic-dqn recipes
+
+Every user mistake (a typo in a recipe, a missing map, a corrupt brain) ends with one line saying
+what is wrong and how to fix it, and exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from traffic_dqn.config import ConfigError
+
+RUNS_DIR = Path("runs")
+
+
+def _user_errors() -> tuple[type[Exception], ...]:
+    from traffic_dqn.sand_env.maps import MapError
+    from traffic_dqn.training.brain import BrainError
+
+    errors: list[type[Exception]] = [ConfigError, MapError, BrainError]
+    if "traffic_dqn.sumo_env" in sys.modules:
+        errors += getattr(sys.modules["traffic_dqn.sumo_env"], "USER_ERRORS", ())
+    return tuple(errors)
+
+
+def _free_run_dir(runs_dir: Path, name: str) -> Path:
+    """``runs/NAME``, or ``runs/NAME-2``, ``-3``... so a new run never overwrites an old one."""
+    candidate, n = runs_dir / name, 1
+    while (candidate / "brain.pt").exists() or (candidate / "config.toml").exists():
+        n += 1
+        candidate = runs_dir / f"{name}-{n}"
+    return candidate
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from traffic_dqn.training.pictures import write_drive_picture
+    from traffic_dqn.training.recipe import load_recipe
+    from traffic_dqn.training.trainer import recipe_of_run, train
+
+    overrides = list(args.set or [])
+    if args.seed is not None:
+        overrides.append(f"seed={args.seed}")
+    if args.resume:
+        run_dir = Path(args.recipe)
+        if not (run_dir / "brain.pt").is_file():
+            run_dir = args.runs_dir / (args.name or Path(args.recipe).stem)
+        recipe = recipe_of_run(run_dir)
+        if overrides:
+            from traffic_dqn.training.recipe import apply_overrides, recipe_from_dict
+
+            recipe = recipe_from_dict(apply_overrides(recipe.to_dict(), overrides))
+    else:
+        recipe = load_recipe(args.recipe, overrides)
+        run_dir = (args.runs_dir / args.name) if args.name else _free_run_dir(
+            args.runs_dir, recipe.name)
+    print(f"run folder: {run_dir}")
+    brain = train(recipe, run_dir, resume=args.resume)
+    picture = write_drive_picture(brain, run_dir / "drive.png")
+    print(f"brain: {brain}\ncurve: {run_dir / 'reward_curve.png'}"
+          + (f"\ndrive: {picture}" if picture else ""))
+    return 0
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from traffic_dqn.training.evaluate import greedy_rollout, write_video
+    from traffic_dqn.training.pictures import qnet_from_brain
+
+    qnet, brain, spec = qnet_from_brain(args.brain, args.env)
+    result = greedy_rollout(qnet, spec, ticks=args.ticks, episodes=args.episodes, seed=args.seed,
+                            record_every=args.frame_every if args.video else 0)
+    print(f"brain {args.brain} (trained {brain['tick']:,} ticks on {brain.get('env', '?')}) "
+          f"on {spec.label}, greedy, {args.episodes} episode(s) of up to {args.ticks:,} ticks:")
+    print(f"  ticks            {result.ticks:,}")
+    print(f"  goals reached    {result.goals_reached}")
+    print(f"  on obstacle      {100 * result.share_obstacle:.2f} % of ticks")
+    print(f"  at a border      {100 * result.share_border:.2f} % of ticks")
+    if result.collisions:
+        print(f"  collisions       {result.collisions}")
+    print(f"  mean reward      {result.mean_reward:+.4f}")
+    if args.video:
+        print(f"video: {write_video(result.frames, args.video)}")
+    return 0
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    from traffic_dqn.training.compare import compare_runs
+
+    figure, table = compare_runs([Path(r) for r in args.runs], Path(args.output))
+    print(f"figure: {figure}\nnumbers: {table}")
+    return 0
+
+
+def cmd_recipes(args: argparse.Namespace) -> int:
+    from traffic_dqn.training.recipe import RECIPE_DIR
+
+    for path in sorted(RECIPE_DIR.glob("*.toml")):
+        print(path.stem)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="traffic-dqn", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("train", help="train a recipe (a file, or a name from train/)")
+    p.add_argument("recipe", help="recipe file or name; with --resume, the run folder")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a recipe key, e.g. --set optim.lr=0.0005 (repeatable)")
+    p.add_argument("--seed", type=int, help="shorthand for --set seed=N")
+    p.add_argument("--name", help="run folder name under --runs-dir (default: the recipe's)")
+    p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
+    p.add_argument("--resume", action="store_true",
+                   help="continue the run from its brain.pt with the same tick count")
+    p.set_defaults(func=cmd_train)
+
+    p = sub.add_parser("evaluate", help="drive a brain greedily, learning off")
+    p.add_argument("brain", help="a brain.pt file or a run folder")
+    p.add_argument("--env", help="BACKEND:WORLD, e.g. sand:task2 (default: where it trained)")
+    p.add_argument("--episodes", type=int, default=1)
+    p.add_argument("--ticks", type=int, default=5000, help="ticks per episode at most")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--video", help="write the drive as .gif (or .mp4 with imageio-ffmpeg)")
+    p.add_argument("--frame-every", type=int, default=4, help="record every Nth tick")
+    p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("compare", help="overlay the score curves of several runs")
+    p.add_argument("runs", nargs="+", help="run folders (several seeds of one recipe: a band)")
+    p.add_argument("-o", "--output", default="curves.png")
+    p.set_defaults(func=cmd_compare)
+
+    p = sub.add_parser("recipes", help="list the recipes in train/")
+    p.set_defaults(func=cmd_recipes)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except _user_errors() as err:
+        print(f"traffic-dqn {args.command}: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,143 @@
+"""Greedy evaluation: drive with argmax Q, learning off, and count what happened.
+
+The rollout steps the Gymnasium env directly with the network's weights copied to numpy: an
+evaluation of 5,000 ticks then costs a fraction of a second, where TorchRL's per-call cost
+(about 0.5 ms a tick) would make frequent evaluations dominate a run.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from traffic_dqn.training.envs import EnvSpec
+
+PASS_MIN_GOALS = 10
+PASS_MAX_BAD_SHARE = 0.02
+
+
+class GreedyPolicy:
+    """argmax Q of an MLP of Linear and ReLU layers, in numpy."""
+
+    def __init__(self, qnet: torch.nn.Module) -> None:
+        layers = [m for m in qnet.modules() if isinstance(m, torch.nn.Linear)]
+        self.weights = [m.weight.detach().cpu().numpy().T.astype(np.float64) for m in layers]
+        self.biases = [m.bias.detach().cpu().numpy().astype(np.float64) for m in layers]
+
+    def __call__(self, obs: np.ndarray) -> int:
+        h = obs.astype(np.float64)
+        last = len(self.weights) - 1
+        for i, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
+            h = h @ w + b
+            if i < last:
+                np.maximum(h, 0.0, out=h)
+        return int(h.argmax())
+
+
+@dataclass
+class EvalResult:
+    ticks: int = 0
+    goals_reached: int = 0
+    ticks_on_obstacle: int = 0
+    ticks_at_border: int = 0
+    collisions: int = 0
+    total_reward: float = 0.0
+    frames: list[np.ndarray] = field(default_factory=list, repr=False)
+
+    @property
+    def share_obstacle(self) -> float:
+        return self.ticks_on_obstacle / max(self.ticks, 1)
+
+    @property
+    def share_border(self) -> float:
+        return self.ticks_at_border / max(self.ticks, 1)
+
+    @property
+    def mean_reward(self) -> float:
+        return self.total_reward / max(self.ticks, 1)
+
+    @property
+    def passed(self) -> bool:
+        """The learning benchmark's bar: 10 goals, under 2 % of ticks on sand or at a border."""
+        bad = (self.ticks_on_obstacle + self.ticks_at_border) / max(self.ticks, 1)
+        return self.goals_reached >= PASS_MIN_GOALS and bad < PASS_MAX_BAD_SHARE
+
+    def row(self, tick: int) -> dict[str, float]:
+        return {
+            "tick": tick,
+            "eval/goals_reached": self.goals_reached,
+            "eval/share_obstacle": self.share_obstacle,
+            "eval/share_border": self.share_border,
+            "eval/mean_reward": self.mean_reward,
+            "eval/passed": int(self.passed),
+        }
+
+
+def greedy_rollout(
+    qnet: torch.nn.Module,
+    spec: EnvSpec,
+    ticks: int = 5000,
+    episodes: int = 1,
+    seed: int = 0,
+    record_every: int = 0,
+    env=None,
+) -> EvalResult:
+    """Drive ``episodes`` episodes of up to ``ticks`` ticks each; optionally record frames.
+
+    ``env``: reuse an open Gymnasium env (SUMO allows one per process); else one is made and closed.
+    """
+    policy = GreedyPolicy(qnet)
+    own_env = env is None
+    if own_env:
+        env = spec.make_gym(render_mode="rgb_array" if record_every else None)
+    result = EvalResult()
+    try:
+        for episode in range(episodes):
+            obs, _ = env.reset(seed=seed + episode)
+            for t in range(ticks):
+                obs, reward, terminated, truncated, info = env.step(policy(obs))
+                result.ticks += 1
+                result.total_reward += float(reward)
+                result.goals_reached += bool(info["goal_reached"])
+                result.ticks_on_obstacle += bool(info["on_obstacle"])
+                result.ticks_at_border += bool(info["at_border"])
+                result.collisions += bool(info.get("collision", False))
+                if record_every and t % record_every == 0:
+                    result.frames.append(env.render())
+                if terminated or truncated:
+                    break
+    finally:
+        if own_env:
+            env.close()
+    return result
+
+
+def write_video(frames: list[np.ndarray], path: str | os.PathLike, fps: int = 30) -> Path:
+    """Frames as an animated GIF (``.gif``) or MP4 (``.mp4``, needs imageio-ffmpeg)."""
+    from traffic_dqn.io import atomic_path
+
+    path = Path(path)
+    if not frames:
+        raise ValueError("no frames to write")
+    if path.suffix.lower() == ".gif":
+        from PIL import Image
+
+        images = [Image.fromarray(f) for f in frames]
+        with atomic_path(path) as tmp:
+            images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
+                           duration=int(1000 / fps), loop=0)
+        return path
+    if path.suffix.lower() == ".mp4":
+        try:
+            import imageio.v2 as imageio
+        except ImportError:
+            raise ValueError("writing .mp4 needs imageio and imageio-ffmpeg "
+                             "(pip install imageio imageio-ffmpeg); or write a .gif") from None
+        with atomic_path(path) as tmp:
+            imageio.mimwrite(tmp, frames, fps=fps, format="FFMPEG")
+        return path
+    raise ValueError(f"video {path}: use a .gif or .mp4 file name")

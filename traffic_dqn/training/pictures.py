@@ -1,0 +1,78 @@
+"""Pictures of a brain driving: the car's trace over its map, for a run's ``drive.png``."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from traffic_dqn.training.agent import make_qnet
+from traffic_dqn.training.brain import check_brain_fits, load_brain, load_qnet_state
+from traffic_dqn.training.envs import EnvSpec, parse_env_table
+from traffic_dqn.training.evaluate import GreedyPolicy
+
+
+def resolve_brain_path(path: str | os.PathLike) -> Path:
+    path = Path(path)
+    return path / "brain.pt" if path.is_dir() else path
+
+
+def brain_env_spec(brain: dict, env: str | None) -> EnvSpec:
+    """The env a brain trained in, or ``BACKEND:WORLD`` (e.g. ``sand:task2``) instead."""
+    trained = parse_env_table(brain["recipe"]["env"]) if "recipe" in brain else None
+    if env is None:
+        if trained is None:
+            raise ValueError("the brain does not record its env: pass --env BACKEND:WORLD")
+        return trained
+    backend, _, world = env.partition(":")
+    if not world:
+        backend, world = "sand", backend
+    from traffic_dqn.training.envs import BACKENDS
+
+    table = {"backend": backend}
+    if backend in BACKENDS:
+        table[BACKENDS[backend][1]] = world
+    return parse_env_table(table)
+
+
+def qnet_from_brain(path: str | os.PathLike, env: str | None = None):
+    """(qnet, brain, env spec) for evaluating a saved brain, checked against the env."""
+    path = resolve_brain_path(path)
+    brain = load_brain(path)
+    spec = brain_env_spec(brain, env)
+    probe = spec.make_gym()
+    try:
+        n_inputs = probe.observation_space.shape[0]
+        n_actions = int(probe.action_space.n)
+    finally:
+        probe.close()
+    check_brain_fits(brain, path, n_inputs, n_actions, spec.label)
+    qnet = make_qnet(brain["n_inputs"], brain["n_actions"], tuple(brain["hidden"]))
+    load_qnet_state(qnet, brain, path)
+    return qnet, brain, spec
+
+
+def write_drive_picture(brain_path: str | os.PathLike, out: str | os.PathLike,
+                        ticks: int = 3000, seed: int = 0) -> Path | None:
+    """Drive the brain greedily and save the map with the car's trace (sand-like worlds only)."""
+    qnet, _, spec = qnet_from_brain(brain_path)
+    env = spec.make_gym()
+    try:
+        world = env.unwrapped
+        if not hasattr(world, "sand"):
+            return None
+        from traffic_dqn.sand_env.render import SandRenderer, save_frame
+
+        policy = GreedyPolicy(qnet)
+        obs, _ = env.reset(seed=seed)
+        trace = [(world.car.x, world.car.y)]
+        for _ in range(ticks):
+            obs, _, terminated, truncated, _ = env.step(policy(obs))
+            trace.append((world.car.x, world.car.y))
+            if terminated or truncated:
+                break
+        renderer = SandRenderer(world)
+        save_frame(renderer.draw(trace), out)
+        renderer.close()
+        return Path(out)
+    finally:
+        env.close()

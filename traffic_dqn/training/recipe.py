@@ -1,0 +1,226 @@
+"""Training recipes: one TOML file per experiment, grouped by component.
+
+A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``) and one table per
+component. Every key is checked: an unknown one is an error that lists the valid ones. ``--set
+section.key=value`` overrides are parsed as TOML values and checked the same way.
+
+===========  ===============================================================================
+table        what it configures
+===========  ===============================================================================
+env          ``backend`` (sand, sumo, highway), the world (``map`` or ``scenario``) and the
+             env's own keys (checked by the env when it is built)
+agent        the Q-network's hidden layers and the exploration rule
+collector    cars per process (``envs``), worker processes, ticks per collected batch
+buffer       replay memory size, batch size, when learning starts, prioritised sampling
+loss         Huber or squared error, discount, double DQN, target network updates
+optim        Adam's learning rate, gradient steps per batch, gradient clipping
+logger       score window, how often to log, save the brain and evaluate
+===========  ===============================================================================
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from traffic_dqn.config import ConfigError, from_dict, to_dict, unknown_key_message
+
+RECIPE_DIR = Path(__file__).resolve().parents[2] / "train"
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    """``exploration``: ``softmax`` samples from softmax(softmax_beta * Q), the original's rule
+    (its "temperature" 100 is an inverse temperature); ``epsilon`` is epsilon-greedy, annealed
+    linearly from ``epsilon_start`` to ``epsilon_end`` over ``epsilon_ticks``."""
+
+    hidden: tuple[int, ...] = (30,)
+    exploration: Literal["softmax", "epsilon"] = "softmax"
+    softmax_beta: float = 100.0
+    epsilon_start: float = 1.0
+    epsilon_end: float = 0.05
+    epsilon_ticks: int = 10_000
+
+    def __post_init__(self) -> None:
+        if not self.hidden or any(h < 1 for h in self.hidden):
+            raise ConfigError(f"agent.hidden must list positive layer sizes, got {self.hidden}")
+
+
+@dataclass(frozen=True)
+class CollectorConfig:
+    """``envs`` cars step together in each of ``workers`` processes; a batch is
+    ``frames_per_batch`` ticks summed over all cars (a multiple of ``envs * workers``)."""
+
+    envs: int = 1
+    workers: int = 1
+    frames_per_batch: int = 1
+
+    def __post_init__(self) -> None:
+        cars = self.envs * self.workers
+        if self.envs < 1 or self.workers < 1:
+            raise ConfigError("collector.envs and collector.workers must be at least 1")
+        if self.frames_per_batch % cars:
+            raise ConfigError(
+                f"collector.frames_per_batch ({self.frames_per_batch}) must be a multiple of "
+                f"envs * workers ({cars})"
+            )
+
+
+@dataclass(frozen=True)
+class BufferConfig:
+    """Learning starts once the memory holds more than ``learning_starts`` transitions.
+    ``distinct`` draws each batch without replacement, as the original's ``random.sample``."""
+
+    size: int = 100_000
+    batch_size: int = 100
+    learning_starts: int = 100
+    distinct: bool = True
+    prioritized: bool = False
+    alpha: float = 0.6
+    beta: float = 0.4
+
+
+@dataclass(frozen=True)
+class LossConfig:
+    """``target_update``: ``none`` bootstraps from the online network (the original), ``hard``
+    copies it every ``target_update_interval`` gradient steps, ``soft`` moves by ``tau``."""
+
+    loss_function: Literal["smooth_l1", "l2"] = "smooth_l1"
+    gamma: float = 0.9
+    double_dqn: bool = False
+    target_update: Literal["none", "hard", "soft"] = "none"
+    target_update_interval: int = 1000
+    tau: float = 0.005
+
+    def __post_init__(self) -> None:
+        if self.double_dqn and self.target_update == "none":
+            raise ConfigError("loss.double_dqn needs a target network: set loss.target_update")
+
+
+@dataclass(frozen=True)
+class OptimConfig:
+    lr: float = 1e-3
+    updates_per_batch: int = 1
+    max_grad_norm: float = 0.0  # 0 = no clipping
+
+
+@dataclass(frozen=True)
+class LoggerConfig:
+    """``score_window``: the paper's score is the mean of the last 1,000 rewards.
+    ``eval_every``: ticks between greedy evaluations of ``eval_ticks`` ticks (0 = none)."""
+
+    score_window: int = 1000
+    log_every: int = 100
+    save_every: int = 5000
+    eval_every: int = 0
+    eval_ticks: int = 5000
+    progress: bool = True
+
+
+@dataclass(frozen=True)
+class Recipe:
+    name: str
+    total_ticks: int
+    env: dict[str, Any]
+    preset: str = "custom"
+    seed: int = 0
+    agent: AgentConfig = field(default_factory=AgentConfig)
+    collector: CollectorConfig = field(default_factory=CollectorConfig)
+    buffer: BufferConfig = field(default_factory=BufferConfig)
+    loss: LossConfig = field(default_factory=LossConfig)
+    optim: OptimConfig = field(default_factory=OptimConfig)
+    logger: LoggerConfig = field(default_factory=LoggerConfig)
+
+    def to_dict(self) -> dict[str, Any]:
+        return to_dict(self)
+
+
+def _parse_value(text: str) -> Any:
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text  # a bare word: a string
+
+
+def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
+    """Apply ``section.key=value`` (or ``key=value`` for top-level keys) to a recipe mapping."""
+    data = {k: dict(v) if isinstance(v, dict) else v for k, v in data.items()}
+    for item in overrides:
+        if "=" not in item:
+            raise ConfigError(f"--set {item!r}: expected key=value, e.g. optim.lr=0.0005")
+        key, text = item.split("=", 1)
+        path = key.strip().split(".")
+        if len(path) > 2:
+            raise ConfigError(f"--set {key!r}: expected section.key or key")
+        if len(path) == 2:
+            data.setdefault(path[0], {})
+            if not isinstance(data[path[0]], dict):
+                raise ConfigError(f"--set {key!r}: {path[0]!r} is not a table")
+            data[path[0]][path[1]] = _parse_value(text.strip())
+        else:
+            data[path[0]] = _parse_value(text.strip())
+    return data
+
+
+def recipe_from_dict(data: dict[str, Any], where: str = "recipe") -> Recipe:
+    data = dict(data)
+    if "env" in data and not isinstance(data["env"], dict):
+        raise ConfigError(f"{where}: [env] must be a table")
+    valid = [f.name for f in dataclasses.fields(Recipe)]
+    for key in data:
+        if key not in valid:
+            raise ConfigError(unknown_key_message(key, valid, where))
+    for required in ("name", "total_ticks", "env"):
+        if required not in data:
+            raise ConfigError(f"{where}: missing {required!r}")
+    return from_dict(Recipe, data, where)
+
+
+def resolve_recipe_path(spec: str | Path) -> Path:
+    """A path, or the name of a recipe in ``train/`` (with or without ``.toml``)."""
+    path = Path(spec)
+    if path.is_file():
+        return path
+    for candidate in (RECIPE_DIR / f"{spec}.toml", RECIPE_DIR / str(spec)):
+        if candidate.is_file():
+            return candidate
+    known = sorted(p.stem for p in RECIPE_DIR.glob("*.toml")) if RECIPE_DIR.is_dir() else []
+    raise ConfigError(
+        f"recipe {str(spec)!r} not found: give a path to a .toml file or one of: "
+        f"{', '.join(known) or '(no recipes in train/)'}"
+    )
+
+
+def load_recipe(spec: str | Path, overrides: list[str] = ()) -> Recipe:
+    path = resolve_recipe_path(spec)
+    try:
+        data = tomllib.loads(path.read_text())
+    except (OSError, UnicodeDecodeError) as err:
+        raise ConfigError(f"cannot read recipe {path}: {err}") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ConfigError(f"recipe {path} is not valid TOML: {err}") from None
+    data = apply_overrides(data, list(overrides))
+    return recipe_from_dict(data, where=path.name)
+
+
+def to_toml(data: dict[str, Any]) -> str:
+    """Write a recipe mapping back as TOML (scalars, lists and one level of tables)."""
+
+    def value(v: Any) -> str:
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        if isinstance(v, list | tuple):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        return repr(v)
+
+    lines = [f"{k} = {value(v)}" for k, v in data.items() if not isinstance(v, dict)]
+    for k, v in data.items():
+        if isinstance(v, dict):
+            lines.append(f"\n[{k}]")
+            lines += [f"{kk} = {value(vv)}" for kk, vv in v.items() if not isinstance(vv, dict)]
+    return "\n".join(lines) + "\n"
