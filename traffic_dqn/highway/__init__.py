@@ -1,0 +1,1 @@
+"""highway-env's scenarios (highway, roundabout, intersection, racetrack) as driving worlds."""

@@ -1,0 +1,557 @@
+"""highway-env's roads and traffic as a world for the shared driving task (``Highway-v0``).
+
+``gymnasium.make("traffic_dqn/Highway-v0", scenario="roundabout")`` builds one of highway-env's own
+scenarios (its roads, its vehicles, its traffic models: IDM/MOBIL, intersection priorities and
+spawning) and puts the task's car into it in place of highway-env's ego vehicle. The car sees, acts
+and is rewarded exactly as on the sand map (:mod:`traffic_dqn.driving`); highway-env's own
+observation, action and reward are not used.
+
+Units. The task works in *cells*; here one cell is ``metres_per_cell`` = 0.25 m (a highway-env
+car, 5 x 2 m, is 20 x 8 cells, close to the sand car's 20 x 10). Cell coordinates are highway-env's
+metres scaled, shifted and mirrored so that y grows up as on sand: highway-env draws its y
+downwards, so a counter-clockwise (left) turn here is a left turn on its screen too. Headings are
+degrees counter-clockwise from +x. The world is the road network's bounding box plus 20 m of
+off-road on each side; its edges are the task's borders.
+
+Scenarios (``scenario=``), each built by highway-env's registered env of that id:
+
+============  ===============  =========  ===========  ==========  ===========================
+scenario      highway-env id   ticks/s    road speed   max_ticks   default goal A
+============  ===============  =========  ===========  ==========  ===========================
+highway       highway-fast-v0  15         22.5 m/s     450 (30 s)  end of the ego's lane (10 km)
+roundabout    roundabout-v1    5          7.5 m/s      600 (120 s) end of the north exit road
+intersection  intersection-v2  5          7.5 m/s      600 (120 s) end of the exit road of its
+                                                                   route (``destination``)
+racetrack     racetrack-v1     5          7.5 m/s      1500 (300 s) half-way round the loop
+============  ===============  =========  ===========  ==========  ===========================
+
+The policy frequency (ticks per simulated second, ``policy_frequency``) is chosen so that the sand
+car's 6 cells/tick (1.5 m) is close to the speed highway-env gives its own ego in that scenario;
+it is also the simulation frequency, so the traffic moves one highway-env step per tick (the
+cheapest setting, as highway-fast-v0 does; ``simulation_steps`` adds sub-steps). Everything
+measured in ticks is as on sand whatever the frequency: the sensors look 5 ticks of driving ahead.
+Off the road the car slows to 1 cell/tick (0.25 m). ``max_ticks`` is highway-env's own episode
+duration where that covers the trip to the goal (highway, racetrack), else two minutes; set it to
+override.
+
+Observation, ``Box(-1, 1, (5,), float32)``:
+
+=====  ======  ===========================================================================
+index  name    meaning
+=====  ======  ===========================================================================
+0      front   obstacle share of the 20 x 20-cell (5 x 5 m) window 30 cells (7.5 m) ahead;
+               a cell is an obstacle when its centre is off every lane of highway-env's road
+               network or inside another vehicle's (or road object's) footprint
+1      left    the same at heading + 30 deg
+2      right   the same at heading - 30 deg
+3      o       signed angle from the car's velocity to (goal - car), degrees / 180, in
+               (-1, 1]; negative when the goal is to the left, 0 when dead ahead
+4      -o      minus index 3
+=====  ======  ===========================================================================
+
+Action, ``Discrete(3)``: a direct heading change of the car, as on sand (not highway-env's bicycle
+model or its steering action); the car is a highway-env ``Vehicle`` whose pose the task sets every
+tick, so the other vehicles see, follow and avoid it with their own models:
+
+=====  ========  =============================================
+index  name      effect on the heading (after moving)
+=====  ========  =============================================
+0      straight  + 0 deg
+1      left      + 20 deg (counter-clockwise, left on screen)
+2      right     - 20 deg (clockwise)
+=====  ========  =============================================
+
+Reward: one named term per tick, as every backend (:data:`traffic_dqn.driving.REWARD_TERMS`):
+
+=========  ===================================================================  ======
+term       when                                                                 reward
+=========  ===================================================================  ======
+obstacle   the car's cell is off the road, or the car touches another vehicle    -1.0
+           (highway-env's collision test); the car also slows to 1 cell/tick
+closer     on the road, distance to the goal strictly smaller than last tick's   +0.1
+away       on the road, otherwise                                                -0.2
+border     within 10 cells of the world's edge (the position is clamped)         -1.0
+=========  ===================================================================  ======
+
+``info`` has :data:`traffic_dqn.driving.INFO_KEYS` (distances and positions in cells) plus
+``collision`` (the car touched a vehicle this tick), ``collisions`` (collisions since reset, each
+contact counted once however many ticks it lasts) and ``speed`` (the car's speed in m/s).
+
+Termination: never, as on sand; a collision does not end the episode. Vehicles that crashed (the
+one the car hit, or two of the traffic) leave the road on the next tick (``clear_wrecks=True``, the
+default); highway-env's own rule, ``clear_wrecks=False``, stops them for good, which in episodes
+longer than highway-env's jams the roads (the intersection: 50 vehicles and 11 ticks/s after 600
+random ticks).
+Truncation: after ``max_ticks`` ticks (per-scenario default above; 0 = never).
+
+Goals. A is ``goal`` (highway-env metres) or, by default, a point far along the route highway-env
+plans for its ego: the route's end, followed on while the road neither branches, ends nor turns
+back, or half-way round when the road loops (racetrack). B is the car's start. The car shuttles
+A, B, A, ... as on sand, flipping within 100 cells (25 m); on the highway A is never reached in 450
+ticks.
+
+Seeding: ``reset(seed=...)`` seeds this env, which draws the seed of highway-env's reset (its road
+RNG places and randomises all traffic); the same seed and actions give the same trajectory.
+Rendering: ``render_mode="rgb_array"`` draws through highway-env's own viewer, offscreen, with the
+three sensor windows (red front, cyan left, yellow right) and the goals on top. Render from a
+separate env when training: nothing here renders unless asked.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import highway_env  # noqa: F401 - registers highway-env's scenario ids
+import numpy as np
+from highway_env.envs.common.abstract import AbstractEnv
+from highway_env.envs.common.graphics import EnvViewer
+from highway_env.road.lane import StraightLane
+from highway_env.road.road import RoadNetwork
+from highway_env.utils import wrap_to_pi
+from highway_env.vehicle.graphics import VehicleGraphics
+from highway_env.vehicle.kinematics import Vehicle
+
+from traffic_dqn.config import ConfigError, unknown_key_message
+from traffic_dqn.driving import DrivingEnv, split_config
+
+#: Off-road margin around the road network's bounding box; the world's border lies beyond it.
+WORLD_PADDING_M = 20.0
+#: Curved lanes are rasterised as quads of this length (chord error under 1.5 cm at 9 m radius).
+CURVE_STEP_M = 1.0
+#: Straight lanes are rasterised in pieces of at most this length (keeps each fill's box small).
+STRAIGHT_STEP_M = 100.0
+
+
+def _intersection_traffic(highway: AbstractEnv) -> None:
+    """What highway-env's intersection does after each of its steps: retire and spawn vehicles."""
+    highway._clear_vehicles()
+    highway._spawn_vehicle(spawn_probability=highway.config["spawn_probability"])
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One highway-env scenario as a driving world.
+
+    ``traffic_keys``: the keys of highway-env's config for that scenario that a user may set through
+    ``highway_config`` (its roads and traffic; its reward, action and observation keys do nothing
+    here). ``between_decisions``: what the scenario's own ``step`` does besides simulating, run once
+    per highway-env decision period (1 / its ``policy_frequency`` seconds) of simulated time.
+    """
+
+    env_id: str
+    policy_frequency: int
+    max_ticks: int
+    traffic_keys: tuple[str, ...]
+    between_decisions: Callable[[AbstractEnv], None] | None = None
+
+
+SCENARIOS = {
+    "highway": Scenario(
+        "highway-fast-v0",
+        15,
+        450,
+        ("lanes_count", "vehicles_count", "vehicles_density", "initial_lane_id", "ego_spacing",
+         "other_vehicles_type"),
+    ),
+    "roundabout": Scenario(
+        "roundabout-v1", 5, 600, ("incoming_vehicle_destination", "other_vehicles_type")
+    ),
+    "intersection": Scenario(
+        "intersection-v2",
+        5,
+        600,
+        ("destination", "initial_vehicle_count", "spawn_probability", "other_vehicles_type"),
+        _intersection_traffic,
+    ),
+    "racetrack": Scenario("racetrack-v1", 5, 1500, ("other_vehicles",)),
+}
+
+#: highway-env config keys every scenario accepts: they only change the picture.
+RENDER_KEYS = (
+    "screen_width", "screen_height", "scaling", "centering_position", "show_trajectories"
+)
+
+
+@dataclass(frozen=True)
+class HighwayConfig:
+    """The highway-env world; the car and reward are in :class:`~traffic_dqn.driving.DrivingConfig`.
+
+    ``metres_per_cell``: the scale of the task's cells. ``policy_frequency``: ticks per simulated
+    second (None: the scenario's, see the module docstring); the car's speed in m/s is
+    ``road_speed * metres_per_cell * policy_frequency``. ``simulation_steps``: highway-env traffic
+    steps per tick. ``goal``: goal A as (x, y) in highway-env metres (None: far along the ego's
+    route). ``clear_wrecks``: a vehicle that crashed leaves the road on the next tick (False:
+    highway-env's own rule, it stops for good). ``highway_config``: overrides of highway-env's
+    own scenario config, limited to its road and traffic keys (``Scenario.traffic_keys``) and its
+    rendering keys.
+    """
+
+    metres_per_cell: float = 0.25
+    policy_frequency: int | None = None
+    simulation_steps: int = 1
+    goal: tuple[float, float] | None = None
+    clear_wrecks: bool = True
+    highway_config: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.metres_per_cell <= 0:
+            raise ConfigError(f"metres_per_cell must be > 0, got {self.metres_per_cell}")
+        if self.policy_frequency is not None and self.policy_frequency < 1:
+            raise ConfigError(f"policy_frequency must be >= 1 tick/s, got {self.policy_frequency}")
+        if self.simulation_steps < 1:
+            raise ConfigError(f"simulation_steps must be >= 1, got {self.simulation_steps}")
+        if not isinstance(self.highway_config, Mapping):
+            raise ConfigError(
+                "highway_config must be a table of highway-env settings, "
+                f"got {self.highway_config!r}"
+            )
+
+
+class TaskDrivenVehicle(Vehicle):
+    """The task's car inside highway-env: a plain vehicle whose pose the task sets every tick.
+
+    The road still sees it (other vehicles follow, yield to and collide with it); only highway-env's
+    own integration of it (bicycle model, collision impacts) is switched off.
+    """
+
+    def step(self, dt: float) -> None:
+        """The driving task moves this car; highway-env must not move it again."""
+
+    def predict_trajectory_constant_speed(
+        self, times: np.ndarray
+    ) -> tuple[list[np.ndarray], list[float]]:
+        """Straight on at the current speed, the car's motion until it turns.
+
+        The intersection's priority rules ask every vehicle for this; highway-env's own version
+        deep-copies the vehicle (and with it the whole road) and integrates it with ``step``.
+        """
+        direction = self.speed * self.direction
+        return [self.position + t * direction for t in times], [self.heading] * len(times)
+
+
+def _far_along_route(network: RoadNetwork, vehicle: Vehicle) -> np.ndarray:
+    """A point far along ``vehicle``'s way, in metres: the default goal A.
+
+    The end of its planned route (its lane if it has none), followed on while the road neither
+    branches, ends nor turns back; half-way round instead when the road loops back to its start.
+    """
+    lane_id = vehicle.lane_index[2]
+
+    def lane_of(edge: tuple[str, str]):
+        lanes = network.graph[edge[0]][edge[1]]
+        return lanes[min(lane_id, len(lanes) - 1)]
+
+    route = getattr(vehicle, "route", None) or [vehicle.lane_index]
+    edges = [(index[0], index[1]) for index in route]
+    start = edges[0][0]
+    seen = {start} | {to for _, to in edges}
+    looped = False
+    while True:
+        node = edges[-1][1]
+        onward = network.graph.get(node, {})
+        if len(onward) != 1:
+            break
+        (next_node,) = onward
+        last = lane_of(edges[-1])
+        turn = wrap_to_pi(lane_of((node, next_node)).heading_at(0.0) - last.heading_at(last.length))
+        if abs(turn) > math.pi / 2:
+            break
+        edges.append((node, next_node))
+        if next_node in seen:
+            looped = next_node == start
+            break
+        seen.add(next_node)
+    lanes = [lane_of(edge) for edge in edges]
+    if not looped:
+        return lanes[-1].position(lanes[-1].length, 0.0)
+    loop_length = sum(lane.length for lane in lanes)
+    along = (lanes[0].local_coordinates(vehicle.position)[0] + loop_length / 2) % loop_length
+    for lane in lanes:
+        if along <= lane.length:
+            return lane.position(along, 0.0)
+        along -= lane.length
+    return lanes[-1].position(lanes[-1].length, 0.0)
+
+
+def _fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
+    """Set the cells of ``grid`` whose centres lie in the convex polygon ``corners`` (in cells)."""
+    x0 = max(math.floor(corners[:, 0].min()), 0)
+    x1 = min(math.ceil(corners[:, 0].max()) + 1, grid.shape[0])
+    y0 = max(math.floor(corners[:, 1].min()), 0)
+    y1 = min(math.ceil(corners[:, 1].max()) + 1, grid.shape[1])
+    if x0 >= x1 or y0 >= y1:
+        return
+    xs = np.arange(x0, x1)[:, None] + 0.5
+    ys = np.arange(y0, y1)[None, :] + 0.5
+    following = np.roll(corners, -1, axis=0)
+    area = np.sum(corners[:, 0] * following[:, 1] - following[:, 0] * corners[:, 1])
+    if area == 0:
+        return
+    inside = np.ones((x1 - x0, y1 - y0), dtype=bool)
+    for (ax, ay), (bx, by) in zip(corners, following, strict=True):
+        inside &= ((bx - ax) * (ys - ay) - (by - ay) * (xs - ax)) * area >= 0
+    grid[x0:x1, y0:y1] |= inside
+
+
+class HighwayEnv(DrivingEnv):
+    """The driving task on a highway-env scenario; see the module docstring."""
+
+    def __init__(
+        self, scenario: str = "highway", render_mode: str | None = None, **config: Any
+    ) -> None:
+        if scenario not in SCENARIOS:
+            raise ConfigError(
+                f"unknown scenario {scenario!r} for Highway-v0; valid: {', '.join(SCENARIOS)}"
+            )
+        if render_mode not in (None, "rgb_array"):
+            raise ConfigError(f"render_mode {render_mode!r} is not one of [None, 'rgb_array']")
+        self.scenario = SCENARIOS[scenario]
+        self.scenario_name = scenario
+        self.render_mode = render_mode
+        self.world_config, self.driving = split_config(
+            {"max_ticks": self.scenario.max_ticks, **config}, HighwayConfig, "Highway-v0"
+        )
+        self._check_highway_config(self.world_config.highway_config)
+
+        settings = self.world_config
+        self.policy_frequency = settings.policy_frequency or self.scenario.policy_frequency
+        self.metadata = {"render_modes": ["rgb_array"], "render_fps": self.policy_frequency}
+        highway_settings = {
+            **settings.highway_config,
+            "simulation_frequency": self.policy_frequency * settings.simulation_steps,
+            "offscreen_rendering": True,
+        }
+        #: highway-env's own env of the scenario: its road, traffic and viewer serve, not its step.
+        self.highway: AbstractEnv = gym.make(
+            self.scenario.env_id, config=highway_settings
+        ).unwrapped
+        self._ticks_per_decision = max(
+            1, round(self.policy_frequency / self.highway.config["policy_frequency"])
+        )
+        self._metres_per_cell = settings.metres_per_cell
+        self._rasterise_road(self.highway.road.network)
+
+        self._ego: TaskDrivenVehicle | None = None
+        self._collision = False
+        self._collisions = 0
+        self._footprints = np.zeros((0, 6))
+        self._viewer = None
+        super().__init__()
+
+    def _check_highway_config(self, overrides: Mapping[str, Any]) -> None:
+        valid = list(self.scenario.traffic_keys + RENDER_KEYS)
+        for key in overrides:
+            if key not in valid:
+                where = f"Highway-v0 highway_config ({self.scenario_name})"
+                raise ConfigError(unknown_key_message(key, valid, where))
+
+    # --- world geometry ------------------------------------------------------------------------
+    def _rasterise_road(self, network: RoadNetwork) -> None:
+        """Rasterise every lane once: the scenarios build the same roads at every reset."""
+        quads = []
+        for lane in network.lanes_list():
+            step = STRAIGHT_STEP_M if type(lane) is StraightLane else CURVE_STEP_M
+            pieces = max(1, math.ceil(lane.length / step))
+            along = np.linspace(0.0, lane.length, pieces + 1)
+            left = [lane.position(s, lane.width_at(s) / 2) for s in along]
+            right = [lane.position(s, -lane.width_at(s) / 2) for s in along]
+            quads += [(left[k], left[k + 1], right[k + 1], right[k]) for k in range(pieces)]
+        corners_m = np.array(quads, dtype=np.float64)
+        low = corners_m.reshape(-1, 2).min(axis=0) - WORLD_PADDING_M
+        high = corners_m.reshape(-1, 2).max(axis=0) + WORLD_PADDING_M
+        scale = self._metres_per_cell
+        self._x_min, self._y_max = float(low[0]), float(high[1])
+        self.world_width = float(math.ceil((high[0] - low[0]) / scale))
+        self.world_height = float(math.ceil((high[1] - low[1]) / scale))
+        # The car reads the world before the border clamp, and its sensor windows reach beyond
+        # it: a margin of off-road cells keeps every lookup inside the array.
+        d = self.driving
+        reach = d.sensor_distance + d.sensor_window + max(d.road_speed, d.obstacle_speed)
+        self._pad = math.ceil(reach) + 1
+        pad = self._pad
+        self._road = np.zeros(
+            (int(self.world_width) + 2 * pad, int(self.world_height) + 2 * pad), dtype=bool
+        )
+        corners = np.empty_like(corners_m)
+        corners[..., 0] = (corners_m[..., 0] - self._x_min) / scale + pad
+        corners[..., 1] = (self._y_max - corners_m[..., 1]) / scale + pad
+        for quad in corners:
+            _fill_convex(self._road, quad)
+
+    def to_cells(self, point_m) -> tuple[float, float]:
+        """highway-env world metres (x, y) -> the task's cell coordinates."""
+        scale = self._metres_per_cell
+        return (
+            (float(point_m[0]) - self._x_min) / scale,
+            (self._y_max - float(point_m[1])) / scale,
+        )
+
+    def to_metres(self, x: float, y: float) -> np.ndarray:
+        """The task's cell coordinates -> highway-env world metres."""
+        scale = self._metres_per_cell
+        return np.array((self._x_min + x * scale, self._y_max - y * scale))
+
+    @property
+    def road(self):
+        """highway-env's ``Road``: its network and the vehicles on it (the car among them)."""
+        return self.highway.road
+
+    @property
+    def ego(self) -> TaskDrivenVehicle | None:
+        """The car as highway-env sees it (None before the first reset)."""
+        return self._ego
+
+    @property
+    def seconds_per_tick(self) -> float:
+        """Simulated seconds one tick lasts (the training stack's clock for this backend)."""
+        return 1.0 / self.policy_frequency
+
+    @property
+    def speed_mps(self) -> float:
+        """The car's current speed in m/s."""
+        cells_per_tick = math.hypot(self.car.vx, self.car.vy)
+        return cells_per_tick * self._metres_per_cell * self.policy_frequency
+
+    # --- what DrivingEnv asks of a backend -----------------------------------------------------
+    def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
+        if options:
+            raise ConfigError(f"unknown reset option(s) {sorted(options)}; Highway-v0 takes none")
+        self.highway.reset(seed=int(self.np_random.integers(2**31 - 1)))
+        planned = self.highway.vehicle
+        goal_a = self.world_config.goal
+        if goal_a is None:
+            goal_a = _far_along_route(self.road.network, planned)
+        self.goal_a = self.to_cells(goal_a)
+        self.goal_b = self.to_cells(planned.position)
+
+        # The task's car takes the place (and the pose) of highway-env's ego vehicle.
+        ego = TaskDrivenVehicle(self.road, planned.position, planned.heading, planned.speed)
+        ego.color = VehicleGraphics.EGO_COLOR
+        vehicles = self.road.vehicles
+        vehicles[vehicles.index(planned)] = ego
+        self.highway.controlled_vehicles = [ego]
+        self._ego = ego
+        self._collision = False
+        self._collisions = 0
+        x, y = self.to_cells(planned.position)
+        return x, y, math.degrees(-planned.heading) % 360.0
+
+    def _after_move(self) -> None:
+        car, ego = self.car, self._ego
+        ego.position = self.to_metres(car.x, car.y)
+        ego.heading = wrap_to_pi(-math.radians(car.heading))
+        ego.speed = self.speed_mps  # the speed it moved at this tick: followers' IDM reads it
+        ego.on_state_update()
+        if car.tick:  # a reset only places the car; a tick also moves the traffic
+            road, dt = self.road, 1.0 / self.highway.config["simulation_frequency"]
+            if self.world_config.clear_wrecks:
+                road.vehicles = [v for v in road.vehicles if v is ego or not v.crashed]
+            ego.crashed = False
+            for _ in range(self.world_config.simulation_steps):
+                road.act()
+                road.step(dt)
+            between = self.scenario.between_decisions
+            if between is not None and car.tick % self._ticks_per_decision == 0:
+                between(self.highway)
+            if ego.crashed and not self._collision:
+                self._collisions += 1
+            self._collision = ego.crashed
+        self._footprints = np.array(
+            [
+                (o.position[0], o.position[1], math.cos(o.heading), math.sin(o.heading),
+                 o.LENGTH / 2, o.WIDTH / 2)
+                for o in self.road.vehicles + self.road.objects
+                if o is not ego and o.solid and o.collidable
+            ],
+            dtype=np.float64,
+        ).reshape(-1, 6)
+
+    def _obstacle_at(self, x: float, y: float) -> bool:
+        """DrivingEnv asks this at the car's position: off the road, or touching a vehicle."""
+        pad = self._pad
+        return self._collision or not self._road[math.floor(x) + pad, math.floor(y) + pad]
+
+    def _signal(self, x: float, y: float) -> float:
+        window = self.driving.sensor_window
+        x0 = math.floor(x) - window // 2 + self._pad
+        y0 = math.floor(y) - window // 2 + self._pad
+        free = self._road[x0 : x0 + window, y0 : y0 + window]
+        footprints = self._footprints
+        if len(footprints):
+            scale = self._metres_per_cell
+            cx, cy = self._x_min + x * scale, self._y_max - y * scale
+            # A footprint can touch the window only if its centre is within both half-diagonals
+            # (plus a cell: the window's centre is (x, y) rounded down).
+            reach = (window / math.sqrt(2) + 1.0) * scale + np.hypot(
+                footprints[:, 4], footprints[:, 5]
+            )
+            near = footprints[np.hypot(footprints[:, 0] - cx, footprints[:, 1] - cy) < reach]
+            if len(near):
+                offsets = np.arange(window) + 0.5 - self._pad
+                xs = (self._x_min + (x0 + offsets) * scale)[:, None]
+                ys = (self._y_max - (y0 + offsets) * scale)[None, :]
+                free = free.copy()
+                for px, py, cos_h, sin_h, half_length, half_width in near:
+                    dx, dy = xs - px, ys - py
+                    free &= (np.abs(dx * cos_h + dy * sin_h) > half_length) | (
+                        np.abs(dy * cos_h - dx * sin_h) > half_width
+                    )
+        return 1.0 - np.count_nonzero(free) / (window * window)
+
+    def _extra_info(self, info: dict[str, Any]) -> None:
+        info["collision"] = self._collision
+        info["collisions"] = self._collisions
+        info["speed"] = self.speed_mps
+
+    # --- rendering -----------------------------------------------------------------------------
+    def render(self):
+        if self.render_mode is None:
+            return None
+        if self._viewer is None:
+            if "DISPLAY" not in os.environ and "WAYLAND_DISPLAY" not in os.environ:
+                os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+            self._viewer = EnvViewer(self.highway)
+            # EnvViewer switches itself off under SDL's "dummy" driver (black frames), but drawing
+            # onto its offscreen surface needs no video driver at all.
+            self._viewer.enabled = True
+        self._ego.color = VehicleGraphics.RED if self._collision else VehicleGraphics.EGO_COLOR
+        self._viewer.display()
+        self._draw_task(self._viewer.sim_surface)
+        return self._viewer.get_image()
+
+    def _draw_task(self, surface) -> None:
+        """The three sensor windows and the goals, over highway-env's picture."""
+        import pygame
+
+        from traffic_dqn.sand_env.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS
+
+        half = self.driving.sensor_window / 2
+        for (px, py), colour, signal in zip(
+            self.car.sensor_points, SENSOR_COLOURS, self.car.signals, strict=True
+        ):
+            corners = [
+                surface.vec2pix(self.to_metres(px + dx, py + dy))
+                for dx, dy in ((-half, -half), (half, -half), (half, half), (-half, half))
+            ]
+            # A thick outline: the sensor sees an obstacle.
+            pygame.draw.polygon(surface, colour, corners, 1 if signal == 0 else 3)
+            pygame.draw.circle(surface, colour, surface.vec2pix(self.to_metres(px, py)), 3)
+        for goal in (self.goal_a, self.goal_b):
+            point = self.to_metres(*goal)
+            if surface.is_visible(point):
+                colour = GOAL_ACTIVE if goal == self.car.goal else GOAL_IDLE
+                pygame.draw.circle(surface, colour, surface.vec2pix(point), 8, 3)
+
+    def close(self) -> None:
+        # Only drop the viewer: EnvViewer.close() would pygame.quit() for the whole process.
+        self._viewer = None
+        self.highway.close()
+        super().close()
+
+
+__all__ = ["HighwayEnv", "HighwayConfig", "SCENARIOS", "Scenario", "TaskDrivenVehicle"]
