@@ -106,8 +106,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import gymnasium as gym
-import highway_env  # noqa: F401 - registers highway-env's scenario ids
 import numpy as np
+
+try:
+    import highway_env  # noqa: F401 - registers highway-env's scenario ids
+except ModuleNotFoundError as err:  # an optional dependency of traffic_dqn
+    raise ModuleNotFoundError(
+        "the highway backend needs highway-env: pip install 'traffic_dqn[highway]'"
+    ) from err
 from highway_env.envs.common.abstract import AbstractEnv
 from highway_env.envs.common.graphics import EnvViewer
 from highway_env.road.lane import StraightLane
