@@ -1,0 +1,1 @@
+"""The sand-map car on SUMO road networks: the env, its scenarios, road raster and traffic."""

@@ -1,0 +1,156 @@
+"""SUMO scenarios: which road network, how much traffic, where goals A and B lie, how big a cell is.
+
+A scenario is one small TOML file whose keys are :class:`SumoConfig`'s. The built-in ones live in
+``networks/<name>.toml`` (the package ``traffic_dqn.networks``) beside ``networks/<name>/``, which
+holds the network's source and its built ``.net.xml``. ``network`` in a TOML file is relative to
+that file. A user may also name a bare ``.net.xml``: every key then takes its default and goals A
+and B are picked from the network (see :meth:`~traffic_dqn.sumo_env.roadmap.RoadMap.far_apart`).
+
+A network that is not built in is first loaded by the ``sumo`` binary in a separate process:
+a malformed file can crash SUMO outright, and that must not take the training process with it.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib.resources
+import signal
+import subprocess
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+from traffic_dqn.config import ConfigError, from_dict
+
+
+class SumoError(RuntimeError):
+    """SUMO or its network failed; the message names the scenario and, mid-episode, the tick."""
+
+
+@dataclass(frozen=True)
+class SumoConfig:
+    """A scenario and the SUMO env's own options (the car and reward are ``DrivingConfig``'s).
+
+    ``goal_a`` / ``goal_b`` are in metres in the network's coordinates; ``None`` picks them from
+    the network. ``vehicles`` background vehicles are kept in the simulation (a vehicle that
+    arrives is replaced by a new random trip). ``reset_jitter_s``: ``reset()`` without a seed runs
+    the warm traffic on for a random 0 to this many seconds, so episodes differ. ``margin_m``:
+    off-road border around the network. ``route_lookahead`` (cells): how far along the road route
+    the waypoint lies. ``view`` (cells): the rendered window around the car.
+    """
+
+    network: str = ""
+    goal_a: tuple[float, float] | None = None
+    goal_b: tuple[float, float] | None = None
+    vehicles: int = 100
+    step_length: float = 0.1
+    cell_size: float = 0.25
+    warmup_s: float = 60.0
+    reset_jitter_s: float = 10.0
+    margin_m: float = 20.0
+    heading_to: Literal["route", "goal"] = "route"
+    route_lookahead: float = 40.0
+    end_on_collision: bool = False
+    random_start: bool = False
+    view: tuple[int, int] = (800, 600)
+    sumo_gui: bool = False
+
+    def __post_init__(self) -> None:
+        positive = ("step_length", "cell_size", "route_lookahead")
+        for name in positive:
+            if getattr(self, name) <= 0:
+                raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
+        for name in ("vehicles", "warmup_s", "reset_jitter_s", "margin_m"):
+            if getattr(self, name) < 0:
+                raise ConfigError(f"{name} must be >= 0, got {getattr(self, name)}")
+        if min(self.view) < 64:
+            raise ConfigError(f"view must be at least 64 x 64 cells, got {self.view}")
+
+
+@dataclass(frozen=True)
+class ScenarioSource:
+    """Where a scenario came from: its name for messages, the values its file sets, its network."""
+
+    name: str
+    values: dict[str, Any]
+    builtin: bool
+
+
+def networks_dir() -> Path:
+    """The folder of built-in scenarios: the installed ``traffic_dqn.networks``, else the
+    checkout's top-level ``networks/`` (running from source without ``pip install``)."""
+    try:
+        return Path(str(importlib.resources.files("traffic_dqn.networks")))
+    except ModuleNotFoundError:
+        return Path(__file__).resolve().parents[2] / "networks"
+
+
+def builtin_scenarios() -> list[str]:
+    return sorted(path.stem for path in networks_dir().glob("*.toml"))
+
+
+def load_scenario(scenario: str | Path) -> ScenarioSource:
+    """Read a built-in scenario name, a scenario ``.toml`` path or a bare ``.net.xml`` path."""
+    text = str(scenario)
+    builtin = builtin_scenarios()
+    if text in builtin:
+        path = networks_dir() / f"{text}.toml"
+        return ScenarioSource(text, _read_toml(path), builtin=True)
+    path = Path(text).expanduser()
+    if text.endswith((".net.xml", ".net.xml.gz")):
+        if not path.is_file():
+            raise SumoError(f"scenario {text!r}: network file {path} not found")
+        return ScenarioSource(path.name, {"network": str(path.resolve())}, builtin=False)
+    if text.endswith(".toml"):
+        if not path.is_file():
+            raise ConfigError(f"scenario file {path} not found")
+        return ScenarioSource(path.stem, _read_toml(path), builtin=False)
+    raise ConfigError(
+        f"unknown scenario {text!r}. Built-in scenarios: {', '.join(builtin)}; "
+        "or give a path to a scenario .toml or to a SUMO .net.xml"
+    )
+
+
+def _read_toml(path: Path) -> dict[str, Any]:
+    try:
+        values = tomllib.loads(path.read_text())
+    except (OSError, UnicodeDecodeError) as err:
+        raise ConfigError(f"cannot read scenario file {path}: {err}") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ConfigError(f"scenario file {path} is not valid TOML: {err}") from None
+    from_dict(SumoConfig, values, str(path))  # unknown keys and bad values name the file
+    if not values.get("network"):
+        raise ConfigError(f"scenario file {path} must set network = \"<file>.net.xml\"")
+    values["network"] = str((path.parent / values["network"]).resolve())
+    return values
+
+
+def check_network(path: Path, scenario: str) -> None:
+    """Load ``path`` in a throw-away ``sumo`` process; raise :class:`SumoError` if it fails."""
+    stat = path.stat()
+    _check_network_once(str(path), stat.st_mtime_ns, stat.st_size, scenario)
+
+
+@functools.lru_cache(maxsize=16)
+def _check_network_once(path: str, mtime_ns: int, size: int, scenario: str) -> None:
+    import sumolib
+
+    command = [sumolib.checkBinary("sumo"), "-n", path, "--end", "0", "--no-step-log",
+               "--no-warnings"]
+    try:
+        result = subprocess.run(command, capture_output=True, text=True, timeout=300, check=False)
+    except subprocess.TimeoutExpired:
+        raise SumoError(f"scenario {scenario!r}: SUMO took over 300 s to load {path}") from None
+    if result.returncode == 0:
+        return
+    if result.returncode < 0:
+        how = f"crashed ({signal.Signals(-result.returncode).name})"
+    else:
+        how = f"failed (exit status {result.returncode})"
+    said = " / ".join((result.stderr or result.stdout).strip().splitlines()[-5:]).rstrip(". ")
+    raise SumoError(
+        f"scenario {scenario!r}: SUMO {how} loading the network {path}"
+        + (f": {said}" if said else "")
+        + "; check the file, e.g. rebuild it with netconvert"
+    )
