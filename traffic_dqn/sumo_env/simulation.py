@@ -1,0 +1,368 @@
+"""The SUMO side of the env: one simulation through libsumo, its background traffic and the ego.
+
+Everything here is in SUMO's own units (metres, seconds, SUMO angles: degrees, 0 = north,
+clockwise); :mod:`traffic_dqn.sumo_env.env` converts to world cells.
+
+libsumo runs one simulation per process, and a second ``start`` in the same process would
+silently share it, so :class:`Simulation` refuses to exist twice in one process.
+
+Traffic
+    ``vehicles`` background cars, SUMO's default passenger type driven by SUMO's own models.
+    The warm-up fills the network with random trips (any edge to a sink, entering mid-edge) and
+    runs ``warmup_s`` seconds; every car that arrives is replaced by a new random trip from a
+    source edge to a sink edge, so the count stays put. Trips are drawn from two pools of routes
+    built at warm-up from the seed, origin and destination edges weighted by length.
+
+Reset
+    The warmed-up traffic is saved once per traffic seed (``saveState`` with the random number
+    generators). An episode starts with ``load`` (a fresh simulation of the same network, about
+    10 ms) and ``loadState`` (about 5 ms): measured, ``loadState`` into a running simulation is
+    not exactly repeatable (what the last episode left in the junctions leaks in), the pair is.
+
+Ego
+    The vehicle ``ego`` is placed every tick with ``moveToXY(keepRoute=2)``: exactly where the
+    agent drove it, off the road too. On a lane it is an ordinary vehicle to the others (they
+    follow, brake for and overtake it); off the road they do not see it. SUMO's own collision
+    handling is off (``--collision.action none``): the env detects contact itself, and SUMO must
+    not teleport or remove the ego for it. Should SUMO still drop the ego (it reached the end of
+    the road), it is added again on the next tick.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+import weakref
+from collections import OrderedDict
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from traffic_dqn.io import atomic_path
+from traffic_dqn.sumo_env.roadmap import RoadMap
+from traffic_dqn.sumo_env.scenario import SumoError
+
+EGO = "ego"
+BACKGROUND_TYPE = "background"
+ROUTES_PER_POOL = 100
+WARM_STATES_KEPT = 4
+
+_owner: weakref.ref | None = None  # the Simulation that holds this process's libsumo
+
+
+def _sumo_module(gui: bool):
+    """libsumo (fast, in-process); traci over a socket when ``sumo-gui`` shall show the run."""
+    if gui:
+        import traci
+
+        return traci
+    import libsumo
+
+    return libsumo
+
+
+@dataclass(frozen=True)
+class WarmState:
+    """A saved warmed-up simulation and the traffic's vehicle counter at that moment."""
+
+    path: Path
+    next_vehicle: int
+
+
+class Simulation:
+    """One SUMO simulation of ``roadmap``'s network with ``vehicles`` background cars."""
+
+    def __init__(
+        self,
+        net_path: Path,
+        roadmap: RoadMap,
+        scenario: str,
+        *,
+        step_length: float,
+        vehicles: int,
+        warmup_s: float,
+        ego_size_m: tuple[float, float],
+        gui: bool = False,
+    ) -> None:
+        global _owner
+        holder = _owner() if _owner is not None else None
+        if holder is not None and not holder.closed:
+            raise SumoError(
+                f"scenario {scenario!r}: libsumo runs one simulation per process, and a SumoEnv "
+                f"of scenario {holder.scenario!r} is still open in this process. close() it "
+                "first, or give each env its own worker process (TorchRL's MultiSyncCollector "
+                "or ParallelEnv, Gymnasium's AsyncVectorEnv; in a recipe collector.envs = 1 "
+                "and collector.workers = N)"
+            )
+        self.sumo = _sumo_module(gui)
+        self.errors = (self.sumo.TraCIException, self.sumo.FatalTraCIError)
+        self.net_path = net_path
+        self.roadmap = roadmap
+        self.scenario = scenario
+        self.step_length = step_length
+        self.vehicles = vehicles
+        self.warmup_steps = round(warmup_s / step_length)
+        self.ego_size_m = ego_size_m
+        self.gui = gui
+        self.closed = False
+        self.running = False
+        self.ego_present = False
+        self.background_size_m = (5.0, 1.8)  # SUMO's default car; read from SUMO at warm-up
+        self._scratch = Path(tempfile.mkdtemp(prefix="traffic_dqn_sumo_"))
+        self._cleanup = weakref.finalize(self, _release, self.sumo, self._scratch)
+        self._states: OrderedDict[int, WarmState] = OrderedDict()
+        self._rng = np.random.default_rng(0)
+        self._next_vehicle = 0
+        self._entry_routes: list[str] = []
+        self._context_range = 0.0
+        _owner = weakref.ref(self)
+
+    # --- starting, warming up, resetting -------------------------------------------------------
+    def _options(self, seed: int) -> list[str]:
+        return [
+            "-n", str(self.net_path),
+            "--step-length", repr(self.step_length),
+            "--seed", str(seed),
+            "--collision.action", "none",
+            "--save-state.rng",
+            "--no-step-log", "--no-warnings", "--duration-log.disable",
+            "--error-log", str(self._scratch / "errors.log"),
+        ] + (["--start", "--quit-on-end"] if self.gui else [])
+
+    def _load(self, seed: int) -> None:
+        """A fresh simulation of the network: ``load`` if SUMO runs, else ``start``."""
+        with self._failing("starting the simulation"):
+            if self.running:
+                self.sumo.load(self._options(seed))
+            else:
+                import sumolib
+
+                binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
+                self.sumo.start([binary, *self._options(seed)])
+                self.running = True
+        self.ego_present = False
+
+    def begin_episode(self, traffic_seed: int, jitter_steps: int, rng_seed: int,
+                      context_range_m: float) -> None:
+        """Restore the warm traffic of ``traffic_seed`` (warming it up the first time), run it
+        ``jitter_steps`` further and add the ego. ``rng_seed`` seeds this episode's new trips."""
+        state = self._states.get(traffic_seed)
+        if state is None:
+            state = self._warm_up(traffic_seed)
+        self._states.move_to_end(traffic_seed)
+        self._load(traffic_seed)
+        try:
+            self._restore(state, jitter_steps, rng_seed)
+        except SumoError:
+            self._states.pop(traffic_seed)  # warm up afresh next time
+            state.path.unlink(missing_ok=True)
+            raise
+        self._context_range = context_range_m
+        self._add_ego()
+
+    def _restore(self, state: WarmState, jitter_steps: int, rng_seed: int) -> None:
+        with self._failing("restoring the warm traffic"):
+            self.sumo.simulation.loadState(str(state.path))
+            self._next_vehicle = state.next_vehicle
+            self._rng = np.random.default_rng(rng_seed)
+            self._entry_routes = [r for r in self.sumo.route.getIDList() if r.startswith("entry")]
+            for _ in range(jitter_steps):
+                self.step_traffic()
+
+    def _warm_up(self, traffic_seed: int) -> WarmState:
+        self._load(traffic_seed)
+        sumo = self.sumo
+        with self._failing("warming up the traffic"):
+            sumo.vehicletype.copy("DEFAULT_VEHTYPE", BACKGROUND_TYPE)
+            self.background_size_m = (sumo.vehicletype.getLength(BACKGROUND_TYPE),
+                                      sumo.vehicletype.getWidth(BACKGROUND_TYPE))
+            sumo.vehicletype.copy("DEFAULT_VEHTYPE", EGO)
+            sumo.vehicletype.setLength(EGO, self.ego_size_m[0])
+            sumo.vehicletype.setWidth(EGO, self.ego_size_m[1])
+            sumo.vehicletype.setColor(EGO, (255, 255, 255, 255))
+            sumo.route.add(EGO, [next(iter(self.roadmap.edges))])
+            self._rng = np.random.default_rng(traffic_seed)
+            fill_routes = self._route_pool("fill", list(self.roadmap.edges))
+            self._entry_routes = self._route_pool("entry", self.roadmap.sources)
+            self._next_vehicle = 0
+            for _ in range(self.vehicles):
+                self._add_background(fill_routes, depart_pos="random_free")
+            for _ in range(self.warmup_steps):
+                self.step_traffic()
+            state = WarmState(self._scratch / f"warm_{traffic_seed}.xml", self._next_vehicle)
+            with atomic_path(state.path) as tmp:
+                sumo.simulation.saveState(str(tmp))
+        self._states[traffic_seed] = state
+        while len(self._states) > WARM_STATES_KEPT:
+            _, old = self._states.popitem(last=False)
+            old.path.unlink(missing_ok=True)
+        return state
+
+    def _route_pool(self, name: str, origins: list[str]) -> list[str]:
+        """Up to ROUTES_PER_POOL routes from ``origins`` to the sinks, ends weighted by length."""
+        edges = self.roadmap.edges
+
+        def weights(ids):
+            lengths = np.array([edges[e].metres for e in ids])
+            return lengths / lengths.sum()
+
+        sinks = self.roadmap.sinks
+        starts = self._rng.choice(len(origins), ROUTES_PER_POOL, p=weights(origins))
+        ends = self._rng.choice(len(sinks), ROUTES_PER_POOL, p=weights(sinks))
+        pool = []
+        for k, (i, j) in enumerate(zip(starts, ends, strict=True)):
+            found = self.sumo.simulation.findRoute(origins[i], sinks[j], vType=BACKGROUND_TYPE)
+            if found.edges:
+                self.sumo.route.add(f"{name}{k}", found.edges)
+                pool.append(f"{name}{k}")
+        if self.vehicles and not pool:
+            raise SumoError(
+                f"scenario {self.scenario!r}: no road route joins any two edges of the network, "
+                "so it can carry no traffic; set vehicles = 0 or use another network"
+            )
+        return pool
+
+    def _add_background(self, routes: list[str], depart_pos: str) -> None:
+        route = routes[int(self._rng.integers(len(routes)))]
+        self.sumo.vehicle.add(
+            f"bg{self._next_vehicle}", route, typeID=BACKGROUND_TYPE, depart="now",
+            departPos=depart_pos, departSpeed="max", departLane="best",
+        )
+        self._next_vehicle += 1
+
+    def step_traffic(self) -> None:
+        """One SUMO step; every background car that arrived is replaced by a new trip."""
+        self.sumo.simulationStep()
+        for vehicle in self.sumo.simulation.getArrivedIDList():
+            if vehicle == EGO:
+                self.ego_present = False
+            else:
+                self._add_background(self._entry_routes, depart_pos="base")
+
+    def _add_ego(self) -> None:
+        sumo, tc = self.sumo, self.sumo.constants
+        with self._failing("adding the ego vehicle"):
+            if EGO in sumo.vehicle.getIDList():  # lost its place but not yet gone
+                # a removed vehicle's subscription would fail the next step: drop it first
+                sumo.vehicle.unsubscribeContext(EGO, tc.CMD_GET_VEHICLE_VARIABLE,
+                                                self._context_range)
+                sumo.vehicle.remove(EGO)
+            sumo.vehicle.add(EGO, EGO, typeID=EGO, depart="now")
+            sumo.vehicle.subscribeContext(EGO, tc.CMD_GET_VEHICLE_VARIABLE, self._context_range,
+                                          [tc.VAR_POSITION, tc.VAR_ANGLE])
+        self.ego_present = True
+
+    # --- one tick --------------------------------------------------------------------------------
+    def advance(self, x: float, y: float, angle: float, tick: int) -> dict:
+        """Place the ego's front bumper at ``(x, y)`` facing ``angle``, step SUMO once and return
+        the vehicles near the ego: ``{id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}``."""
+        sumo = self.sumo
+        if not self.ego_present:
+            self._add_ego()
+        with self._failing(f"at tick {tick} of the episode"):
+            # SUMO searches lanes within matchThreshold (default 100 m: 20 times slower); one
+            # lane width is enough, the ego is on a lane only when its front is on it
+            match = self.roadmap.widest_lane_m
+            try:
+                sumo.vehicle.moveToXY(EGO, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
+            except self.errors:  # SUMO dropped the ego since the last tick: add it again
+                self._add_ego()
+                sumo.vehicle.moveToXY(EGO, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
+            self.step_traffic()
+            if not self.ego_present:
+                return {}
+            nearby = sumo.vehicle.getContextSubscriptionResults(EGO)
+        nearby.pop(EGO, None)
+        return nearby
+
+    def all_vehicles(self) -> dict:
+        """Every background vehicle, in :meth:`advance`'s format (for pictures: slower)."""
+        vehicle, tc = self.sumo.vehicle, self.sumo.constants
+        return {
+            v: {tc.VAR_POSITION: vehicle.getPosition(v), tc.VAR_ANGLE: vehicle.getAngle(v)}
+            for v in vehicle.getIDList() if v != EGO
+        }
+
+    def ego_edge(self) -> str:
+        """The normal edge SUMO maps the ego to (the one it enters when on a junction), or ''
+        when it is off the road."""
+        # getLaneID, not getRoadID: the latter crashes SUMO 1.28 for a vehicle that was placed
+        # off the road before it ever drove on a lane
+        lane = self.sumo.vehicle.getLaneID(EGO) if self.ego_present else ""
+        if lane.startswith(":"):
+            return self.sumo.vehicle.getRoute(EGO)[-1]
+        return lane.rsplit("_", 1)[0]
+
+    def find_route(self, origin: str, destination: str) -> tuple[list[str], float]:
+        """Edges of the fastest road route and its length in metres; ``([], inf)`` if none."""
+        try:
+            found = self.sumo.simulation.findRoute(origin, destination, vType=EGO)
+        except self.errors:
+            return [], float("inf")
+        return (list(found.edges), found.length) if found.edges else ([], float("inf"))
+
+    def time(self) -> float:
+        return self.sumo.simulation.getTime()
+
+    # --- faults and the end --------------------------------------------------------------------
+    def _failing(self, what: str):
+        return _Failing(self, what)
+
+    def error_log_tail(self) -> str:
+        log = self._scratch / "errors.log"
+        lines = log.read_text(errors="replace").strip().splitlines() if log.is_file() else []
+        return " / ".join(lines[-3:])
+
+    def shut_down(self) -> None:
+        """Stop SUMO (the next episode starts it afresh); the warm states are kept."""
+        if self.running:
+            try:
+                self.sumo.close()
+            except self.errors:
+                pass  # a simulation that failed may not close cleanly; it is gone either way
+        self.running = False
+        self.ego_present = False
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.shut_down()
+        self._cleanup()
+        self.closed = True
+
+
+class _Failing:
+    """Turns a SUMO error into a :class:`SumoError` naming the scenario, and stops SUMO."""
+
+    def __init__(self, sim: Simulation, what: str) -> None:
+        self.sim, self.what = sim, what
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, kind, error, trace) -> bool:
+        if error is None or not isinstance(error, self.sim.errors):
+            return False
+        sim = self.sim
+        said = sim.error_log_tail()
+        try:
+            when = f" (simulation time {sim.time():.1f} s)"
+        except sim.errors:
+            when = ""
+        sim.shut_down()
+        message = str(error).rstrip(". ")
+        raise SumoError(
+            f"scenario {sim.scenario!r}: SUMO failed {self.what}{when}: {message}"
+            + (f" (SUMO's error log: {said})" if said else "")
+            + "; the next reset() starts SUMO afresh"
+        ) from error
+
+
+def _release(sumo, scratch: Path) -> None:
+    """Finaliser: stop SUMO and remove the scratch folder, also for an env never closed."""
+    try:
+        sumo.close()
+    except Exception:  # noqa: BLE001 - best effort at interpreter exit or after a failure
+        pass
+    shutil.rmtree(scratch, ignore_errors=True)
