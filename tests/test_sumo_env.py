@@ -1,0 +1,280 @@
+"""The SUMO env against real SUMO (libsumo; no mocks): spaces, seeding, sensing, faults, pictures.
+
+libsumo runs one simulation per process, so every test closes its env before the next one opens
+(the fixtures do it); tests that need two live simulations use worker processes
+(``test_sumo_workers.py``). Traffic is kept small and warm-ups short so the file runs in seconds.
+"""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import traffic_dqn  # noqa: F401 - registers traffic_dqn/Sumo-v0
+from traffic_dqn.config import ConfigError
+from traffic_dqn.driving import INFO_KEYS
+from traffic_dqn.sumo_env.env import SumoEnv
+from traffic_dqn.sumo_env.scenario import SumoError, builtin_scenarios, networks_dir
+
+LIGHT_TRAFFIC = {"vehicles": 20, "warmup_s": 5.0}
+EXTRA_INFO = {"collision", "collisions", "speed"}
+
+
+@pytest.fixture
+def make_env():
+    """``make_env(**kwargs)`` -> a SumoEnv, closed after the test (one at a time)."""
+    opened = []
+
+    def make(scenario="grid", **kwargs):
+        env = SumoEnv(scenario, **kwargs)
+        opened.append(env)
+        return env
+
+    yield make
+    for env in opened:
+        env.close()
+
+
+def place_stopped_vehicle(env: SumoEnv, name: str, x: float, y: float, heading: float) -> None:
+    """A background-type vehicle standing with its centre at cell (x, y), heading in degrees;
+    it takes its place on the env's next tick."""
+    sumo = env.sim.sumo
+    sumo.route.add(f"{name}_route", [next(iter(env.roadmap.edges))])
+    sumo.vehicle.add(name, f"{name}_route", typeID="background", depart="now")
+    half_length = sumo.vehicletype.getLength("background") / 2 / env.config.cell_size
+    rad = math.radians(heading)
+    front = env.roadmap.to_metres(x + half_length * math.cos(rad), y + half_length * math.sin(rad))
+    sumo.vehicle.moveToXY(name, "", -1, *front, (90.0 - heading) % 360.0, keepRoute=2)
+    sumo.vehicle.setSpeed(name, 0.0)
+
+
+def ahead(env: SumoEnv, cells: float) -> tuple[float, float]:
+    car = env.car
+    rad = math.radians(car.heading)
+    return car.x + cells * math.cos(rad), car.y + cells * math.sin(rad)
+
+
+# --- the Gymnasium contract ------------------------------------------------------------------
+def test_check_env(make_env):
+    env = make_env(**LIGHT_TRAFFIC)
+    # check_env's render and close checks build further envs from env.spec while this one is
+    # open, which libsumo's one simulation per process forbids; those are tested below.
+    check_env(env, skip_render_check=True, skip_close_check=True)
+
+
+@pytest.mark.parametrize("scenario", ["grid", "highway", "roundabout", "intersection"])
+def test_builtin_scenarios_through_gym_make(scenario):
+    env = gym.make("traffic_dqn/Sumo-v0", scenario=scenario, **LIGHT_TRAFFIC)
+    try:
+        obs, info = env.reset(seed=0)
+        assert env.observation_space.contains(obs)
+        assert set(info) == set(INFO_KEYS) | EXTRA_INFO
+        assert not info["on_obstacle"], "the car starts on the road"
+        for _ in range(5):
+            obs, reward, terminated, truncated, info = env.step(0)
+        assert env.observation_space.contains(obs)
+        assert set(info) == set(INFO_KEYS) | EXTRA_INFO
+        assert info["speed"] == pytest.approx(15.0)  # 6 cells/tick of 0.25 m in 0.1 s
+        assert not terminated and not truncated
+    finally:
+        env.close()
+    env.close()  # twice is allowed
+
+
+def test_every_network_has_a_scenario_file():
+    assert set(builtin_scenarios()) >= {"grid", "highway", "roundabout", "intersection"}
+    for name in builtin_scenarios():
+        assert (networks_dir() / name / f"{name}.net.xml").is_file()
+
+
+# --- seeding and resets ----------------------------------------------------------------------
+def rollout(env: SumoEnv, seed: int | None, ticks: int = 150) -> np.ndarray:
+    """What the car saw and did, and at the end where every other vehicle is."""
+    obs, info = env.reset(seed=seed)
+    actions = np.random.default_rng(1).integers(3, size=ticks)
+    rows = [np.append(obs, (info["x"], info["y"]))]
+    for action in actions:
+        obs, reward, _, _, info = env.step(int(action))
+        rows.append(np.append(obs, (reward, info["x"], info["y"], info["collisions"])))
+    traffic, _ = env.vehicle_footprints(everywhere=True)
+    return np.concatenate(rows + [np.array(sorted(traffic)).ravel()])
+
+
+def test_same_seed_same_trajectory_and_nothing_leaks(make_env):
+    env = make_env(**LIGHT_TRAFFIC)
+    first = rollout(env, seed=5)
+    other = rollout(env, seed=7)
+    rollout(env, seed=None)  # an unseeded episode in between
+    again = rollout(env, seed=5)
+    assert np.array_equal(first, again)
+    assert not np.array_equal(first, other)
+
+
+def test_unseeded_resets_vary_the_traffic(make_env):
+    env = make_env(**LIGHT_TRAFFIC)
+    env.reset(seed=3)
+    times = set()
+    for _ in range(3):
+        env.reset()
+        times.add(env.sim.time())
+    assert len(times) > 1, "reset() runs the warm traffic on by a random jitter"
+
+
+# --- sensing ---------------------------------------------------------------------------------
+def test_vehicle_ahead_raises_the_front_signal(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0)
+    env.reset(seed=0)
+    clear_front = env.step(0)[0][0]
+
+    env.reset(seed=0)
+    # the front sensor after the next tick's move: 6 cells of travel plus 30 ahead
+    place_stopped_vehicle(env, "blocker", *ahead(env, 36.0), env.car.heading)
+    obs, reward, terminated, truncated, info = env.step(0)
+    assert obs[0] > clear_front + 0.25  # a 5 x 1.8 m car covers 144 of the window's 400 cells
+    assert not info["collision"]
+
+
+def test_contact_with_a_vehicle_costs_like_sand_and_can_end_the_episode(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0, end_on_collision=True)
+    env.reset(seed=0)
+    place_stopped_vehicle(env, "wall", *ahead(env, 6.0), env.car.heading)  # where it moves to
+    obs, reward, terminated, truncated, info = env.step(0)
+    assert info["collision"] and info["collisions"] == 1
+    assert info["on_obstacle"] and info["reward_term"] == "obstacle"
+    assert reward == env.driving.reward_obstacle
+    assert terminated and not truncated
+
+
+def test_leaving_the_road_raises_the_signals_and_slows_the_car(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0)
+    obs, info = env.reset(seed=0)
+    on_road = obs[:3].mean()
+    for _ in range(30):  # the default start drives west on the grid's bottom street: turn north
+        obs, reward, _, _, info = env.step(2)
+        if info["on_obstacle"]:
+            break
+    assert info["on_obstacle"] and info["reward_term"] == "obstacle"
+    obs, reward, _, _, info = env.step(0)
+    assert info["speed"] == pytest.approx(2.5)  # obstacle_speed 1 cell/tick = 2.5 m/s
+    assert obs[:3].mean() > on_road + 0.3
+
+
+def test_sensor_off_the_world_reads_one(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0)
+    env.reset(seed=0)
+    assert env._signal(3.0, env.world_height / 2) == 1.0
+    assert env._signal(env.world_width - 3.0, 5.0) == 1.0
+
+
+def test_route_heading_follows_the_road_goal_heading_points_at_the_goal(make_env):
+    road = make_env(vehicles=0, warmup_s=0.0, heading_to="route")
+    o_route = road.reset(seed=0)[0][3]
+    road.close()
+    straight = make_env(vehicles=0, warmup_s=0.0, heading_to="goal")
+    o_goal = straight.reset(seed=0)[0][3]
+    # the car starts along the street the route takes; goal A lies across the blocks
+    assert abs(o_route) < 0.05
+    assert abs(o_goal) > 0.1
+
+
+# --- errors ----------------------------------------------------------------------------------
+def test_second_env_in_one_process_is_refused(make_env):
+    first = make_env(**LIGHT_TRAFFIC)
+    with pytest.raises(SumoError, match="one simulation per process.*MultiSyncCollector"):
+        SumoEnv("grid")
+    first.close()
+    make_env(**LIGHT_TRAFFIC)  # fine once the first is closed
+
+
+def test_unknown_scenario_lists_the_valid_ones():
+    with pytest.raises(ConfigError, match="grid.*highway.*intersection.*roundabout"):
+        SumoEnv("gird")
+
+
+def test_unknown_key_lists_the_valid_ones():
+    with pytest.raises(ConfigError, match="Did you mean 'vehicles'.*cell_size.*road_speed"):
+        SumoEnv("grid", vehicle=10)
+
+
+def test_bad_scenario_file_names_the_file(tmp_path):
+    path = tmp_path / "mine.toml"
+    path.write_text('network = "x.net.xml"\nwarm_up = 3\n')
+    with pytest.raises(ConfigError, match="warm_up.*mine.toml.*warmup_s"):
+        SumoEnv(str(path))
+    path.write_text("vehicles = [1\n")
+    with pytest.raises(ConfigError, match="mine.toml is not valid TOML"):
+        SumoEnv(str(path))
+
+
+def test_user_scenario_file_with_its_own_network(tmp_path, make_env):
+    net = networks_dir() / "intersection" / "intersection.net.xml"
+    (tmp_path / "cross.net.xml").write_text(net.read_text())
+    (tmp_path / "cross.toml").write_text('network = "cross.net.xml"\nvehicles = 5\nwarmup_s = 1\n')
+    env = make_env(str(tmp_path / "cross.toml"))
+    env.reset(seed=0)
+    # no goals given: the road points nearest the network's corners, far apart, on the road
+    assert not env.roadmap.off_road(*env.goal_a) and not env.roadmap.off_road(*env.goal_b)
+    assert math.dist(env.goal_a, env.goal_b) > env.world_width / 2
+
+
+def test_broken_network_files_give_a_clear_error(tmp_path):
+    grid = (networks_dir() / "grid" / "grid.net.xml").read_text()
+    # The case that segfaults SUMO (NOTES.md): no version, cut off mid-edge. The check runs in
+    # a separate process, so this test process survives to see the error.
+    crashing = tmp_path / "crashing.net.xml"
+    crashing.write_text(grid.replace(' version="1.20"', "")[: grid.index('<edge id="A0A1"') + 30])
+    with pytest.raises(SumoError, match="'crashing.net.xml'.*crashed.*crashing.net.xml"):
+        SumoEnv(str(crashing))
+    not_a_net = tmp_path / "routes.net.xml"
+    not_a_net.write_text('<?xml version="1.0"?>\n<routes/>\n')
+    with pytest.raises(SumoError, match="no network version declared"):
+        SumoEnv(str(not_a_net))
+    with pytest.raises(SumoError, match="not found"):
+        SumoEnv(str(tmp_path / "missing.net.xml"))
+
+
+def test_sumo_failing_mid_episode_names_scenario_and_tick_then_reset_recovers(make_env):
+    env = make_env(**LIGHT_TRAFFIC)
+    env.reset(seed=0)
+    env.step(0)
+    # A genuine SUMO failure: a subscription to a vehicle that is gone fails the next step.
+    sumo, tc = env.sim.sumo, env.sim.sumo.constants
+    victim = next(v for v in sumo.vehicle.getIDList() if v != "ego")
+    sumo.vehicle.subscribeContext(victim, tc.CMD_GET_VEHICLE_VARIABLE, 10.0, [tc.VAR_SPEED])
+    sumo.vehicle.remove(victim)
+    with pytest.raises(SumoError, match=r"scenario 'grid': SUMO failed at tick 2 .*is not known"):
+        env.step(0)
+    first = rollout(env, seed=0, ticks=20)  # SUMO started afresh
+    assert np.array_equal(first, rollout(env, seed=0, ticks=20))
+
+
+def test_ego_removed_by_sumo_is_put_back(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0)
+    env.reset(seed=0)
+    env.sim.sumo.vehicle.remove("ego")
+    obs, reward, terminated, truncated, info = env.step(0)
+    assert "ego" in env.sim.sumo.vehicle.getIDList()
+    assert info["speed"] == pytest.approx(15.0)
+
+
+def test_sumo_gui_without_a_display_is_a_clear_error(monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    with pytest.raises(SumoError, match="sumo_gui=True needs a display"):
+        SumoEnv("grid", sumo_gui=True)
+
+
+# --- pictures --------------------------------------------------------------------------------
+def test_rgb_array_frame_in_the_sand_style(make_env):
+    env = make_env(render_mode="rgb_array", view=(400, 300), **LIGHT_TRAFFIC)
+    env.reset(seed=0)
+    env.step(0)
+    frame = env.render()
+    assert frame.shape == (300, 400, 3) and frame.dtype == np.uint8
+    colours = {tuple(c) for c in frame.reshape(-1, 3)[:: 7].tolist()}
+    assert (0, 0, 0) in colours and (64, 200, 64) in colours  # road and off-road (sand green)
+    assert (255, 255, 255) in colours  # the car
