@@ -176,7 +176,11 @@ def recipe_from_dict(data: dict[str, Any], where: str = "recipe") -> Recipe:
     for required in ("name", "total_ticks", "env"):
         if required not in data:
             raise ConfigError(f"{where}: missing {required!r}")
-    return from_dict(Recipe, data, where)
+    recipe = from_dict(Recipe, data, where)
+    from traffic_dqn.training.envs import parse_env_table
+
+    parse_env_table(recipe.env)  # the backend and its world key; the env checks the rest
+    return recipe
 
 
 def resolve_recipe_path(spec: str | Path) -> Path:

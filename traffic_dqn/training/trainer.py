@@ -92,7 +92,8 @@ def make_buffer(cfg: BufferConfig) -> TensorDictReplayBuffer:
 def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatchEnv | None):
     cfg = recipe.collector
     if cfg.workers == 1:
-        return Collector(first_env, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1)
+        return Collector(first_env, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
+                         auto_register_policy_transforms=False)
     # One process per worker (libsumo runs one simulation per process); seeds kept apart.
     factories = [
         env_factory(spec, cfg.envs, recipe.seed + 1000 * w) for w in range(cfg.workers)
@@ -217,12 +218,33 @@ def train(
     bar = _progress_bar(recipe, progress.tick)
     cars = recipe.collector.envs * recipe.collector.workers
     last_log = last_save = last_eval = progress.tick
-    losses: list[float] = []
-    row_clock, row_tick = time.perf_counter(), progress.tick
+    losses: list[torch.Tensor] = []
+    since_row = {"tick": progress.tick, "wall": progress.wall_seconds}
+
+    def log_row() -> None:
+        rate = (progress.tick - since_row["tick"]) / max(
+            progress.wall_seconds - since_row["wall"], 1e-9)
+        since_row.update(tick=progress.tick, wall=progress.wall_seconds)
+        metrics.append({
+            "tick": progress.tick,
+            "time/sim_seconds": progress.sim_seconds,
+            "time/wall_seconds": progress.wall_seconds,
+            "time/ticks_per_second": rate,
+            "reward/score": window.score(),
+            **{f"reward/share_{t}": s for t, s in window.shares().items()},
+            "task/goals_reached": progress.goals_reached,
+            "task/ticks_on_obstacle": progress.ticks_on_obstacle,
+            "task/collisions": progress.collisions,
+            "loss/td": float(torch.stack(losses).mean()) if losses else float("nan"),
+        })
+        losses.clear()
+        bar.set_postfix(score=f"{window.score():+.3f}", goals=progress.goals_reached,
+                        tps=f"{rate:,.0f}", refresh=False)
+
     stop = False
     try:
+        started = time.perf_counter()  # training time: collection and learning, not evaluation
         for batch in collector:
-            started = time.perf_counter()
             # --- remember what the cars did --------------------------------------------------
             batch = batch.reshape(-1)
             progress.tick += batch.numel()
@@ -259,25 +281,7 @@ def train(
             # --- log, evaluate, save ---------------------------------------------------------
             if progress.tick - last_log >= recipe.logger.log_every:
                 last_log = progress.tick
-                now = time.perf_counter()
-                rate = (progress.tick - row_tick) / max(now - row_clock, 1e-9)
-                row_clock, row_tick = now, progress.tick
-                shares = window.shares()
-                metrics.append({
-                    "tick": progress.tick,
-                    "time/sim_seconds": progress.sim_seconds,
-                    "time/wall_seconds": progress.wall_seconds,
-                    "time/ticks_per_second": rate,
-                    "reward/score": window.score(),
-                    **{f"reward/share_{t}": s for t, s in shares.items()},
-                    "task/goals_reached": progress.goals_reached,
-                    "task/ticks_on_obstacle": progress.ticks_on_obstacle,
-                    "task/collisions": progress.collisions,
-                    "loss/td": float(torch.stack(losses).mean()) if losses else float("nan"),
-                })
-                losses = []
-                bar.set_postfix(score=f"{window.score():+.3f}", goals=progress.goals_reached,
-                                tps=f"{rate:,.0f}", refresh=False)
+                log_row()
             every = recipe.logger.eval_every
             if every and progress.tick - last_eval >= every:
                 last_eval = progress.tick
@@ -289,17 +293,19 @@ def train(
                 evals.append(result.row(progress.tick))
                 if on_eval is not None and on_eval(progress.tick, result):
                     stop = True
-                row_clock = time.perf_counter()  # evaluation time is not training time
             if progress.tick - last_save >= recipe.logger.save_every:
                 last_save = progress.tick
                 save()
             bar.update(progress.tick - bar.n)
             if stop or progress.tick >= recipe.total_ticks:
                 break
+            started = time.perf_counter()
     except KeyboardInterrupt:
         bar.write(f"interrupted at tick {progress.tick:,}: saving {brain_path}")
     finally:
         bar.close()
+        if progress.tick > (metrics.rows[-1]["tick"] if metrics.rows else 0):
+            log_row()  # the last, partial interval
         save()
         collector.shutdown()
     return brain_path

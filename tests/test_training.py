@@ -1,0 +1,227 @@
+"""The training stack on the real sand env: recipes, the loop, brains, resume, metrics."""
+
+from __future__ import annotations
+
+import re
+import tomllib
+
+import numpy as np
+import pytest
+import torch
+
+from traffic_dqn.config import ConfigError
+from traffic_dqn.training import metrics as metrics_module
+from traffic_dqn.training import recipe as recipe_module
+from traffic_dqn.training.brain import BrainError, load_brain, save_brain
+from traffic_dqn.training.envs import DrivingBatchEnv, EnvSpec, parse_env_table
+from traffic_dqn.training.evaluate import greedy_rollout
+from traffic_dqn.training.metrics import read_csv
+from traffic_dqn.training.recipe import RECIPE_DIR, load_recipe
+from traffic_dqn.training.trainer import DistinctSampler, make_buffer, train
+
+QUIET = ["logger.progress=false"]
+
+
+def _random_policy_score(ticks: int, seed: int = 0) -> float:
+    env = EnvSpec("sand", "task1", {"max_ticks": 0}).make_gym()
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    rewards = [env.step(int(rng.integers(3)))[1] for _ in range(ticks)]
+    env.close()
+    return float(np.mean(rewards[-1000:]))
+
+
+@pytest.fixture(scope="module")
+def faithful_task1(tmp_path_factory):
+    """A faithful run of 3,000 ticks on task1, shared by the tests that need a trained brain."""
+    run = tmp_path_factory.mktemp("faithful") / "run"
+    train(load_recipe("task1_faithful", [*QUIET, "total_ticks=3000"]), run)
+    return run
+
+
+def _assert_beats_random(run):
+    rows = read_csv(run / "metrics.csv")
+    assert rows[-1]["tick"] >= 3000
+    random_score = _random_policy_score(3000)
+    assert rows[-1]["reward/score"] > random_score + 0.2, (rows[-1], random_score)
+    assert rows[-1]["task/goals_reached"] >= 3
+    assert (run / "reward_curve.png").stat().st_size > 10_000
+
+
+def test_short_faithful_training_beats_a_random_policy_on_task1(faithful_task1):
+    _assert_beats_random(faithful_task1)
+
+
+def test_short_default_training_beats_a_random_policy_on_task1(tmp_path):
+    train(load_recipe("task1_default", [*QUIET, "total_ticks=3000"]), tmp_path / "run")
+    _assert_beats_random(tmp_path / "run")
+
+
+def test_every_recipe_in_train_loads():
+    names = sorted(p.stem for p in RECIPE_DIR.glob("*.toml"))
+    for task in ("task1", "task2", "task3", "complex"):
+        for preset in ("faithful", "default"):
+            assert f"{task}_{preset}" in names
+    for name in names:
+        recipe = load_recipe(name)
+        parse_env_table(recipe.env)
+        assert recipe.preset in name or recipe.preset == "custom"
+
+
+def test_faithful_recipes_match_spec_dqn_rows():
+    for task in ("task1", "task2", "task3", "complex"):
+        r = load_recipe(f"{task}_faithful")
+        assert r.agent.hidden == (30,)
+        assert (r.agent.exploration, r.agent.softmax_beta) == ("softmax", 100.0)
+        assert (r.loss.loss_function, r.loss.gamma, r.loss.target_update) == (
+            "smooth_l1", 0.9, "none")
+        assert not r.loss.double_dqn
+        assert r.optim.lr == 0.001
+        assert (r.buffer.size, r.buffer.batch_size, r.buffer.learning_starts) == (
+            100_000, 100, 100)
+        assert r.buffer.distinct and not r.buffer.prioritized
+        assert (r.collector.envs, r.collector.frames_per_batch, r.optim.updates_per_batch) == (
+            1, 1, 1)
+        assert r.env["map"] == task and r.env["max_ticks"] == 0
+
+
+def test_unknown_recipe_keys_are_rejected_with_the_valid_ones(tmp_path):
+    with pytest.raises(ConfigError, match=r"unknown key 'lrr'.*Did you mean 'lr'.*Valid keys: lr"):
+        load_recipe("task1_faithful", ["optim.lrr=0.1"])
+    with pytest.raises(ConfigError, match="unknown key 'totl_ticks'"):
+        load_recipe("task1_faithful", ["totl_ticks=5"])
+    with pytest.raises(ConfigError, match="must be a number"):
+        load_recipe("task1_faithful", ["optim.lr=fast"])
+    with pytest.raises(ConfigError, match="multiple of"):
+        load_recipe("task1_default", ["collector.frames_per_batch=5"])
+    with pytest.raises(ConfigError, match="unknown backend 'snad'.*Did you mean 'sand'"):
+        load_recipe("task1_faithful", ["env.backend=snad"])
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "x"\ntotal_ticks = 10\n[env]\nmap = "task1"\n[optim\n')
+    with pytest.raises(ConfigError, match="not valid TOML"):
+        load_recipe(bad)
+    with pytest.raises(ConfigError, match="not found.*task1_faithful"):
+        load_recipe("no_such_recipe")
+
+
+def test_env_keys_of_a_recipe_are_checked_by_the_env(tmp_path):
+    recipe = load_recipe("task1_faithful", [*QUIET, "env.max_tick=3", "total_ticks=10"])
+    with pytest.raises(ConfigError, match="unknown key 'max_tick'.*max_ticks"):
+        train(recipe, tmp_path / "run")
+
+
+def test_docs_tables_match_the_code():
+    doc_columns = re.findall(r"^(\S+)\s{2,}\S", metrics_module.__doc__, re.M)
+    doc_columns = [c for c in doc_columns if c not in ("column",) and not c.startswith("=")]
+    assert doc_columns == [*metrics_module.METRIC_COLUMNS, *metrics_module.EVAL_COLUMNS]
+    tables = re.findall(r"^(\w+)\s{2,}\S", recipe_module.__doc__, re.M)
+    sections = [t for t in tables if t != "table"]
+    fields = [f for f in recipe_module.Recipe.__dataclass_fields__
+              if f not in ("name", "total_ticks", "preset", "seed")]
+    assert sections == fields
+
+
+def test_distinct_sampler_never_repeats_within_a_batch():
+    buffer = make_buffer(recipe_module.BufferConfig(size=500, batch_size=100, distinct=True))
+    from tensordict import TensorDict
+
+    buffer.extend(TensorDict({"i": torch.arange(150)}, batch_size=[150]))
+    assert isinstance(buffer._sampler, DistinctSampler)
+    for _ in range(50):
+        batch = buffer.sample()
+        assert len(set(batch["i"].tolist())) == 100
+
+
+def test_batch_env_specs_and_steps_match_the_gym_env():
+    from torchrl.envs.utils import check_env_specs
+
+    env = DrivingBatchEnv(EnvSpec("sand", "task2", {}), n_envs=3, seed=7)
+    check_env_specs(env)
+    td = env.reset()
+    gym_env = EnvSpec("sand", "task2", {}).make_gym()
+    obs, _ = gym_env.reset(seed=8)  # car 1 of the batch is seeded with seed + 1
+    assert np.allclose(td["observation"][1].numpy(), obs)
+    td["action"] = torch.tensor([0, 1, 2])
+    out = env.step(td)["next"]
+    obs, reward, *_ = gym_env.step(1)
+    assert np.allclose(out["observation"][1].numpy(), obs)
+    assert out["reward"][1].item() == pytest.approx(reward)
+    env.close()
+    gym_env.close()
+
+
+def _train_tiny(tmp_path, name, ticks, resume=False, extra=()):
+    recipe = load_recipe("task1_faithful", [*QUIET, f"total_ticks={ticks}",
+                                            "logger.save_every=100", *extra])
+    return train(recipe, tmp_path / name, resume=resume)
+
+
+def test_brain_save_load_round_trips_exactly(tmp_path):
+    brain_path = _train_tiny(tmp_path, "run", 300)
+    brain = load_brain(brain_path)
+    assert brain["tick"] == 300 and brain["n_inputs"] == 5 and brain["n_actions"] == 3
+    again = save_brain(tmp_path / "copy.pt", {k: v for k, v in brain.items()
+                                              if k not in ("format", "version")})
+    copy = load_brain(again)
+    for key, tensor in brain["qnet"].items():
+        assert torch.equal(tensor, copy["qnet"][key])
+    assert copy["optimizer"]["state"].keys() == brain["optimizer"]["state"].keys()
+    assert copy["recipe"] == brain["recipe"]
+
+
+def test_resume_continues_with_the_same_tick_count(tmp_path):
+    _train_tiny(tmp_path, "run", 300)
+    before = load_brain(tmp_path / "run" / "brain.pt")
+    recipe = load_recipe("task1_faithful", [*QUIET, "total_ticks=600", "logger.save_every=100"])
+    train(recipe, tmp_path / "run", resume=True)
+    after = load_brain(tmp_path / "run" / "brain.pt")
+    assert after["tick"] == 600
+    # the replay memory is not saved (as the original): learning restarts after 100 transitions
+    assert after["progress"]["updates"] == before["progress"]["updates"] + 300 - 100
+    # Adam's step count continued from the saved optimizer, not from zero
+    step = next(iter(after["optimizer"]["state"].values()))["step"]
+    assert int(step) == after["progress"]["updates"]
+    ticks = [r["tick"] for r in read_csv(tmp_path / "run" / "metrics.csv")]
+    assert ticks == sorted(set(ticks)) and ticks[-1] == 600 and 300 in ticks
+
+
+def test_a_new_run_never_overwrites_a_saved_one(tmp_path):
+    _train_tiny(tmp_path, "run", 120)
+    saved = (tmp_path / "run" / "brain.pt").read_bytes()
+    with pytest.raises(ConfigError, match="already holds a run.*--resume"):
+        _train_tiny(tmp_path, "run", 120)
+    assert (tmp_path / "run" / "brain.pt").read_bytes() == saved
+
+
+@pytest.mark.parametrize("damage", ["truncate", "garbage", "foreign", "empty"])
+def test_damaged_brains_give_one_clear_error(tmp_path, damage):
+    brain_path = _train_tiny(tmp_path, "run", 120)
+    data = brain_path.read_bytes()
+    if damage == "truncate":
+        brain_path.write_bytes(data[: len(data) // 2])
+    elif damage == "garbage":
+        brain_path.write_bytes(b"not a brain at all" * 10)
+    elif damage == "foreign":
+        torch.save({"weights": torch.zeros(3)}, brain_path)
+    else:
+        brain_path.write_bytes(b"")
+    with pytest.raises(BrainError, match=str(brain_path)):
+        load_brain(brain_path)
+
+
+def test_greedy_rollout_counts_goals_and_sand(faithful_task1):
+    from traffic_dqn.training.pictures import qnet_from_brain
+
+    qnet, _, spec = qnet_from_brain(faithful_task1 / "brain.pt")
+    result = greedy_rollout(qnet, spec, ticks=2000)
+    assert result.ticks == 2000
+    assert result.goals_reached >= 3
+    on_sand = greedy_rollout(qnet, EnvSpec("sand", "task2", {}), ticks=500)
+    assert on_sand.ticks_on_obstacle > 0  # task2's centre start lies on sand
+
+
+def test_resolved_config_is_written_and_reloads(tmp_path):
+    _train_tiny(tmp_path, "run", 120)
+    written = tomllib.loads((tmp_path / "run" / "config.toml").read_text())
+    assert written["optim"]["lr"] == 0.001 and written["env"]["map"] == "task1"
+    assert recipe_module.recipe_from_dict(written).name == "task1_faithful"
