@@ -11,6 +11,10 @@ every other vehicle's footprint (read from SUMO each tick). Background traffic i
     gymnasium.make("traffic_dqn/Sumo-v0", scenario="my.toml", vehicles=150, end_on_collision=True)
     gymnasium.make("traffic_dqn/Sumo-v0", scenario="city.net.xml")   # goals picked from the net
 
+A bare ``.net.xml`` (or a scenario file without goals) gets goals A and B picked from the road:
+the points nearest the network's top-left and bottom-right corners, as A and B sit on the sand
+map, or nearest the bottom-left and top-right corners if those lie farther apart.
+
 Keyword arguments are flat: ``scenario``, ``render_mode``, any :class:`SumoConfig` key (they
 override the scenario file's) and any :class:`~traffic_dqn.driving.DrivingConfig` key.
 

@@ -34,10 +34,11 @@ class SumoConfig:
 
     ``goal_a`` / ``goal_b`` are in metres in the network's coordinates; ``None`` picks them from
     the network. ``vehicles`` background vehicles are kept in the simulation, driving or
-    waiting to enter (a vehicle that arrives is replaced by a new random trip). ``reset_jitter_s``: ``reset()`` without a seed runs
-    the warm traffic on for a random 0 to this many seconds, so episodes differ. ``margin_m``:
-    off-road border around the network. ``route_lookahead`` (cells): how far along the road route
-    the waypoint lies. ``view`` (cells): the rendered window around the car.
+    waiting to enter (a vehicle that arrives is replaced by a new random trip).
+    ``reset_jitter_s``: ``reset()`` without a seed runs the warm traffic on for a random 0 to
+    this many seconds, so episodes differ. ``margin_m``: off-road border around the network.
+    ``route_lookahead`` (cells): how far along the road route the waypoint lies. ``view``
+    (cells): the rendered window around the car.
     """
 
     network: str = ""
