@@ -149,6 +149,27 @@ def test_contact_with_a_vehicle_costs_like_sand_and_can_end_the_episode(make_env
     assert terminated and not truncated
 
 
+def test_traffic_reacts_to_the_car_on_its_lane(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0, road_speed=2.0)  # a slow car: 5 m/s
+    env.reset(seed=0)
+    for _ in range(60):  # 30 m down the grid's bottom street (edge D0C0, lane 0)
+        env.step(0)
+    sumo = env.sim.sumo
+    assert sumo.vehicle.getLaneID("ego") == "D0C0_0"
+    sumo.route.add("follower_route", ["D0C0", "C0B0"])
+    sumo.vehicle.add("follower", "follower_route", typeID="background", depart="now",
+                     departLane="0", departPos="0", departSpeed="max")
+    lanes, slowest = set(), math.inf
+    for _ in range(50):
+        info = env.step(0)[4]
+        lanes.add(sumo.vehicle.getLaneID("follower"))
+        slowest = min(slowest, sumo.vehicle.getSpeed("follower"))
+    # it brakes for the car and overtakes it on the other lane, never drives through it
+    assert info["collisions"] == 0
+    assert slowest < 0.8 * sumo.lane.getMaxSpeed("D0C0_0")
+    assert "D0C0_1" in lanes
+
+
 def test_leaving_the_road_raises_the_signals_and_slows_the_car(make_env):
     env = make_env(vehicles=0, warmup_s=0.0)
     obs, info = env.reset(seed=0)

@@ -30,7 +30,8 @@ index  name    meaning
 3      o       signed angle from the car's velocity to its target, degrees / 180, in
                (-1, 1]; negative when the target is to the left, 0 when dead ahead. The target
                is set by ``heading_to``: ``route`` (default) a waypoint ``route_lookahead``
-               cells down the shortest road route to the goal, ``goal`` the goal itself
+               cells down the fastest road route to the goal (SUMO's findRoute; the
+               shortest where speeds are equal), ``goal`` the goal itself
 4      -o      minus index 3
 =====  ======  ===========================================================================
 
