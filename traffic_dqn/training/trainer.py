@@ -116,6 +116,227 @@ class Progress:
     collisions: int = 0
 
 
+class Learner:
+    """One DQN agent learning in one backend, a batch of ticks per :meth:`step`.
+
+    :func:`train` calls ``step()`` until the recipe's ticks are done; the interactive app calls it
+    once per frame. ``on_eval(tick, result)`` sees each evaluation and may return True to stop.
+    ``init_brain`` starts from another run's network (transfer); ``origin`` is recorded with it.
+    """
+
+    def __init__(
+        self,
+        recipe: Recipe,
+        run_dir: str | Path,
+        resume: bool = False,
+        on_eval: Callable[[int, EvalResult], bool] | None = None,
+        origin: dict[str, Any] | None = None,
+        init_brain: str | Path | None = None,
+    ) -> None:
+        self.recipe = recipe
+        self.run_dir = Path(run_dir)
+        self.brain_path = self.run_dir / "brain.pt"
+        self.on_eval = on_eval
+        self.origin = origin
+        self.spec = spec = parse_env_table(recipe.env)
+        torch.manual_seed(recipe.seed)
+        random.seed(recipe.seed)
+        np.random.seed(recipe.seed)
+
+        # --- env, network, policy, loss: all sized from the env's specs ----------------------
+        self.env = (
+            DrivingBatchEnv(spec, recipe.collector.envs, recipe.seed)
+            if recipe.collector.workers == 1
+            else None
+        )
+        probe = self.env or DrivingBatchEnv(spec, 1, recipe.seed)
+        self.n_inputs = probe.observation_spec["observation"].shape[-1]
+        action_spec = probe.action_spec_unbatched
+        self.n_actions = int(action_spec.n)
+        if self.env is None:
+            probe.close()  # workers build their own; libsumo allows one simulation per process
+
+        self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden)
+        actor = make_actor(self.qnet, action_spec)
+        policy, self.egreedy = make_exploring_policy(actor, action_spec, recipe.agent)
+        self.loss_module, self.target_updater = make_loss(actor, action_spec, recipe.loss)
+        self.optimizer = torch.optim.Adam(self.loss_module.parameters(), lr=recipe.optim.lr)
+        self.memory = make_buffer(recipe.buffer)
+
+        self.progress = Progress()
+        self.window = ScoreWindow(recipe.logger.score_window)
+        self.metrics = CsvLog(self.run_dir / "metrics.csv", METRIC_COLUMNS)
+        self.evals = CsvLog(self.run_dir / "eval.csv", EVAL_COLUMNS)
+        if resume:
+            self._restore(load_brain(self.brain_path))
+        else:
+            if self.brain_path.exists():
+                raise ConfigError(
+                    f"{self.run_dir} already holds a run: continue it with --resume, or choose "
+                    f"another run name (--name) so that nothing saved is overwritten"
+                )
+            self.metrics.rows, self.evals.rows = [], []
+            if init_brain is not None:
+                self.load_network(init_brain)
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(self.run_dir / "config.toml", to_toml(recipe.to_dict()))
+
+        self.collector = make_collector(recipe, spec, policy, self.env)
+        self._batches = iter(self.collector)
+        self._cars = recipe.collector.envs * recipe.collector.workers
+        self._last = dict.fromkeys(("log", "eval", "save"), self.progress.tick)
+        self._since_row = {"tick": self.progress.tick, "wall": self.progress.wall_seconds}
+        self._losses: list[torch.Tensor] = []
+        self.stopped = False
+
+    @property
+    def done(self) -> bool:
+        return self.stopped or self.progress.tick >= self.recipe.total_ticks
+
+    def step(self) -> None:
+        """Collect one batch of ticks, learn from memory, then log, evaluate and save on time."""
+        recipe, progress = self.recipe, self.progress
+        started = time.perf_counter()  # training time: collection and learning, not evaluation
+
+        # --- remember what the cars did ------------------------------------------------------
+        batch = next(self._batches).reshape(-1)
+        progress.tick += batch.numel()
+        nxt = batch["next"]
+        self.window.add(nxt["reward"].reshape(-1).numpy(), nxt["reward_term"].numpy())
+        progress.goals_reached += int(nxt["goal_reached"].sum())
+        progress.ticks_on_obstacle += int((nxt["reward_term"] == 0).sum())
+        progress.collisions += int(nxt["collision"].sum())
+        progress.sim_seconds += float(nxt["sim_seconds"].sum()) / self._cars
+        self.memory.extend(batch.select(*MEMORY_KEYS))
+        if self.egreedy is not None:
+            self.egreedy.step(batch.numel())
+
+        # --- learn: a few gradient steps on random batches of memory -------------------------
+        if len(self.memory) > recipe.buffer.learning_starts:
+            for _ in range(recipe.optim.updates_per_batch):
+                sample = self.memory.sample()
+                loss = self.loss_module(sample)["loss"]
+                self.optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                if recipe.optim.max_grad_norm > 0:
+                    clip_grad_norm_(self.qnet.parameters(), recipe.optim.max_grad_norm)
+                self.optimizer.step()
+                if recipe.buffer.prioritized:
+                    self.memory.update_tensordict_priority(sample)
+                if self.target_updater is not None:
+                    self.target_updater.step()
+                progress.updates += 1
+                self._losses.append(loss.detach())
+            if recipe.collector.workers > 1:
+                self.collector.update_policy_weights_()
+        progress.wall_seconds += time.perf_counter() - started
+
+        # --- log, evaluate, save -------------------------------------------------------------
+        logger, last = recipe.logger, self._last
+        if progress.tick - last["log"] >= logger.log_every:
+            last["log"] = progress.tick
+            self.log_row()
+        if logger.eval_every and progress.tick - last["eval"] >= logger.eval_every:
+            last["eval"] = progress.tick
+            self.evaluate()
+        if progress.tick - last["save"] >= logger.save_every:
+            last["save"] = progress.tick
+            self.save()
+
+    def log_row(self) -> None:
+        progress, since = self.progress, self._since_row
+        rate = (progress.tick - since["tick"]) / max(progress.wall_seconds - since["wall"], 1e-9)
+        since.update(tick=progress.tick, wall=progress.wall_seconds)
+        self.metrics.append({
+            "tick": progress.tick,
+            "time/sim_seconds": progress.sim_seconds,
+            "time/wall_seconds": progress.wall_seconds,
+            "time/ticks_per_second": rate,
+            "reward/score": self.window.score(),
+            **{f"reward/share_{t}": s for t, s in self.window.shares().items()},
+            "task/goals_reached": progress.goals_reached,
+            "task/ticks_on_obstacle": progress.ticks_on_obstacle,
+            "task/collisions": progress.collisions,
+            "loss/td": float(torch.stack(self._losses).mean()) if self._losses else float("nan"),
+        })
+        self._losses.clear()
+
+    def evaluate(self) -> EvalResult:
+        shared_env = _shared_gym_env(self.env)
+        result = greedy_rollout(self.qnet, self.spec, self.recipe.logger.eval_ticks,
+                                seed=self.recipe.seed, env=shared_env)
+        if shared_env is not None:
+            self.collector.reset()  # the evaluation drove the collector's own car
+        self.evals.append(result.row(self.progress.tick))
+        if self.on_eval is not None and self.on_eval(self.progress.tick, result):
+            self.stopped = True
+        return result
+
+    def brain(self) -> dict[str, Any]:
+        rewards, terms = self.window.ordered()
+        return {
+            "qnet": self.qnet.state_dict(),
+            "hidden": list(self.recipe.agent.hidden),
+            "n_inputs": self.n_inputs,
+            "n_actions": self.n_actions,
+            "loss": self.loss_module.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "tick": self.progress.tick,
+            "progress": dataclasses.asdict(self.progress),
+            "score_rewards": rewards,
+            "score_terms": terms,
+            "recipe": self.recipe.to_dict(),
+            "env": self.spec.label,
+            "origin": self.origin,
+        }
+
+    def save(self, path: str | Path | None = None) -> Path:
+        """Write the brain (atomically), metrics, evaluations and the reward curve."""
+        brain_path = save_brain(path or self.brain_path, self.brain())
+        self.metrics.flush()
+        self.evals.flush()
+        if self.metrics.rows:
+            plot_reward_curve(self.metrics.rows,
+                              f"{self.recipe.name} ({self.spec.label}, {self.recipe.preset})",
+                              self.run_dir / "reward_curve.png")
+        return brain_path
+
+    def load_network(self, path: str | Path) -> dict[str, Any]:
+        """Start from another brain's network (a transfer, or the app's load button)."""
+        brain = load_brain(path)
+        check_brain_fits(brain, path, self.n_inputs, self.n_actions, self.spec.label)
+        if tuple(brain["hidden"]) != tuple(self.recipe.agent.hidden):
+            raise BrainError(
+                f"{path} has hidden layers {list(brain['hidden'])}, the recipe "
+                f"{list(self.recipe.agent.hidden)}: set agent.hidden to match"
+            )
+        load_qnet_state(self.qnet, brain, path)
+        if self.target_updater is not None:
+            self.target_updater.init_()
+        return brain
+
+    def _restore(self, brain: dict[str, Any]) -> None:
+        """Continue a run from its brain: network, optimizer, counters and score window."""
+        check_brain_fits(brain, self.brain_path, self.n_inputs, self.n_actions, self.spec.label)
+        load_qnet_state(self.qnet, brain, self.brain_path)
+        self.loss_module.load_state_dict(brain["loss"])
+        self.optimizer.load_state_dict(brain["optimizer"])
+        self.progress = Progress(**brain["progress"])
+        self.window.add(np.asarray(brain["score_rewards"]), np.asarray(brain["score_terms"], int))
+        self.origin = brain.get("origin")
+        self.metrics.drop_after(self.progress.tick)
+        self.evals.drop_after(self.progress.tick)
+
+    def close(self) -> Path:
+        """Log the last partial interval, save, and stop the collector."""
+        last_row = self.metrics.rows[-1]["tick"] if self.metrics.rows else 0
+        if self.progress.tick > last_row:
+            self.log_row()
+        path = self.save()
+        self.collector.shutdown()
+        return path
+
+
 def train(
     recipe: Recipe,
     run_dir: str | Path,
@@ -124,191 +345,27 @@ def train(
     origin: dict[str, Any] | None = None,
     init_brain: str | Path | None = None,
 ) -> Path:
-    """Train ``recipe`` into ``run_dir``; returns the brain's path.
+    """Train ``recipe`` into ``run_dir`` (see :class:`Learner`); returns the brain's path.
 
-    ``on_eval(tick, result)`` sees each evaluation and may return True to stop early.
-    ``init_brain`` starts from another run's network (transfer); ``origin`` is recorded with it.
+    Ctrl-C stops it cleanly: the brain and the logs are saved first.
     """
-    run_dir = Path(run_dir)
-    brain_path = run_dir / "brain.pt"
-    spec = parse_env_table(recipe.env)
-    torch.manual_seed(recipe.seed)
-    random.seed(recipe.seed)
-    np.random.seed(recipe.seed)
-
-    # --- env, network, policy, loss: all sized from the env's specs --------------------------
-    first_env = (
-        DrivingBatchEnv(spec, recipe.collector.envs, recipe.seed)
-        if recipe.collector.workers == 1
-        else None
-    )
-    probe = first_env or DrivingBatchEnv(spec, 1, recipe.seed)
-    n_inputs = probe.observation_spec["observation"].shape[-1]
-    action_spec = probe.action_spec_unbatched
-    n_actions = int(action_spec.n)
-    if first_env is None:
-        probe.close()  # workers build their own; libsumo allows one simulation per process
-
-    qnet = make_qnet(n_inputs, n_actions, recipe.agent.hidden)
-    actor = make_actor(qnet, action_spec)
-    policy, egreedy = make_exploring_policy(actor, action_spec, recipe.agent)
-    loss_module, target_updater = make_loss(actor, action_spec, recipe.loss)
-    optimizer = torch.optim.Adam(loss_module.parameters(), lr=recipe.optim.lr)
-    memory = make_buffer(recipe.buffer)
-
-    progress = Progress()
-    window = ScoreWindow(recipe.logger.score_window)
-    metrics = CsvLog(run_dir / "metrics.csv", METRIC_COLUMNS)
-    evals = CsvLog(run_dir / "eval.csv", EVAL_COLUMNS)
-    if resume:
-        brain = load_brain(brain_path)
-        check_brain_fits(brain, brain_path, n_inputs, n_actions, spec.label)
-        load_qnet_state(qnet, brain, brain_path)
-        loss_module.load_state_dict(brain["loss"])
-        optimizer.load_state_dict(brain["optimizer"])
-        progress = Progress(**brain["progress"])
-        window.add(np.asarray(brain["score_rewards"]), np.asarray(brain["score_terms"], int))
-        origin = brain.get("origin")
-        metrics.drop_after(progress.tick)
-        evals.drop_after(progress.tick)
-    else:
-        if brain_path.exists():
-            raise ConfigError(
-                f"{run_dir} already holds a run: continue it with --resume, or choose another "
-                f"run name (--name) so that nothing saved is overwritten"
-            )
-        metrics.rows, evals.rows = [], []
-        if init_brain is not None:
-            brain = load_brain(init_brain)
-            check_brain_fits(brain, init_brain, n_inputs, n_actions, spec.label)
-            if tuple(brain["hidden"]) != tuple(recipe.agent.hidden):
-                raise BrainError(
-                    f"{init_brain} has hidden layers {list(brain['hidden'])}, the recipe "
-                    f"{list(recipe.agent.hidden)}: set agent.hidden to match"
-                )
-            load_qnet_state(qnet, brain, init_brain)
-            if target_updater is not None:
-                target_updater.init_()
-    run_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(run_dir / "config.toml", to_toml(recipe.to_dict()))
-
-    def save() -> None:
-        save_brain(brain_path, {
-            "qnet": qnet.state_dict(),
-            "hidden": list(recipe.agent.hidden),
-            "n_inputs": n_inputs,
-            "n_actions": n_actions,
-            "loss": loss_module.state_dict(),
-            "optimizer": optimizer.state_dict(),
-            "tick": progress.tick,
-            "progress": dataclasses.asdict(progress),
-            "score_rewards": window.ordered()[0],
-            "score_terms": window.ordered()[1],
-            "recipe": recipe.to_dict(),
-            "env": spec.label,
-            "origin": origin,
-        })
-        metrics.flush()
-        evals.flush()
-        if metrics.rows:
-            plot_reward_curve(metrics.rows, f"{recipe.name} ({spec.label}, {recipe.preset})",
-                              run_dir / "reward_curve.png")
-
-    collector = make_collector(recipe, spec, policy, first_env)
-    bar = _progress_bar(recipe, progress.tick)
-    cars = recipe.collector.envs * recipe.collector.workers
-    last_log = last_save = last_eval = progress.tick
-    losses: list[torch.Tensor] = []
-    since_row = {"tick": progress.tick, "wall": progress.wall_seconds}
-
-    def log_row() -> None:
-        rate = (progress.tick - since_row["tick"]) / max(
-            progress.wall_seconds - since_row["wall"], 1e-9)
-        since_row.update(tick=progress.tick, wall=progress.wall_seconds)
-        metrics.append({
-            "tick": progress.tick,
-            "time/sim_seconds": progress.sim_seconds,
-            "time/wall_seconds": progress.wall_seconds,
-            "time/ticks_per_second": rate,
-            "reward/score": window.score(),
-            **{f"reward/share_{t}": s for t, s in window.shares().items()},
-            "task/goals_reached": progress.goals_reached,
-            "task/ticks_on_obstacle": progress.ticks_on_obstacle,
-            "task/collisions": progress.collisions,
-            "loss/td": float(torch.stack(losses).mean()) if losses else float("nan"),
-        })
-        losses.clear()
-        bar.set_postfix(score=f"{window.score():+.3f}", goals=progress.goals_reached,
-                        tps=f"{rate:,.0f}", refresh=False)
-
-    stop = False
+    learner = Learner(recipe, run_dir, resume, on_eval, origin, init_brain)
+    bar = _progress_bar(recipe, learner.progress.tick)
     try:
-        started = time.perf_counter()  # training time: collection and learning, not evaluation
-        for batch in collector:
-            # --- remember what the cars did --------------------------------------------------
-            batch = batch.reshape(-1)
-            progress.tick += batch.numel()
-            nxt = batch["next"]
-            window.add(nxt["reward"].reshape(-1).numpy(), nxt["reward_term"].reshape(-1).numpy())
-            progress.goals_reached += int(nxt["goal_reached"].sum())
-            progress.ticks_on_obstacle += int((nxt["reward_term"] == 0).sum())
-            progress.collisions += int(nxt["collision"].sum())
-            progress.sim_seconds += float(nxt["sim_seconds"].sum()) / cars
-            memory.extend(batch.select(*MEMORY_KEYS))
-            if egreedy is not None:
-                egreedy.step(batch.numel())
-
-            # --- learn: a few gradient steps on random batches of memory ---------------------
-            if len(memory) > recipe.buffer.learning_starts:
-                for _ in range(recipe.optim.updates_per_batch):
-                    sample = memory.sample()
-                    loss = loss_module(sample)["loss"]
-                    optimizer.zero_grad(set_to_none=True)
-                    loss.backward()
-                    if recipe.optim.max_grad_norm > 0:
-                        clip_grad_norm_(qnet.parameters(), recipe.optim.max_grad_norm)
-                    optimizer.step()
-                    if recipe.buffer.prioritized:
-                        memory.update_tensordict_priority(sample)
-                    if target_updater is not None:
-                        target_updater.step()
-                    progress.updates += 1
-                    losses.append(loss.detach())
-                if recipe.collector.workers > 1:
-                    collector.update_policy_weights_()
-            progress.wall_seconds += time.perf_counter() - started
-
-            # --- log, evaluate, save ---------------------------------------------------------
-            if progress.tick - last_log >= recipe.logger.log_every:
-                last_log = progress.tick
-                log_row()
-            every = recipe.logger.eval_every
-            if every and progress.tick - last_eval >= every:
-                last_eval = progress.tick
-                shared_env = _shared_gym_env(first_env)
-                result = greedy_rollout(qnet, spec, recipe.logger.eval_ticks, seed=recipe.seed,
-                                        env=shared_env)
-                if shared_env is not None:
-                    collector.reset()  # the evaluation drove the collector's own car
-                evals.append(result.row(progress.tick))
-                if on_eval is not None and on_eval(progress.tick, result):
-                    stop = True
-            if progress.tick - last_save >= recipe.logger.save_every:
-                last_save = progress.tick
-                save()
-            bar.update(progress.tick - bar.n)
-            if stop or progress.tick >= recipe.total_ticks:
-                break
-            started = time.perf_counter()
+        while not learner.done:
+            learner.step()
+            bar.update(learner.progress.tick - bar.n)
+            if learner.metrics.rows:
+                row = learner.metrics.rows[-1]
+                bar.set_postfix(score=f"{row['reward/score']:+.3f}",
+                                goals=int(row["task/goals_reached"]),
+                                tps=f"{row['time/ticks_per_second']:,.0f}", refresh=False)
     except KeyboardInterrupt:
-        bar.write(f"interrupted at tick {progress.tick:,}: saving {brain_path}")
+        bar.write(f"interrupted at tick {learner.progress.tick:,}: saving {learner.brain_path}")
     finally:
         bar.close()
-        if progress.tick > (metrics.rows[-1]["tick"] if metrics.rows else 0):
-            log_row()  # the last, partial interval
-        save()
-        collector.shutdown()
-    return brain_path
+        learner.close()
+    return learner.brain_path
 
 
 def _shared_gym_env(first_env: DrivingBatchEnv | None):
