@@ -769,3 +769,11 @@ def test_matches_an_independent_spec_simulation():
         assert reward == pytest.approx(ref_reward)
         assert obs[:3].tolist() == np.float32(ref_obs[:3]).tolist()
         assert same_angle(float(obs[3]), ref_obs[3]) and same_angle(float(obs[4]), ref_obs[4])
+
+
+@pytest.mark.parametrize("action", [-1, 3, 1.5])
+def test_an_invalid_action_is_refused(action):
+    env = SandEnv(map="task1")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="action must be 0"):
+        env.step(action)

@@ -44,6 +44,8 @@ from traffic_dqn.config import ConfigError
 
 REWARD_TERMS = ("obstacle", "closer", "away", "border")
 ACTION_NAMES = ("straight", "left", "right")
+#: the car's rectangle in cells (the original's 20 x 10 widget); SUMO uses it as a footprint
+CAR_LENGTH, CAR_WIDTH = 20, 10
 
 #: ``info`` keys every backend reports each step, and what they mean (tested against the envs).
 #: Values are scalars (or the flat ``rewards`` dict) so that vectorised envs can stack them.
@@ -222,6 +224,8 @@ class DrivingEnv(gym.Env):
 
     def step(self, action):
         car, d = self.car, self.driving
+        if action not in (0, 1, 2):  # also refuses -1, which would index from the end
+            raise ValueError(f"action must be 0 (straight), 1 (left) or 2 (right), got {action!r}")
         car.tick += 1
         car.x += car.vx
         car.y += car.vy

@@ -14,6 +14,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH
+
 ROAD = (0, 0, 0)
 SAND = (64, 200, 64)
 CAR = (255, 255, 255)
@@ -21,7 +23,6 @@ SENSOR_COLOURS = ((255, 40, 40), (0, 230, 230), (240, 220, 0))  # front, left, r
 GOAL_ACTIVE = (255, 255, 255)
 GOAL_IDLE = (120, 120, 120)
 TRACE = (255, 140, 0)
-CAR_LENGTH, CAR_WIDTH = 20, 10
 
 
 def _pygame():

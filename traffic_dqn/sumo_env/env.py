@@ -103,8 +103,14 @@ from typing import Any
 import numpy as np
 
 from traffic_dqn.config import ConfigError, from_dict
-from traffic_dqn.driving import DrivingConfig, DrivingEnv, heading_error, split_config
-from traffic_dqn.sand_env.render import CAR_LENGTH, CAR_WIDTH
+from traffic_dqn.driving import (
+    CAR_LENGTH,
+    CAR_WIDTH,
+    DrivingConfig,
+    DrivingEnv,
+    heading_error,
+    split_config,
+)
 from traffic_dqn.sumo_env.geometry import footprint_mask, rectangles_touch
 from traffic_dqn.sumo_env.roadmap import load_roadmap
 from traffic_dqn.sumo_env.route import RouteGuide
