@@ -46,9 +46,16 @@ border     within 10 cells of an edge (the position is clamped)          -1.0
 Termination: never; the original task is continuous.
 Truncation: after ``max_ticks`` ticks (default 10,000; 0 = never).
 
-Start: the map's centre heading +x at speed 6, as the original; ``random_start=True`` (or
-``reset(options={"random_start": True})``) draws a road cell and a heading from the reset seed.
-The goal is A at reset; it flips to the other end when the distance falls below 100.
+Start: the map's centre heading +x at speed 6, as the original; ``start=(x, y, heading)`` (cells,
+degrees) puts the car there instead; ``random_start=True`` (or ``reset(options={"random_start":
+True})``) draws a road cell and a heading from the reset seed. The goal is A at reset; it flips to
+the other end when the distance falls below 100.
+
+World size: the map's; a ``.png`` or ``.npy`` map of any size (at least 64 x 64) is read at its own
+size, a built-in map at 800 x 600. Goals A and B sit at the map's top-left and bottom-right corners
+(``goal_margin`` in from both edges) unless ``goal_a`` / ``goal_b`` give them in cells. A SUMO
+network's sand map (``traffic-dqn sand-map SCENARIO``) comes with the scenario's goals and start
+pose as these keys, so that a car trained on it meets the same task in SUMO, traffic aside.
 
 Deliberate detail kept from the original: the sensors, the sand test and the distance are read at
 the moved position *before* the border clamp, and the observation's ``o`` uses the clamped one.
@@ -56,6 +63,7 @@ the moved position *before* the border clamp, and the observation's ``o`` uses t
 
 from __future__ import annotations
 
+import array
 import os
 from dataclasses import dataclass
 from typing import Any
@@ -72,10 +80,16 @@ class SandConfig:
     """The sand world (the car and reward are in :class:`DrivingConfig`).
 
     ``goal_margin``: goal A is (m, H - m), goal B (W - m, m); the original used 10, its course
-    version 20. ``random_start``: draw the start pose from the reset seed instead of the centre.
+    version 20. ``goal_a`` / ``goal_b``: the goals in cells instead (``None``: those corners).
+    ``start``: the start pose ``(x, y, heading in degrees)`` in cells (``None``: the map's centre
+    heading +x). ``random_start``: draw the start pose from the reset seed (overrides ``start``).
+    Goals and start must lie on the map.
     """
 
     goal_margin: float = 10.0
+    goal_a: tuple[float, float] | None = None
+    goal_b: tuple[float, float] | None = None
+    start: tuple[float, float, float] | None = None
     random_start: bool = False
 
 
@@ -96,7 +110,8 @@ class SandEnv(DrivingEnv):
         self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
         self.map_name = map if isinstance(map, str) else "custom"
         self._renderer = None
-        self.set_map(maps.load_map(map) if not isinstance(map, np.ndarray) else map)
+        # a map file is read at its own size; a built-in map is 800 x 600
+        self.set_map(maps.load_map(map, None, None) if not isinstance(map, np.ndarray) else map)
         super().__init__()
 
     # --- the map -----------------------------------------------------------------------------
@@ -108,19 +123,33 @@ class SandEnv(DrivingEnv):
                                 f"got shape {sand.shape}")
         self.sand = (sand != 0).astype(np.uint8)
         self.world_width, self.world_height = self.sand.shape
-        m = self.sand_config.goal_margin
-        self.goal_a = (m, self.world_height - m)
-        self.goal_b = (self.world_width - m, m)
+        cfg, m = self.sand_config, self.sand_config.goal_margin
+        self.goal_a = self._on_map("goal_a", cfg.goal_a) or (m, self.world_height - m)
+        self.goal_b = self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m)
+        self._on_map("start", cfg.start)
         self.refresh_sand()
+
+    def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
+        """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
+        otherwise."""
+        if point is not None and not (0 <= point[0] <= self.world_width
+                                      and 0 <= point[1] <= self.world_height):
+            raise ConfigError(
+                f"Sand-v0: {key} = {list(point)} lies off the {self.world_width} x "
+                f"{self.world_height} map; give cells within 0..{self.world_width} x "
+                f"0..{self.world_height}"
+            )
+        return point
 
     def refresh_sand(self) -> None:
         """Rebuild the lookup tables after ``self.sand`` was changed in place."""
         w, h = self.sand.shape
         # Summed-area table with a zero first row and column: any window sum costs 4 lookups.
-        # Plain Python lists index several times faster than numpy scalars.
+        # A flat array of machine ints indexes several times faster than numpy scalars (and no
+        # slower than a list), at 8 bytes a cell: a SUMO network's map can have millions.
         table = np.zeros((w + 1, h + 1), dtype=np.int64)
         table[1:, 1:] = self.sand.cumsum(0).cumsum(1)
-        self._sat = table.ravel().tolist()
+        self._sat = array.array("q", table.tobytes())
         self._sat_stride = h + 1
         self._sand_bytes = self.sand.tobytes()
 
@@ -152,6 +181,9 @@ class SandEnv(DrivingEnv):
         if unknown:
             raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; valid: ['random_start']")
         if not options.get("random_start", self.sand_config.random_start):
+            if self.sand_config.start is not None:
+                x, y, heading = self.sand_config.start
+                return float(x), float(y), float(heading) % 360.0
             return self.world_width / 2, self.world_height / 2, 0.0
         m = int(self.driving.border_margin)
         road = np.argwhere(self.sand[m:-m, m:-m] == 0)

@@ -28,10 +28,12 @@ Map sources accepted by :func:`load_map`
 
       The only keys are ``width``, ``height``, ``brush`` and ``stroke``; a stroke has only
       ``points`` and ``brush``.
-    * ``.png`` -- exactly ``width`` x ``height`` pixels. A pixel is **road** if it is fully
-      transparent or every one of its R, G and B channels is below 64 (black-ish); anything else
-      is sand. :func:`save_map` writes sand as green (64, 255, 64), the colour of the original's
-      strokes, and road as black, so that save -> load gives back the same array.
+    * ``.png`` -- exactly ``width`` x ``height`` pixels (any size with ``width = height =
+      None``, as the sand env reads a map file: a SUMO network's map is larger). A pixel is
+      **road** if it is fully transparent or every one of its R, G and B channels is below 64
+      (black-ish); anything else is sand. :func:`save_map` writes sand as green (64, 255, 64),
+      the colour of the original's strokes, and road as black, so that save -> load gives back
+      the same array.
     * ``.npy`` -- a 2-D array of shape ``(width, height)`` (indexed ``[x, y]``, y up) with bool or
       integer dtype and only the values 0 and 1.
 
@@ -139,15 +141,20 @@ def builtin_map(name: str, width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEI
 
 
 def load_map(
-    spec: str | os.PathLike[str], width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEIGHT
+    spec: str | os.PathLike[str],
+    width: int | None = DEFAULT_WIDTH,
+    height: int | None = DEFAULT_HEIGHT,
 ) -> np.ndarray:
     """Load a map from a built-in name or a ``.png``, ``.npy`` or stroke-source ``.toml`` file.
 
     Returns a new ``uint8`` array of shape ``(width, height)``; raises :class:`MapError` for any
-    unusable source.
+    unusable source. ``width = height = None`` takes a ``.png`` or ``.npy`` file at its own size
+    (a stroke source or a built-in map is then drawn at 800 x 600).
     """
+    if (width is None) != (height is None):
+        raise ValueError("give both width and height, or neither (None: the source's own size)")
     if isinstance(spec, str) and spec in BUILTIN_MAPS:
-        return builtin_map(spec, width, height)
+        return builtin_map(spec, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
     path = Path(spec)
     suffix = path.suffix.lower()
     if suffix not in MAP_SUFFIXES:
@@ -161,7 +168,7 @@ def load_map(
         return _load_png(path, width, height)
     if suffix == ".npy":
         return _load_npy(path, width, height)
-    return _load_stroke_source(path, width, height)
+    return _load_stroke_source(path, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
 
 
 def save_map(sand: np.ndarray, path: str | os.PathLike[str]) -> Path:
@@ -203,7 +210,7 @@ def save_map(sand: np.ndarray, path: str | os.PathLike[str]) -> Path:
     return path
 
 
-def _load_png(path: Path, width: int, height: int) -> np.ndarray:
+def _load_png(path: Path, width: int | None, height: int | None) -> np.ndarray:
     try:
         with Image.open(path) as image:
             image.load()
@@ -211,7 +218,7 @@ def _load_png(path: Path, width: int, height: int) -> np.ndarray:
     except (OSError, ValueError, SyntaxError, Image.DecompressionBombError) as error:
         raise MapError(f"{path}: not a readable PNG image ({error}); re-export it as PNG") from None
     rows, columns = rgba.shape[:2]
-    if (columns, rows) != (width, height):
+    if width is not None and (columns, rows) != (width, height):
         raise MapError(
             f"{path}: image is {columns} x {rows} pixels, expected {width} x {height} "
             "(one pixel per map cell); resize or crop it to the map size"
@@ -226,14 +233,15 @@ def _sand_to_image(sand: np.ndarray) -> Image.Image:
     return Image.fromarray(rgb)
 
 
-def _load_npy(path: Path, width: int, height: int) -> np.ndarray:
+def _load_npy(path: Path, width: int | None, height: int | None) -> np.ndarray:
     try:
         array = np.load(path, allow_pickle=False)
     except (OSError, ValueError, EOFError) as error:
         raise MapError(
             f"{path}: not a readable .npy array ({error}); write it with numpy.save"
         ) from None
-    _check_sand_values(array, path, expected_shape=(width, height))
+    expected = None if width is None else (width, height)
+    _check_sand_values(array, path, expected_shape=expected)
     return array.astype(np.uint8)
 
 
