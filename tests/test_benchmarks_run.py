@@ -1,0 +1,33 @@
+"""The training benchmarks still run end to end (tiny budgets; their figures are not checked)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow
+
+
+def _run(*args: str) -> str:
+    proc = subprocess.run([sys.executable, *args], capture_output=True, text=True, cwd=ROOT,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return proc.stdout
+
+
+def test_learning_benchmark_prints_its_table():
+    out = _run("bench/learning.py", "--tasks", "task1", "--presets", "faithful", "--seeds", "1",
+               "--budget", "1500", "--jobs", "1")
+    assert "pass@ (3 in a row)" in out
+    assert "task1    faithful" in out
+
+
+def test_overhead_benchmark_prints_the_ratio():
+    out = _run("bench/overhead.py", "--recipes", "task1_faithful", "--ticks", "400",
+               "--repeats", "1")
+    assert "ratio" in out.splitlines()[0]
+    assert out.splitlines()[1].startswith("task1_faithful")
