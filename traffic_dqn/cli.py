@@ -3,6 +3,7 @@
     traffic-dqn train RECIPE [--set section.key=value ...] [--name NAME] [--resume]
     traffic-dqn evaluate BRAIN [--env BACKEND:WORLD] [--episodes N] [--ticks T] [--video F]
     traffic-dqn compare RUN [RUN ...] [-o curves.png]
+    traffic-dqn app [--map NAME|FILE] [--brain FILE] [--recipe NAME] [--save-dir DIR]
     traffic-dqn recipes
 
 Every user mistake (a typo in a recipe, a missing map, a corrupt brain) ends with one line saying
@@ -97,6 +98,15 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_app(args: argparse.Namespace) -> int:
+    from traffic_dqn.app import launch
+
+    save_dir = args.save_dir or args.runs_dir / "app-saved"
+    return launch(args.recipe, args.map, args.brain, save_dir, _free_run_dir(args.runs_dir, "app"),
+                  list(args.set or []), fast=args.fast, ticks=args.ticks,
+                  screenshot=args.screenshot)
+
+
 def cmd_recipes(args: argparse.Namespace) -> int:
     from traffic_dqn.training.recipe import RECIPE_DIR
 
@@ -134,6 +144,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("runs", nargs="+", help="run folders (several seeds of one recipe: a band)")
     p.add_argument("-o", "--output", default="curves.png")
     p.set_defaults(func=cmd_compare)
+
+    p = sub.add_parser("app", help="the interactive window: paint sand, watch the car learn")
+    p.add_argument("--map", help="built-in map name or a .png/.npy/.toml map file "
+                   "(default: the recipe's)")
+    p.add_argument("--brain", help="start from this brain.pt")
+    p.add_argument("--recipe", default="task1_faithful",
+                   help="a sand recipe (default: %(default)s)")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a recipe key")
+    p.add_argument("--save-dir", type=Path,
+                   help="where Save writes and Load reads brain.pt + map.png "
+                   "(default: RUNS_DIR/app-saved)")
+    p.add_argument("--runs-dir", type=Path, default=RUNS_DIR,
+                   help="each session's run goes to RUNS_DIR/app, app-2, ...")
+    p.add_argument("--fast", action="store_true", help="start as fast as it goes, not 60 ticks/s")
+    p.add_argument("--ticks", type=int, help="stop after N ticks, trained as fast as it goes")
+    p.add_argument("--screenshot", help="write the window as a PNG when the app stops")
+    p.set_defaults(func=cmd_app)
 
     p = sub.add_parser("recipes", help="list the recipes in train/")
     p.set_defaults(func=cmd_recipes)
