@@ -1,0 +1,74 @@
+"""A SUMO network as a sand map: its drivable area as road, the rest as sand, with the scenario's
+goals A and B and its start pose, so that a car can learn the network's shape without traffic
+on the fast sand env and then meet traffic in SUMO (``traffic-dqn sand-map``, ``transfer``).
+
+The map is the SUMO env's own obstacle raster (every lane with its width and every junction, at
+the scenario's ``cell_size``, with the ``margin_m`` border), so a cell is road on the sand map
+exactly when it is road in SUMO; the goals and the start pose are the SUMO env's, in the same
+cells. Reading them starts one SUMO simulation (without traffic) for the start pose, which is
+planned on SUMO's road routes: libsumo allows one simulation per process, so call this while no
+SumoEnv is open.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class ScenarioSandMap:
+    """The sand map of a scenario and where its task lies on it, in cells (y up, ``[x, y]``)."""
+
+    scenario: str
+    sand: np.ndarray  # (width, height) uint8, 1 = off the road
+    cell_size: float
+    origin: tuple[float, float]  # where cell (0, 0)'s corner lies in the network, metres
+    goal_a: tuple[float, float]
+    goal_b: tuple[float, float]
+    start: tuple[float, float, float]  # x, y, heading in degrees
+
+    @property
+    def road_share(self) -> float:
+        return float(1.0 - self.sand.mean())
+
+    def env_keys(self) -> dict[str, Any]:
+        """The sand env's keys that put the task where SUMO has it (``SandConfig``)."""
+        return {"goal_a": [round(v, 2) for v in self.goal_a],
+                "goal_b": [round(v, 2) for v in self.goal_b],
+                "start": [round(v, 2) for v in self.start]}
+
+    def env_table(self, map_path: str | os.PathLike) -> dict[str, Any]:
+        """A recipe's ``[env]`` table for training on this map saved at ``map_path``."""
+        return {"backend": "sand", "map": str(map_path), **self.env_keys()}
+
+    def save(self, path: str | os.PathLike) -> Path:
+        from traffic_dqn.sand_env.maps import save_map
+
+        return save_map(self.sand, path)
+
+
+def scenario_sand_map(scenario: str | os.PathLike, **config: Any) -> ScenarioSandMap:
+    """The sand map of a SUMO scenario (a built-in name, a scenario ``.toml`` or a ``.net.xml``);
+    ``config``: SumoConfig keys (e.g. ``cell_size``) over the scenario file's."""
+    from traffic_dqn.sumo_env.env import SumoEnv
+
+    env = SumoEnv(scenario, **{"vehicles": 0, "warmup_s": 0.0, **config})
+    try:
+        env.reset(seed=0)
+        car = env.car
+        return ScenarioSandMap(
+            scenario=env.scenario,
+            sand=env.sand.copy(),
+            cell_size=env.config.cell_size,
+            origin=env.roadmap.origin,
+            goal_a=(float(env.goal_a[0]), float(env.goal_a[1])),
+            goal_b=(float(env.goal_b[0]), float(env.goal_b[1])),
+            start=(float(car.x), float(car.y), float(car.heading)),
+        )
+    finally:
+        env.close()
