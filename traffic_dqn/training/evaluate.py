@@ -44,7 +44,8 @@ class EvalResult:
     goals_reached: int = 0
     ticks_on_obstacle: int = 0
     ticks_at_border: int = 0
-    collisions: int = 0
+    collisions: int = 0  # ticks touching another vehicle
+    contacts: int = 0  # distinct contacts (one lasting several ticks counts once)
     total_reward: float = 0.0
     frames: list[np.ndarray] = field(default_factory=list, repr=False)
 
@@ -98,6 +99,7 @@ def greedy_rollout(
     try:
         for episode in range(episodes):
             obs, _ = env.reset(seed=seed + episode)
+            contacts = 0  # the env counts the episode's contacts in info["collisions"]
             for t in range(ticks):
                 obs, reward, terminated, truncated, info = env.step(policy(obs))
                 result.ticks += 1
@@ -106,10 +108,12 @@ def greedy_rollout(
                 result.ticks_on_obstacle += bool(info["on_obstacle"])
                 result.ticks_at_border += bool(info["at_border"])
                 result.collisions += bool(info.get("collision", False))
+                contacts = int(info.get("collisions", 0))
                 if record_every and t % record_every == 0:
                     result.frames.append(env.render())
                 if terminated or truncated:
                     break
+            result.contacts += contacts
     finally:
         if own_env:
             env.close()
