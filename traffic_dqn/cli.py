@@ -4,6 +4,8 @@
     traffic-dqn evaluate BRAIN [--env BACKEND:WORLD] [--episodes N] [--ticks T] [--video F]
     traffic-dqn compare RUN [RUN ...] [-o curves.png]
     traffic-dqn app [--map NAME|FILE] [--brain FILE] [--recipe NAME] [--save-dir DIR]
+    traffic-dqn transfer BRAIN --to SCENARIO [--finetune TICKS] [--recipe R] [--seed N]
+    traffic-dqn sand-map SCENARIO -o FILE.png
     traffic-dqn recipes
 
 Every user mistake (a typo in a recipe, a missing map, a corrupt brain) ends with one line saying
@@ -107,6 +109,62 @@ def cmd_app(args: argparse.Namespace) -> int:
                   screenshot=args.screenshot)
 
 
+def cmd_transfer(args: argparse.Namespace) -> int:
+    from traffic_dqn.training.brain import load_brain
+    from traffic_dqn.training.transfer import (
+        count_lines,
+        evaluate_run,
+        finetune,
+        resolve_brain,
+        short_label,
+        transfer_recipe,
+        zero_shot,
+    )
+
+    path = resolve_brain(args.brain)
+    brain = load_brain(path)
+    recipe = transfer_recipe(brain, args.to, args.recipe, list(args.set or []), args.seed,
+                             args.finetune or None)
+    shot = zero_shot(path, recipe, ticks=args.ticks, episodes=args.episodes, seed=recipe.seed)
+    heading = recipe.env.get("heading_to")
+    print(f"brain {args.brain} (trained {brain['tick']:,} ticks on "
+          f"{short_label(brain.get('env', '?'))}) on {shot.spec.label}"
+          + (f" (heading_to={heading})" if heading else "")
+          + f", zero-shot, greedy, {args.episodes} episode(s) of up to {args.ticks:,} ticks:")
+    print("\n".join(count_lines(shot.result)))
+    if not args.finetune:
+        return 0
+    run_dir = (args.runs_dir / args.name) if args.name else _free_run_dir(args.runs_dir,
+                                                                          recipe.name)
+    print(f"fine-tuning {args.finetune:,} ticks with recipe {recipe.name!r} in {run_dir}")
+    new_brain = finetune(shot, recipe, run_dir)
+    after = evaluate_run(new_brain, recipe, ticks=args.ticks, episodes=args.episodes,
+                         seed=recipe.seed)
+    print("after fine-tuning, greedy, the same episode(s):")
+    print("\n".join(count_lines(after)))
+    print(f"brain: {new_brain}\norigin: {run_dir / 'origin.toml'}\n"
+          f"curve: {run_dir / 'reward_curve.png'}")
+    return 0
+
+
+def cmd_sand_map(args: argparse.Namespace) -> int:
+    from traffic_dqn.sumo_env.sand_map import scenario_sand_map
+    from traffic_dqn.training.recipe import to_toml
+
+    scenario = args.scenario.removeprefix("sumo:")
+    found = scenario_sand_map(scenario)
+    path = found.save(args.output)
+    width, height = found.sand.shape
+    print(f"sand map of {found.scenario}: {width} x {height} cells at {found.cell_size} m a cell, "
+          f"{100 * found.road_share:.1f} % road -> {path}")
+    print("train on it with this [env] table (goals A and B and the start as in SUMO):\n")
+    print(to_toml({"env": found.env_table(path)}).strip())
+    keys = found.env_keys()
+    sets = " ".join(f'--set "env.{k}={v}"' for k, v in keys.items())
+    print(f"\nfor example: traffic-dqn train task1_default --set env.map={path} {sets}")
+    return 0
+
+
 def cmd_recipes(args: argparse.Namespace) -> int:
     from traffic_dqn.training.recipe import RECIPE_DIR
 
@@ -161,6 +219,32 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--ticks", type=int, help="stop after N ticks, trained as fast as it goes")
     p.add_argument("--screenshot", help="write the window as a PNG when the app stops")
     p.set_defaults(func=cmd_app)
+
+    p = sub.add_parser("transfer", help="drive a brain in another backend (zero-shot), "
+                       "then optionally train it on there")
+    p.add_argument("brain", help="a brain.pt file or a run folder")
+    p.add_argument("--to", required=True, metavar="SCENARIO",
+                   help="BACKEND:WORLD (sumo:grid, highway:highway, sand:task2) or a bare SUMO "
+                   "scenario: a name, a scenario .toml or a .net.xml")
+    p.add_argument("--finetune", type=int, default=0, metavar="TICKS",
+                   help="then train this many ticks there, in a new run folder (default: 0)")
+    p.add_argument("--recipe", help="the recipe to drive and train with (default by backend: "
+                   "sumo_grid_default, highway_default, task1_default)")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a recipe key, e.g. --set env.heading_to=route (repeatable)")
+    p.add_argument("--seed", type=int, help="the training seed and the first episode's seed")
+    p.add_argument("--episodes", type=int, default=1)
+    p.add_argument("--ticks", type=int, default=5000, help="ticks per episode at most")
+    p.add_argument("--name", help="run folder name under --runs-dir (default: the recipe's "
+                   "name with _from_<source>)")
+    p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
+    p.set_defaults(func=cmd_transfer)
+
+    p = sub.add_parser("sand-map", help="a SUMO network as a sand map (road = drivable area)")
+    p.add_argument("scenario", help="a SUMO scenario: a name (grid), sumo:NAME, a scenario "
+                   ".toml or a .net.xml")
+    p.add_argument("-o", "--output", required=True, help="the map file to write (.png or .npy)")
+    p.set_defaults(func=cmd_sand_map)
 
     p = sub.add_parser("recipes", help="list the recipes in train/")
     p.set_defaults(func=cmd_recipes)

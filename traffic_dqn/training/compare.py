@@ -1,8 +1,11 @@
 """Overlay the score curves of several runs, from any backends, on one figure.
 
 Runs of the same recipe (same name, env and preset, other seeds) are drawn as one curve: the mean
-across seeds with a band from the lowest to the highest. The figure has two panels, score against
-ticks and against simulated seconds; the numbers behind it go to a CSV beside it.
+across seeds with a band from the lowest to the highest. Each curve is labelled by its recipe, its
+backend and world (map or scenario), its preset and, for a run that started from another brain
+(``traffic-dqn transfer``), where that brain trained and for how long. The figure has two
+panels, score against ticks and against simulated seconds; the numbers behind it go to a CSV
+beside it.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ from traffic_dqn.io import atomic_path, atomic_write_text
 from traffic_dqn.training.envs import parse_env_table
 from traffic_dqn.training.metrics import read_csv
 from traffic_dqn.training.trainer import recipe_of_run
+from traffic_dqn.training.transfer import short_label
 
 X_AXES = (("tick", "tick (all cars)"), ("time/sim_seconds", "simulated seconds per car"))
 GRID_POINTS = 200
@@ -34,18 +38,21 @@ def _load_run(run_dir: Path) -> tuple[str, list[dict[str, float]]]:
         raise ConfigError(f"run {run_dir} has no metrics (metrics.csv missing or empty): "
                           f"train it first, or leave it out")
     spec = parse_env_table(recipe.env)
-    origin = "" if not _origin(run_dir) else f" from {_origin(run_dir)}"
-    return f"{recipe.name} [{spec.label}, {recipe.preset}{origin}]", rows
+    return f"{recipe.name} [{short_label(spec.label)}, {recipe.preset}{_origin(run_dir)}]", rows
 
 
 def _origin(run_dir: Path) -> str:
+    """``, from ENV after N ticks`` for a run that started from another brain, else ``""``."""
     from traffic_dqn.training.brain import load_brain
 
     brain_path = run_dir / "brain.pt"
     if not brain_path.is_file():
         return ""
     origin = load_brain(brain_path).get("origin") or {}
-    return origin.get("env", "")
+    if not origin.get("env"):
+        return ""
+    after = f" after {origin['tick']:,} ticks" if isinstance(origin.get("tick"), int) else ""
+    return f", from {short_label(origin['env'])}{after}"
 
 
 def curves(runs: list[Path]) -> dict[str, dict[str, np.ndarray]]:
