@@ -1,0 +1,236 @@
+"""Sand to SUMO: the sand map of a network, the sand env's goal and start options, ``transfer``
+(zero-shot and fine-tuned) and ``compare`` across backends, with real SUMO on tiny budgets.
+
+libsumo runs one simulation per process: every step here closes its SumoEnv before the next one
+opens (the fine-tune runs its SUMO in this process with ``collector.workers = 1``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import io
+import math
+import tomllib
+
+import numpy as np
+import pytest
+import sumolib
+
+from traffic_dqn.cli import main
+from traffic_dqn.config import ConfigError
+from traffic_dqn.sand_env.env import SandEnv
+from traffic_dqn.sand_env.maps import MapError, load_map, save_map
+from traffic_dqn.sumo_env.sand_map import scenario_sand_map
+from traffic_dqn.sumo_env.scenario import load_scenario
+from traffic_dqn.training.brain import BrainError, load_brain, save_brain
+from traffic_dqn.training.transfer import parse_target, transfer_recipe, zero_shot
+
+QUIET = ["--set", "logger.progress=false"]
+#: SUMO kept small: few cars, a short warm-up, one car in this process
+LIGHT_SUMO = ["--set", "env.vehicles=10", "--set", "env.warmup_s=2.0",
+              "--set", "collector.workers=1", "--set", "collector.frames_per_batch=1",
+              "--set", "optim.updates_per_batch=1", "--set", "buffer.learning_starts=10",
+              "--set", "logger.log_every=20"]
+
+
+@pytest.fixture(scope="module")
+def grid_map():
+    return scenario_sand_map("grid")
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory, grid_map):
+    """A tiny sand brain trained on the grid's sand map (``runs/sand``), then transferred to SUMO
+    and fine-tuned there: (runs folder, map path, what ``transfer`` printed)."""
+    runs = tmp_path_factory.mktemp("runs")
+    map_path = grid_map.save(runs / "grid.png")
+    sets = [item for key, value in grid_map.env_keys().items()
+            for item in ("--set", f"env.{key}={value}")]
+    assert main(["train", "task1_faithful", "--set", f"env.map={map_path}", *sets,
+                 "--set", "total_ticks=150", *QUIET, "--runs-dir", str(runs),
+                 "--name", "sand"]) == 0
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        assert main(["transfer", str(runs / "sand"), "--to", "grid", "--ticks", "60",
+                     "--finetune", "60", "--seed", "3", *QUIET, *LIGHT_SUMO,
+                     "--runs-dir", str(runs)]) == 0
+    return runs, map_path, printed.getvalue()
+
+
+# --- the sand map of a SUMO network ------------------------------------------------------------
+def test_the_sand_map_has_road_on_every_lane_and_sand_between_the_streets(grid_map):
+    net = sumolib.net.readNet(load_scenario("grid").values["network"])
+    ox, oy = grid_map.origin
+    size = grid_map.cell_size
+
+    def cell(x_m, y_m):
+        return int((x_m - ox) / size), int((y_m - oy) / size)
+
+    lane_points = [p for edge in net.getEdges() for lane in edge.getLanes()
+                   for p in lane.getShape()]
+    assert len(lane_points) > 50
+    for x_m, y_m in lane_points:  # read independently of the raster, from the network itself
+        assert grid_map.sand[cell(x_m, y_m)] == 0, (x_m, y_m)
+    # the grid's blocks are 100 m apart: their middles, and the border margin, are sand
+    for bx in (50.0, 150.0, 250.0):
+        for by in (50.0, 150.0, 250.0):
+            assert grid_map.sand[cell(bx, by)] == 1
+    assert grid_map.sand[cell(ox + 1.0, oy + 1.0)] == 1
+    assert 0.1 < grid_map.road_share < 0.5
+
+
+def test_the_sand_map_carries_the_scenarios_goals_and_start(grid_map):
+    # the scenario file: A = (0, 300) m, B = (300, 0) m
+    ox, oy = grid_map.origin
+    assert grid_map.goal_a == pytest.approx(((0 - ox) / 0.25, (300 - oy) / 0.25))
+    assert grid_map.goal_b == pytest.approx(((300 - ox) / 0.25, (0 - oy) / 0.25))
+    x, y, heading = grid_map.start
+    assert grid_map.sand[int(x), int(y)] == 0  # on the road
+    assert math.hypot(x - grid_map.goal_b[0], y - grid_map.goal_b[1]) < 200  # near B
+    assert heading % 90 == pytest.approx(0, abs=1)  # along a street of the grid
+    env = SandEnv(grid_map.sand, **grid_map.env_keys())
+    _, info = env.reset(seed=0)
+    assert (info["goal_x"], info["goal_y"]) == pytest.approx(grid_map.goal_a)
+    assert (info["x"], info["y"]) == pytest.approx((x, y), abs=0.01)
+    assert not info["on_obstacle"]
+
+
+def test_sand_map_command_writes_a_map_the_sand_env_reads_at_its_size(tmp_path, capsys,
+                                                                      grid_map):
+    out = tmp_path / "grid.png"
+    assert main(["sand-map", "sumo:grid", "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "1424 x 1424 cells" in printed and "goal_a = [" in printed and "start = [" in printed
+    np.testing.assert_array_equal(load_map(out, None, None), grid_map.sand)
+    env = SandEnv(str(out))
+    assert (env.world_width, env.world_height) == grid_map.sand.shape
+    with pytest.raises(MapError, match="expected 800 x 600"):
+        load_map(out)  # the library default stays strict
+
+
+# --- the sand env's goal and start options -----------------------------------------------------
+def test_goal_and_start_options_move_the_task_and_default_to_the_corners():
+    sand = np.zeros((300, 200), dtype=np.uint8)
+    default = SandEnv(sand)
+    assert (default.goal_a, default.goal_b) == ((10.0, 190.0), (290.0, 10.0))
+    _, info = default.reset(seed=0)
+    assert (info["x"], info["y"], info["heading"]) == (150.0, 100.0, 0.0)
+
+    env = SandEnv(sand, goal_a=[40, 150], goal_b=[250, 30], start=[60, 140, 450])
+    _, info = env.reset(seed=0)
+    assert (info["goal_x"], info["goal_y"]) == (40.0, 150.0)
+    assert (info["x"], info["y"], info["heading"]) == (60.0, 140.0, 90.0)
+    # A is within flip_distance: the first tick reaches it and the goal becomes B
+    _, _, _, _, info = env.step(0)
+    assert info["goal_reached"] and (info["goal_x"], info["goal_y"]) == (250.0, 30.0)
+    _, info = env.reset(options={"random_start": True})
+    assert (info["x"], info["y"]) != (60.0, 140.0)  # random_start overrides start
+
+
+@pytest.mark.parametrize("key, value", [("goal_a", [400, 10]), ("goal_b", [10, -1]),
+                                        ("start", [10, 500, 0])])
+def test_goals_and_start_off_the_map_are_refused(key, value):
+    with pytest.raises(ConfigError, match=f"{key} = .* lies off the 300 x 200 map"):
+        SandEnv(np.zeros((300, 200), dtype=np.uint8), **{key: value})
+
+
+def test_a_map_file_of_another_size_loads_and_renders_at_its_size(tmp_path):
+    sand = np.zeros((1000, 700), dtype=np.uint8)
+    sand[:, :50] = 1
+    path = save_map(sand, tmp_path / "wide.png")
+    env = SandEnv(str(path), render_mode="rgb_array", start=[500, 350, 0])
+    env.reset(seed=0)
+    assert env.sand.shape == (1000, 700)
+    assert env.render().shape == (700, 1000, 3)
+    assert env.goal_b == (990.0, 10.0)
+    env.close()
+
+
+# --- transfer ------------------------------------------------------------------------------------
+def test_targets_name_a_backend_or_a_bare_sumo_scenario():
+    assert parse_target("grid") == ("sumo", "grid")
+    assert parse_target("sumo:roundabout") == ("sumo", "roundabout")
+    assert parse_target("sand:task2") == ("sand", "task2")
+    assert parse_target("highway:highway") == ("highway", "highway")
+    assert parse_target("nets/city.net.xml") == ("sumo", "nets/city.net.xml")
+    with pytest.raises(ConfigError, match="name the world"):
+        parse_target("sumo:")
+
+
+def test_a_sand_brain_steers_by_the_goal_in_sumo_unless_told_otherwise(study):
+    runs = study[0]
+    brain = load_brain(runs / "sand" / "brain.pt")
+    recipe = transfer_recipe(brain, "grid")
+    assert recipe.env["backend"] == "sumo" and recipe.env["scenario"] == "grid"
+    assert recipe.env["heading_to"] == "goal"
+    assert recipe.agent.hidden == tuple(brain["hidden"])
+    assert transfer_recipe(brain, "grid", overrides=["env.heading_to=route"]).env[
+        "heading_to"] == "route"
+    with pytest.raises(ConfigError, match="trains on backend 'sand'"):
+        transfer_recipe(brain, "sumo:grid", recipe="task1_default")
+
+
+def test_transfer_drives_zero_shot_then_fine_tunes_and_records_the_origin(study):
+    runs, map_path, out = study
+    source = runs / "sand" / "brain.pt"
+    assert "on sumo:grid (heading_to=goal), zero-shot" in out
+    assert "after fine-tuning" in out
+    for line in ("goals reached", "on obstacle", "at a border", "collisions", "mean reward"):
+        assert out.count(line) == 2, line
+    run = runs / "sumo_grid_default_from_sand_grid"
+    brain = load_brain(run / "brain.pt")
+    assert brain["tick"] == 60 and brain["env"] == "sumo:grid"
+    assert brain["origin"] == {"brain": str(source.resolve()), "env": f"sand:{map_path}",
+                               "tick": 150, "recipe": "task1_faithful"}
+    origin = tomllib.loads((run / "origin.toml").read_text())
+    assert origin["brain"] == str(source.resolve()) and origin["tick"] == 150
+    assert origin["target"] == "sumo:grid" and origin["zero_shot"]["ticks"] == 60
+    config = tomllib.loads((run / "config.toml").read_text())
+    assert config["seed"] == 3 and config["env"]["heading_to"] == "goal"
+
+
+@pytest.mark.parametrize("to", ["sand:task1", "sumo:grid"])
+@pytest.mark.parametrize("key, size", [("n_inputs", 7), ("n_actions", 4)])
+def test_transfer_refuses_a_brain_of_another_size(study, tmp_path, capsys, to, key, size):
+    brain = load_brain(study[0] / "sand" / "brain.pt")
+    brain = {k: v for k, v in brain.items() if k not in ("format", "version")}
+    odd = save_brain(tmp_path / "odd.pt", {**brain, key: size})
+    assert main(["transfer", str(odd), "--to", to, "--ticks", "10"]) == 2
+    err = capsys.readouterr().err
+    expected = "takes 7 inputs" if key == "n_inputs" else "gives 4 actions"
+    assert expected in err and err.count("\n") == 1
+    with pytest.raises(BrainError, match=expected):
+        zero_shot(odd, transfer_recipe(brain, to), ticks=10)
+
+
+# --- compare across backends ---------------------------------------------------------------------
+def test_compare_overlays_a_sand_run_and_a_transferred_sumo_run(study, tmp_path):
+    runs = study[0]
+    out = tmp_path / "curves.png"
+    assert main(["compare", str(runs / "sand"), str(runs / "sumo_grid_default_from_sand_grid"),
+                 "-o", str(out)]) == 0
+    with open(out.with_suffix(".csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert {row["run"] for row in rows} == {
+        "task1_faithful [sand:grid.png, faithful]",
+        "sumo_grid_default_from_sand_grid [sumo:grid, default, from sand:grid.png after 150 "
+        "ticks]",
+    }
+    # simulated seconds: 1/60 s a tick on sand, SUMO's 0.1 s step
+    ends = {row["run"].split()[0]: float(row["x"]) for row in rows
+            if row["x_axis"] == "time/sim_seconds"}
+    assert ends == {"task1_faithful": pytest.approx(150 / 60),
+                    "sumo_grid_default_from_sand_grid": pytest.approx(60 * 0.1)}
+
+
+def test_compare_refuses_a_transferred_run_without_metrics(study, tmp_path, capsys):
+    runs = study[0]
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    for name in ("config.toml", "origin.toml"):
+        source = runs / "sumo_grid_default_from_sand_grid" / name
+        (empty / name).write_text(source.read_text())
+    assert main(["compare", str(runs / "sand"), str(empty)]) == 2
+    err = capsys.readouterr().err
+    assert "has no metrics" in err and str(empty) in err
