@@ -64,6 +64,16 @@ def test_evaluate_prints_the_counts_and_writes_a_gif(runs, tmp_path, capsys):
         assert image.n_frames == 4
 
 
+def test_evaluate_writes_an_mp4(runs, tmp_path):
+    mp4 = tmp_path / "drive.mp4"
+    assert main(["evaluate", str(runs / "faithful-s0"), "--ticks", "40", "--video", str(mp4),
+                 "--frame-every", "4"]) == 0
+    import imageio.v3 as iio
+
+    frames = iio.imread(mp4)
+    assert frames.shape[0] == 10 and frames.shape[-1] == 3
+
+
 def test_compare_overlays_runs_and_writes_the_numbers(runs, tmp_path):
     out = tmp_path / "curves.png"
     assert main(["compare", str(runs / "faithful-s0"), str(runs / "faithful-s1"),
