@@ -225,3 +225,12 @@ def test_resolved_config_is_written_and_reloads(tmp_path):
     written = tomllib.loads((tmp_path / "run" / "config.toml").read_text())
     assert written["optim"]["lr"] == 0.001 and written["env"]["map"] == "task1"
     assert recipe_module.recipe_from_dict(written).name == "task1_faithful"
+
+
+def test_a_torchrl_logger_gets_every_metric(tmp_path):
+    _train_tiny(tmp_path, "run", 250, extra=["logger.backend=csv", "logger.log_every=100"])
+    scalars = tmp_path / "run" / "logs" / "task1_faithful" / "scalars"
+    logged = {str(p.relative_to(scalars).with_suffix("")) for p in scalars.rglob("*.csv")}
+    assert logged == set(metrics_module.METRIC_COLUMNS) - {"tick"}
+    score_lines = (scalars / "reward" / "score.csv").read_text().splitlines()
+    assert len(score_lines) == 3  # ticks 100, 200 and the last 250

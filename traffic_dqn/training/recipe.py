@@ -110,8 +110,12 @@ class OptimConfig:
 @dataclass(frozen=True)
 class LoggerConfig:
     """``score_window``: the paper's score is the mean of the last 1,000 rewards.
-    ``eval_every``: ticks between greedy evaluations of ``eval_ticks`` ticks (0 = none)."""
+    ``eval_every``: ticks between greedy evaluations of ``eval_ticks`` ticks (0 = none).
+    ``backend``: also send every metric to a TorchRL logger in ``runs/NAME/logs/`` (``csv``,
+    or ``tensorboard``, ``wandb``, ``mlflow`` where those packages are installed); ``metrics.csv``
+    is always written."""
 
+    backend: Literal["none", "csv", "tensorboard", "wandb", "mlflow"] = "none"
     score_window: int = 1000
     log_every: int = 100
     save_every: int = 5000

@@ -25,6 +25,7 @@ from torchrl.data import (
     TensorDictPrioritizedReplayBuffer,
     TensorDictReplayBuffer,
 )
+from torchrl.record.loggers import get_logger
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.io import atomic_write_text
@@ -181,6 +182,11 @@ class Learner:
         self.run_dir.mkdir(parents=True, exist_ok=True)
         atomic_write_text(self.run_dir / "config.toml", to_toml(recipe.to_dict()))
 
+        self.logger = (
+            None if recipe.logger.backend == "none"
+            else get_logger(recipe.logger.backend, logger_name=str(self.run_dir / "logs"),
+                            experiment_name=recipe.name)
+        )
         self.collector = make_collector(recipe, spec, policy, self.env)
         self._batches = iter(self.collector)
         self._cars = recipe.collector.envs * recipe.collector.workers
@@ -247,7 +253,7 @@ class Learner:
         progress, since = self.progress, self._since_row
         rate = (progress.tick - since["tick"]) / max(progress.wall_seconds - since["wall"], 1e-9)
         since.update(tick=progress.tick, wall=progress.wall_seconds)
-        self.metrics.append({
+        row = {
             "tick": progress.tick,
             "time/sim_seconds": progress.sim_seconds,
             "time/wall_seconds": progress.wall_seconds,
@@ -258,8 +264,13 @@ class Learner:
             "task/ticks_on_obstacle": progress.ticks_on_obstacle,
             "task/collisions": progress.collisions,
             "loss/td": float(torch.stack(self._losses).mean()) if self._losses else float("nan"),
-        })
+        }
+        self.metrics.append(row)
         self._losses.clear()
+        if self.logger is not None:
+            for name, value in row.items():
+                if name != "tick":
+                    self.logger.log_scalar(name, value, step=progress.tick)
 
     def evaluate(self) -> EvalResult:
         shared_env = _shared_gym_env(self.env)
@@ -267,7 +278,12 @@ class Learner:
                                 seed=self.recipe.seed, env=shared_env)
         if shared_env is not None:
             self.collector.reset()  # the evaluation drove the collector's own car
-        self.evals.append(result.row(self.progress.tick))
+        row = result.row(self.progress.tick)
+        self.evals.append(row)
+        if self.logger is not None:
+            for name, value in row.items():
+                if name != "tick":
+                    self.logger.log_scalar(name, value, step=self.progress.tick)
         if self.on_eval is not None and self.on_eval(self.progress.tick, result):
             self.stopped = True
         return result
