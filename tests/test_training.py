@@ -234,3 +234,21 @@ def test_a_torchrl_logger_gets_every_metric(tmp_path):
     assert logged == set(metrics_module.METRIC_COLUMNS) - {"tick"}
     score_lines = (scalars / "reward" / "score.csv").read_text().splitlines()
     assert len(score_lines) == 3  # ticks 100, 200 and the last 250
+
+
+def test_evaluations_use_the_env_eval_table(tmp_path):
+    recipe = load_recipe("task1_faithful", [*QUIET, "total_ticks=200", "env.max_ticks=50",
+                                            "env.random_start=true"])
+    table = {**recipe.env, "eval": {"max_ticks": 0, "random_start": False}}
+    recipe = recipe_module.recipe_from_dict({**recipe.to_dict(), "env": table})
+    spec = parse_env_table(recipe.env).for_evaluation()
+    assert spec.kwargs == {"max_ticks": 0, "random_start": False}
+    seen = []
+    recipe = recipe_module.recipe_from_dict(
+        {**recipe.to_dict(), "logger": {"eval_every": 100, "eval_ticks": 300, "progress": False}})
+    train(recipe, tmp_path / "run", on_eval=lambda tick, result: seen.append(result.ticks))
+    assert seen == [300, 300]  # not cut at the training episodes' 50 ticks
+    written = tomllib.loads((tmp_path / "run" / "config.toml").read_text())
+    assert written["env"]["eval"] == {"max_ticks": 0, "random_start": False}
+    with pytest.raises(ConfigError, match="cannot change 'map'"):
+        parse_env_table({"map": "task1", "eval": {"map": "task2"}})

@@ -49,11 +49,19 @@ SAND_SECONDS_PER_TICK = 1 / 60  # the original's clock
 
 @dataclasses.dataclass(frozen=True)
 class EnvSpec:
-    """Which backend and world, and the env's own keyword arguments (checked by the env)."""
+    """Which backend and world, and the env's own keyword arguments (checked by the env).
+
+    ``eval_kwargs`` override ``kwargs`` for greedy evaluations (``[env.eval]`` in a recipe), so a
+    recipe can train with random starts and short episodes and still be judged on the task.
+    """
 
     backend: str
     world: str
     kwargs: dict[str, Any]
+    eval_kwargs: dict[str, Any] = dataclasses.field(default_factory=dict)
+
+    def for_evaluation(self) -> EnvSpec:
+        return EnvSpec(self.backend, self.world, {**self.kwargs, **self.eval_kwargs})
 
     @property
     def gym_id(self) -> str:
@@ -71,8 +79,12 @@ class EnvSpec:
 
 
 def parse_env_table(table: dict[str, Any]) -> EnvSpec:
-    """``[env]`` of a recipe: ``backend``, the world (``map`` or ``scenario``), env keys."""
+    """``[env]`` of a recipe: ``backend``, the world (``map`` or ``scenario``), env keys, and an
+    optional ``[env.eval]`` table of env keys that differ in evaluations."""
     table = dict(table)
+    eval_kwargs = table.pop("eval", {})
+    if not isinstance(eval_kwargs, dict):
+        raise ConfigError("[env] eval must be a table of env keys, e.g. [env.eval] max_ticks = 0")
     backend = table.pop("backend", "sand")
     if backend not in BACKENDS:
         close = difflib.get_close_matches(str(backend), BACKENDS, n=1)
@@ -92,7 +104,11 @@ def parse_env_table(table: dict[str, Any]) -> EnvSpec:
         raise ConfigError(f"[env] needs {world_key!r} for backend {backend!r}")
     world = table.pop(world_key)
     table.pop("render_mode", None)
-    return EnvSpec(backend, str(world), table)
+    reserved = {"backend", world_key, "render_mode"} & set(eval_kwargs)
+    if reserved:
+        raise ConfigError(f"[env.eval] cannot change {sorted(reserved)[0]!r}: evaluations drive "
+                          f"in the training world")
+    return EnvSpec(backend, str(world), table, dict(eval_kwargs))
 
 
 class DrivingBatchEnv(EnvBase):

@@ -17,12 +17,12 @@ def resolve_brain_path(path: str | os.PathLike) -> Path:
 
 
 def brain_env_spec(brain: dict, env: str | None) -> EnvSpec:
-    """The env a brain trained in, or ``BACKEND:WORLD`` (e.g. ``sand:task2``) instead."""
+    """The env a brain trained in (as its recipe evaluates it), or ``BACKEND:WORLD`` instead."""
     trained = parse_env_table(brain["recipe"]["env"]) if "recipe" in brain else None
     if env is None:
         if trained is None:
             raise ValueError("the brain does not record its env: pass --env BACKEND:WORLD")
-        return trained
+        return trained.for_evaluation()
     backend, _, world = env.partition(":")
     if not world:
         backend, world = "sand", backend

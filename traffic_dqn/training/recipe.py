@@ -215,7 +215,7 @@ def load_recipe(spec: str | Path, overrides: list[str] = ()) -> Recipe:
 
 
 def to_toml(data: dict[str, Any]) -> str:
-    """Write a recipe mapping back as TOML (scalars, lists and one level of tables)."""
+    """Write a recipe mapping back as TOML (scalars, lists and nested tables)."""
 
     def value(v: Any) -> str:
         if isinstance(v, bool):
@@ -226,9 +226,12 @@ def to_toml(data: dict[str, Any]) -> str:
             return "[" + ", ".join(value(x) for x in v) + "]"
         return repr(v)
 
-    lines = [f"{k} = {value(v)}" for k, v in data.items() if not isinstance(v, dict)]
-    for k, v in data.items():
-        if isinstance(v, dict):
-            lines.append(f"\n[{k}]")
-            lines += [f"{kk} = {value(vv)}" for kk, vv in v.items() if not isinstance(vv, dict)]
-    return "\n".join(lines) + "\n"
+    def table(prefix: str, items: dict[str, Any]) -> list[str]:
+        lines = [f"{k} = {value(v)}" for k, v in items.items() if not isinstance(v, dict)]
+        for k, v in items.items():
+            if isinstance(v, dict):
+                name = f"{prefix}.{k}" if prefix else k
+                lines += [f"\n[{name}]", *table(name, v)]
+        return lines
+
+    return "\n".join(table("", data)) + "\n"

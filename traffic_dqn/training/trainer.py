@@ -274,7 +274,8 @@ class Learner:
 
     def evaluate(self) -> EvalResult:
         shared_env = _shared_gym_env(self.env)
-        result = greedy_rollout(self.qnet, self.spec, self.recipe.logger.eval_ticks,
+        result = greedy_rollout(self.qnet, self.spec.for_evaluation(),
+                                self.recipe.logger.eval_ticks,
                                 seed=self.recipe.seed, env=shared_env)
         if shared_env is not None:
             self.collector.reset()  # the evaluation drove the collector's own car
