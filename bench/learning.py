@@ -5,8 +5,8 @@ ticks, evaluates the greedy policy (learning off, 5,000 ticks). It reports
 
 * ``pass@``: the tick at which the policy has passed three evaluations in a row (a pass: the goal
   reached at least 10 times, under 2 % of ticks on sand or at a border), or ``-`` within the budget,
-* ``0.08@``: the tick at which the paper's score (mean of the last 1,000 rewards) first reaches
-  0.08,
+* ``0.08@``: the tick at which the paper's score (mean of the last 1,000 rewards, once 1,000
+  rewards are in) first reaches 0.08,
 * ``final``: the score at the end, and training ticks per second (evaluation excluded).
 
 Ticks are summed over all cars. Runs stop early once both figures are known.
@@ -26,14 +26,14 @@ import time
 from pathlib import Path
 
 PASSES_IN_A_ROW = 3
+SCORE_MARK = 0.08
 
 
 def run_one(job: tuple[str, str, int, int, list[str]]) -> dict:
     import torch
 
-    from traffic_dqn.training.metrics import read_csv
     from traffic_dqn.training.recipe import load_recipe
-    from traffic_dqn.training.trainer import train
+    from traffic_dqn.training.trainer import Learner
 
     task, preset, seed, budget, extra = job
     torch.set_num_threads(1)
@@ -41,7 +41,7 @@ def run_one(job: tuple[str, str, int, int, list[str]]) -> dict:
                  "logger.eval_ticks=5000", "logger.progress=false", "logger.log_every=100",
                  "logger.save_every=1000000000", *extra]
     recipe = load_recipe(f"{task}_{preset}", overrides)
-    state = {"streak": 0, "passed_at": None}
+    state = {"streak": 0, "passed_at": None, "score_at": None}
 
     def on_eval(tick, result) -> bool:
         state["streak"] = state["streak"] + 1 if result.passed else 0
@@ -51,15 +51,22 @@ def run_one(job: tuple[str, str, int, int, list[str]]) -> dict:
 
     with tempfile.TemporaryDirectory() as tmp:
         started = time.perf_counter()
-        train(recipe, Path(tmp) / "run", on_eval=on_eval)
+        learner = Learner(recipe, Path(tmp) / "run", on_eval=on_eval)
+        while not learner.done:
+            learner.step()
+            if state["score_at"] is None and learner.window.score() >= SCORE_MARK \
+                    and learner.window.filled == learner.window.size:
+                state["score_at"] = learner.progress.tick
+            if state["passed_at"] is not None and state["score_at"] is not None:
+                break  # both figures known
+        learner.close()
         elapsed = time.perf_counter() - started
-        rows = read_csv(Path(tmp) / "run" / "metrics.csv")
-    reached = next((r["tick"] for r in rows if r["reward/score"] >= 0.08), None)
+        last = learner.metrics.rows[-1]
     return {
         "task": task, "preset": preset, "seed": seed,
-        "passed_at": state["passed_at"], "score_0.08_at": reached,
-        "final_score": rows[-1]["reward/score"], "ticks": rows[-1]["tick"],
-        "train_ticks_per_s": rows[-1]["tick"] / max(rows[-1]["time/wall_seconds"], 1e-9),
+        "passed_at": state["passed_at"], "score_0.08_at": state["score_at"],
+        "final_score": last["reward/score"], "ticks": last["tick"],
+        "train_ticks_per_s": last["tick"] / max(last["time/wall_seconds"], 1e-9),
         "elapsed_s": elapsed,
     }
 
