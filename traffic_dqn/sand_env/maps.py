@@ -45,13 +45,14 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
-import tomllib
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
 from PIL import Image
+
+from traffic_dqn.config import read_toml
+from traffic_dqn.io import atomic_path
 
 __all__ = [
     "BRUSH",
@@ -184,29 +185,16 @@ def save_map(sand: np.ndarray, path: str | os.PathLike[str]) -> Path:
         raise MapError(f"{path}: cannot save a map as {suffix or 'no suffix'!r}; use .png or .npy")
     _check_sand_values(np.asarray(sand), path, expected_shape=None)
     sand = np.asarray(sand).astype(np.uint8)
-    temp_path = None
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(
-            dir=path.parent, prefix=f".{path.name}.", suffix=".tmp", delete=False
-        ) as temp:
-            temp_path = Path(temp.name)
+        with atomic_path(path) as temp:
             if suffix == ".png":
                 _sand_to_image(sand).save(temp, format="PNG")
             else:
                 np.save(temp, sand, allow_pickle=False)
-            temp.flush()
-            os.fsync(temp.fileno())
-        # tempfile creates the file private (0600); a map is ordinary data.
-        temp_path.chmod(0o644)
-        os.replace(temp_path, path)
     except OSError as error:
         raise MapError(
             f"{path}: cannot write the map ({error}); check that the folder is writable"
         ) from None
-    finally:
-        if temp_path is not None:
-            temp_path.unlink(missing_ok=True)
     return path
 
 
@@ -277,15 +265,7 @@ def _check_sand_values(
 
 
 def _load_stroke_source(path: Path, width: int, height: int) -> np.ndarray:
-    try:
-        with path.open("rb") as file:
-            source = tomllib.load(file)
-    except FileNotFoundError:
-        raise MapError(f"{path}: map file not found; check the path") from None
-    except OSError as error:
-        raise MapError(f"{path}: cannot read the stroke source ({error})") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
-        raise MapError(f"{path}: not valid TOML ({error}); fix the syntax there") from None
+    source = read_toml(path, "map stroke source", MapError)
 
     _check_keys(source, SOURCE_KEYS, path, "the file")
     source_width = _positive_int(source, "width", DEFAULT_WIDTH, path, "the file")

@@ -16,12 +16,11 @@ import functools
 import importlib.resources
 import signal
 import subprocess
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from traffic_dqn.config import ConfigError, from_dict
+from traffic_dqn.config import ConfigError, from_dict, read_toml
 
 
 class SumoError(RuntimeError):
@@ -114,12 +113,7 @@ def load_scenario(scenario: str | Path) -> ScenarioSource:
 
 
 def _read_toml(path: Path) -> dict[str, Any]:
-    try:
-        values = tomllib.loads(path.read_text())
-    except (OSError, UnicodeDecodeError) as err:
-        raise ConfigError(f"cannot read scenario file {path}: {err}") from None
-    except tomllib.TOMLDecodeError as err:
-        raise ConfigError(f"scenario file {path} is not valid TOML: {err}") from None
+    values = read_toml(path, "scenario file")
     from_dict(SumoConfig, values, str(path))  # unknown keys and bad values name the file
     if not values.get("network"):
         raise ConfigError(f"scenario file {path} must set network = \"<file>.net.xml\"")

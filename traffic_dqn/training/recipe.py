@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from traffic_dqn.config import ConfigError, from_dict, to_dict, unknown_key_message
+from traffic_dqn.config import ConfigError, from_dict, read_toml, to_dict, unknown_key_message
 
 RECIPE_DIR = Path(__file__).resolve().parents[2] / "train"
 
@@ -204,12 +204,7 @@ def resolve_recipe_path(spec: str | Path) -> Path:
 
 def load_recipe(spec: str | Path, overrides: list[str] = ()) -> Recipe:
     path = resolve_recipe_path(spec)
-    try:
-        data = tomllib.loads(path.read_text())
-    except (OSError, UnicodeDecodeError) as err:
-        raise ConfigError(f"cannot read recipe {path}: {err}") from None
-    except tomllib.TOMLDecodeError as err:
-        raise ConfigError(f"recipe {path} is not valid TOML: {err}") from None
+    data = read_toml(path, "recipe")
     data = apply_overrides(data, list(overrides))
     return recipe_from_dict(data, where=path.name)
 

@@ -27,7 +27,7 @@ from torchrl.data import (
 )
 from torchrl.record.loggers import get_logger
 
-from traffic_dqn.config import ConfigError
+from traffic_dqn.config import ConfigError, read_toml
 from traffic_dqn.io import atomic_write_text
 from traffic_dqn.training.agent import make_actor, make_exploring_policy, make_loss, make_qnet
 from traffic_dqn.training.brain import (
@@ -402,9 +402,7 @@ def _progress_bar(recipe: Recipe, start: int):
 
 def recipe_of_run(run_dir: str | Path) -> Recipe:
     """The resolved recipe a run was started with (its ``config.toml``)."""
-    import tomllib
-
     path = Path(run_dir) / "config.toml"
     if not path.is_file():
         raise ConfigError(f"{run_dir} is not a run folder: it has no config.toml")
-    return recipe_from_dict(tomllib.loads(path.read_text()), where=str(path))
+    return recipe_from_dict(read_toml(path, "run config"), where=str(path))
