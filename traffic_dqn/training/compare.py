@@ -102,12 +102,15 @@ def compare_runs(runs: list[Path], figure_path: Path) -> tuple[Path, Path]:
         ax.set_xlabel(x_label)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("score: mean of the last 1,000 rewards")
-    axes[0].legend(loc="lower right", fontsize=8)
+    # under the panels: labels that name an origin are long, and no corner of a panel is free
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
+               frameon=False)
     fig.suptitle("score curves (mean across seeds, band = lowest to highest)")
     fig.tight_layout()
     figure_path = Path(figure_path)
     with atomic_path(figure_path) as tmp:
-        fig.savefig(tmp, format="png", dpi=110)
+        fig.savefig(tmp, format="png", dpi=110, bbox_inches="tight")
     plt.close(fig)
 
     buffer = io.StringIO()
