@@ -161,7 +161,10 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
     print(to_toml({"env": found.env_table(path)}).strip())
     keys = found.env_keys()
     sets = " ".join(f'--set "env.{k}={v}"' for k, v in keys.items())
-    print(f"\nfor example: traffic-dqn train task1_default --set env.map={path} {sets}")
+    # the training of sumo_grid_default (two cars, 2,000-tick episodes): bench/transfer_study.py
+    print(f"\nfor example: traffic-dqn train task1_default --set env.map={path} {sets} "
+          "--set env.max_ticks=2000 --set collector.envs=2 --set collector.frames_per_batch=2 "
+          "--set optim.updates_per_batch=2")
     return 0
 
 
