@@ -11,7 +11,11 @@ import contextlib
 import csv
 import io
 import math
+import os
+import subprocess
+import sys
 import tomllib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -26,6 +30,7 @@ from traffic_dqn.sumo_env.scenario import load_scenario
 from traffic_dqn.training.brain import BrainError, load_brain, save_brain
 from traffic_dqn.training.transfer import parse_target, transfer_recipe, zero_shot
 
+ROOT = Path(__file__).resolve().parents[1]
 QUIET = ["--set", "logger.progress=false"]
 #: SUMO kept small: few cars, a short warm-up, one car in this process
 LIGHT_SUMO = ["--set", "env.vehicles=10", "--set", "env.warmup_s=2.0",
@@ -234,3 +239,21 @@ def test_compare_refuses_a_transferred_run_without_metrics(study, tmp_path, caps
     assert main(["compare", str(runs / "sand"), str(empty)]) == 2
     err = capsys.readouterr().err
     assert "has no metrics" in err and str(empty) in err
+
+
+# --- the study -----------------------------------------------------------------------------------
+@pytest.mark.slow
+def test_the_transfer_study_runs_end_to_end_on_a_tiny_budget(tmp_path):
+    figure = tmp_path / "study.png"
+    tiny = ["sumo.ticks=200", "sand.ticks=200", "finetune_ticks=100", "seeds=[0]",
+            "eval.ticks=100", f"figure='{figure}'"]
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "bench" / "transfer_study.py"), "--out", str(tmp_path / "out"),
+         *(item for value in tiny for item in ("--set", value))],
+        capture_output=True, text=True, timeout=600, env={**os.environ, "SDL_VIDEODRIVER": "dummy"})
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    for arm in ("(a) scratch in SUMO", "(b) sand, zero-shot in SUMO",
+                "(c) sand, then fine-tuned in SUMO"):
+        assert arm in proc.stdout
+    assert figure.is_file() and figure.with_suffix(".csv").is_file()
+    assert (tmp_path / "out" / "table.md").read_text().startswith("| arm |")
