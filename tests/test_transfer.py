@@ -28,6 +28,7 @@ from traffic_dqn.sand_env.maps import MapError, load_map, save_map
 from traffic_dqn.sumo_env.sand_map import scenario_sand_map
 from traffic_dqn.sumo_env.scenario import load_scenario
 from traffic_dqn.training.brain import BrainError, load_brain, save_brain
+from traffic_dqn.training.recipe import load_recipe
 from traffic_dqn.training.transfer import parse_target, transfer_recipe, zero_shot
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -104,9 +105,16 @@ def test_the_sand_map_carries_the_scenarios_goals_and_start(grid_map):
 def test_sand_map_command_writes_a_map_the_sand_env_reads_at_its_size(tmp_path, capsys,
                                                                       grid_map):
     out = tmp_path / "grid.png"
-    assert main(["sand-map", "sumo:grid", "-o", str(out)]) == 0
+    assert main(["sand-map", "sumo:grid", "-o", str(out), "--recipe-out",
+                 str(tmp_path / "sand.toml")]) == 0
     printed = capsys.readouterr().out
     assert "1424 x 1424 cells" in printed and "goal_a = [" in printed and "start = [" in printed
+    # the recipe: sumo_grid_default's training on the map, its two cars in one process
+    recipe = load_recipe(tmp_path / "sand.toml")
+    assert recipe.env == {"backend": "sand", "map": str(out.resolve()), **grid_map.env_keys(),
+                          "max_ticks": 2000}
+    assert (recipe.collector.envs, recipe.collector.workers) == (2, 1)
+    assert recipe.optim == load_recipe("sumo_grid_default").optim
     np.testing.assert_array_equal(load_map(out, None, None), grid_map.sand)
     env = SandEnv(str(out))
     assert (env.world_width, env.world_height) == grid_map.sand.shape

@@ -5,7 +5,7 @@
     traffic-dqn compare RUN [RUN ...] [-o curves.png]
     traffic-dqn app [--map NAME|FILE] [--brain FILE] [--recipe NAME] [--save-dir DIR]
     traffic-dqn transfer BRAIN --to SCENARIO [--finetune TICKS] [--recipe R] [--seed N]
-    traffic-dqn sand-map SCENARIO -o FILE.png
+    traffic-dqn sand-map SCENARIO -o FILE.png [--recipe-out FILE.toml]
     traffic-dqn recipes
 
 Every user mistake (a typo in a recipe, a missing map, a corrupt brain) ends with one line saying
@@ -148,23 +148,29 @@ def cmd_transfer(args: argparse.Namespace) -> int:
 
 
 def cmd_sand_map(args: argparse.Namespace) -> int:
+    from traffic_dqn.io import atomic_write_text
     from traffic_dqn.sumo_env.sand_map import scenario_sand_map
     from traffic_dqn.training.recipe import to_toml
+    from traffic_dqn.training.transfer import sand_map_recipe
 
     scenario = args.scenario.removeprefix("sumo:")
     found = scenario_sand_map(scenario)
-    path = found.save(args.output)
+    path = found.save(args.output).resolve()
     width, height = found.sand.shape
     print(f"sand map of {found.scenario}: {width} x {height} cells at {found.cell_size} m a cell, "
           f"{100 * found.road_share:.1f} % road -> {path}")
     print("train on it with this [env] table (goals A and B and the start as in SUMO):\n")
     print(to_toml({"env": found.env_table(path)}).strip())
-    keys = found.env_keys()
-    sets = " ".join(f'--set "env.{k}={v}"' for k, v in keys.items())
-    # the training of sumo_grid_default (two cars, 2,000-tick episodes): bench/transfer_study.py
-    print(f"\nfor example: traffic-dqn train task1_default --set env.map={path} {sets} "
-          "--set env.max_ticks=2000 --set collector.envs=2 --set collector.frames_per_batch=2 "
-          "--set optim.updates_per_batch=2")
+    if args.recipe_out:
+        recipe = sand_map_recipe(found, path, args.recipe)
+        out = Path(args.recipe_out)
+        atomic_write_text(out, f"# {recipe.name}: {args.recipe}'s training on the sand map of "
+                          f"{found.scenario} (traffic-dqn sand-map)\n" + to_toml(recipe.to_dict()))
+        print(f"\nrecipe: {out} ({args.recipe}'s training on this map); train it with\n"
+              f"  traffic-dqn train {out}")
+    else:
+        print(f"\nor write a whole recipe with --recipe-out FILE.toml ({args.recipe}'s training "
+              f"on this map, the transfer study's sand arm)")
     return 0
 
 
@@ -247,6 +253,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", help="a SUMO scenario: a name (grid), sumo:NAME, a scenario "
                    ".toml or a .net.xml")
     p.add_argument("-o", "--output", required=True, help="the map file to write (.png or .npy)")
+    p.add_argument("--recipe-out", metavar="FILE.toml",
+                   help="also write a recipe that trains on the map")
+    p.add_argument("--recipe", default="sumo_grid_default",
+                   help="the recipe whose training --recipe-out uses (default: %(default)s)")
     p.set_defaults(func=cmd_sand_map)
 
     p = sub.add_parser("recipes", help="list the recipes in train/")

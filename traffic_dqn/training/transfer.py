@@ -23,18 +23,23 @@ env.heading_to=...`` says otherwise: the input then means what it meant when the
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from traffic_dqn.config import ConfigError
+from traffic_dqn.driving import DrivingConfig
 from traffic_dqn.io import atomic_write_text
 from traffic_dqn.training.agent import make_qnet
 from traffic_dqn.training.brain import check_brain_fits, load_brain, load_qnet_state
 from traffic_dqn.training.envs import BACKENDS, EnvSpec, parse_env_table
 from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
 from traffic_dqn.training.recipe import Recipe, load_recipe, recipe_from_dict, to_toml
+
+if TYPE_CHECKING:
+    from traffic_dqn.sumo_env.sand_map import ScenarioSandMap
 
 #: the recipe a transfer to each backend trains with, unless ``--recipe`` names another
 DEFAULT_RECIPES = {"sumo": "sumo_grid_default", "highway": "highway_default",
@@ -114,7 +119,7 @@ def zero_shot(brain_path: str | os.PathLike, recipe: Recipe, ticks: int = 5000,
     """Drive the brain greedily in the recipe's env; a brain of the wrong size is a BrainError."""
     path = resolve_brain(brain_path)
     brain = load_brain(path)
-    spec = parse_env_table(recipe.env)
+    spec = parse_env_table(recipe.env).for_evaluation()  # [env.eval] keys apply, as in evaluate
     env = spec.make_gym()  # one env for the check and the drive (SUMO: one per process)
     try:
         n_inputs, n_actions = env.observation_space.shape[0], int(env.action_space.n)
@@ -157,6 +162,29 @@ def finetune(shot: ZeroShot, recipe: Recipe, run_dir: str | os.PathLike) -> Path
         raise ConfigError(f"{run_dir} already holds a run: choose another name (--name)")
     write_origin(run_dir, shot)
     return train(recipe, run_dir, init_brain=shot.brain_path, origin=shot.origin())
+
+
+def sand_map_recipe(found: ScenarioSandMap, map_path: str | os.PathLike,
+                    base: str | os.PathLike = "sumo_grid_default",
+                    overrides: list[str] = ()) -> Recipe:
+    """``base``'s training on a scenario's sand map saved at ``map_path``: the recipe's world
+    gives way to the map with the scenario's goals and start; its car and reward keys and
+    ``random_start`` stay (in ``[env.eval]`` too), and cars spread one per worker process share
+    one process. With the SUMO recipe as ``base`` the sand car learns as it would in SUMO, only
+    without traffic (the transfer study's sand arm)."""
+    data = load_recipe(base, list(overrides)).to_dict()
+    keep = {f.name for f in dataclasses.fields(DrivingConfig)} | {"random_start"}
+    env = {k: v for k, v in data["env"].items() if k in keep}
+    evaluation = {k: v for k, v in data["env"].get("eval", {}).items() if k in keep}
+    data["env"] = {**found.env_table(Path(map_path).resolve()), **env,
+                   **({"eval": evaluation} if evaluation else {})}
+    collector = data["collector"]
+    if collector["workers"] > 1 and collector["envs"] == 1:
+        # a car per worker process is SUMO's need (one simulation per process); sand cars share
+        collector.update(envs=collector["workers"], workers=1)
+    if not any(item.partition("=")[0].strip() == "name" for item in overrides):
+        data["name"] = f"{data['name']}_on_{Path(map_path).stem}"
+    return recipe_from_dict(data, where=f"sand map recipe (from {base})")
 
 
 def count_lines(result: EvalResult) -> list[str]:
