@@ -7,8 +7,9 @@ For every seed of the study file (default ``train/studies/transfer_grid.toml``):
                same road raster, goals A and B and start pose, no traffic), then driven in SUMO;
 (c) finetuned  (b)'s brain trained on in SUMO with (a)'s recipe (``traffic-dqn transfer``).
 
-The sand recipe's world is replaced by the sand map (its car and reward keys stay), so with the
-same recipe for both (the study file's choice) the arms differ only in the world they train in.
+The sand recipe's world is replaced by the sand map (``transfer.sand_map_recipe``: its car and
+reward keys stay), so with the same recipe for both (the study file's choice) the arms differ
+only in the world they train in.
 
 Every arm is scored the same way in SUMO: one greedy episode (learning off) of ``eval.ticks``
 ticks from the scenario's start, traffic seeded by the run's seed, in a fresh process. The table
@@ -40,12 +41,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from traffic_dqn.config import ConfigError, from_dict
-from traffic_dqn.driving import DrivingConfig
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_STUDY = ROOT / "train" / "studies" / "transfer_grid.toml"
 QUIET = ["logger.progress=false", "logger.save_every=1000000000"]
-DRIVING_KEYS = {f.name for f in dataclasses.fields(DrivingConfig)}
 
 
 @dataclass(frozen=True)
@@ -161,8 +160,13 @@ def run_study(study: Study, out: Path) -> dict:
     from traffic_dqn.training.brain import load_brain
     from traffic_dqn.training.compare import compare_runs
     from traffic_dqn.training.envs import parse_env_table
-    from traffic_dqn.training.recipe import load_recipe, recipe_from_dict
-    from traffic_dqn.training.transfer import ZeroShot, transfer_recipe, zero_shot
+    from traffic_dqn.training.recipe import load_recipe
+    from traffic_dqn.training.transfer import (
+        ZeroShot,
+        sand_map_recipe,
+        transfer_recipe,
+        zero_shot,
+    )
 
     out.mkdir(parents=True, exist_ok=True)
     found = scenario_sand_map(study.scenario)
@@ -189,13 +193,9 @@ def run_study(study: Study, out: Path) -> dict:
 
         # (b) on the sand map, then zero-shot in SUMO
         t0 = time.perf_counter()
-        data = load_recipe(study.sand.recipe, [
+        recipe_b = sand_map_recipe(found, map_path, study.sand.recipe, [
             *study.sand.set, *QUIET, f"seed={seed}", f"total_ticks={study.sand.ticks}",
-            f"name={study.name}_sand"]).to_dict()
-        # the recipe's world gives way to the sand map; the car and reward keys stay
-        driving = {k: v for k, v in data["env"].items() if k in DRIVING_KEYS}
-        data["env"] = {**found.env_table(map_path), **driving}
-        recipe_b = recipe_from_dict(data, where=f"{study.name} sand recipe")
+            f"name={study.name}_sand"])
         run_b = out / f"b_sand_s{seed}"
         brain_b = train_once(recipe_b, run_b, reused)
         sand_result = zero_shot(brain_b, recipe_b, ticks=study.eval.ticks, seed=seed).result
