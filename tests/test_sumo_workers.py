@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -69,3 +71,19 @@ def test_torchrl_multisync_collector_with_two_sumo_workers():
         collector.shutdown()
     assert len(batches) == 2
     assert batches[0]["next", "observation"].shape[-1] == 5
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", ["grid", "highway", "roundabout", "intersection"])
+def test_each_scenario_trains_with_its_recipe(tmp_path, scenario):
+    """``traffic-dqn train`` runs each scenario's recipe in train/, two SUMO worker processes."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "traffic_dqn.cli", "train", f"sumo_{scenario}_default",
+         "--set", "total_ticks=200", "--set", "logger.progress=false",
+         "--runs-dir", str(tmp_path)],
+        capture_output=True, text=True, timeout=600,
+        env={**os.environ, "SDL_VIDEODRIVER": "dummy"},
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rows = (tmp_path / f"sumo_{scenario}_default" / "metrics.csv").read_text().splitlines()
+    assert rows[-1].split(",")[0] == "200"
