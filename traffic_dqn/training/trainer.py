@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import dataclasses
 import random
+import signal
+import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -364,25 +366,56 @@ def train(
 ) -> Path:
     """Train ``recipe`` into ``run_dir`` (see :class:`Learner`); returns the brain's path.
 
-    Ctrl-C stops it cleanly: the brain and the logs are saved first.
+    Ctrl-C stops it after the current step, saving the brain and the logs; a second Ctrl-C
+    stops at once.
     """
     learner = Learner(recipe, run_dir, resume, on_eval, origin, init_brain)
     bar = _progress_bar(recipe, learner.progress.tick)
+    interrupted = _StopOnCtrlC()
     try:
-        while not learner.done:
-            learner.step()
-            bar.update(learner.progress.tick - bar.n)
-            if learner.metrics.rows:
-                row = learner.metrics.rows[-1]
-                bar.set_postfix(score=f"{row['reward/score']:+.3f}",
-                                goals=int(row["task/goals_reached"]),
-                                tps=f"{row['time/ticks_per_second']:,.0f}", refresh=False)
-    except KeyboardInterrupt:
-        bar.write(f"interrupted at tick {learner.progress.tick:,}: saving {learner.brain_path}")
+        with interrupted:
+            while not learner.done and not interrupted.requested:
+                learner.step()
+                bar.update(learner.progress.tick - bar.n)
+                if learner.metrics.rows:
+                    row = learner.metrics.rows[-1]
+                    bar.set_postfix(score=f"{row['reward/score']:+.3f}",
+                                    goals=int(row["task/goals_reached"]),
+                                    tps=f"{row['time/ticks_per_second']:,.0f}", refresh=False)
+        if interrupted.requested:
+            bar.write(f"interrupted at tick {learner.progress.tick:,}: "
+                      f"saving {learner.brain_path}")
     finally:
         bar.close()
         learner.close()
     return learner.brain_path
+
+
+class _StopOnCtrlC:
+    """Turn the first Ctrl-C into a request to stop after the current step.
+
+    A KeyboardInterrupt in the middle of a gradient step can leave TorchRL's loss module with
+    swapped parameters; stopping between steps saves a consistent brain. A second Ctrl-C
+    interrupts at once.
+    """
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous = None
+
+    def _handle(self, signum, frame) -> None:
+        if self.requested:
+            raise KeyboardInterrupt
+        self.requested = True
+
+    def __enter__(self) -> _StopOnCtrlC:
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
 
 
 def _shared_gym_env(first_env: DrivingBatchEnv | None):
