@@ -29,5 +29,8 @@ def test_learning_benchmark_prints_its_table():
 def test_overhead_benchmark_prints_the_ratio():
     out = _run("bench/overhead.py", "--recipes", "task1_faithful", "--ticks", "400",
                "--repeats", "1")
-    assert "ratio" in out.splitlines()[0]
-    assert out.splitlines()[1].startswith("task1_faithful")
+    lines = out.splitlines()
+    header = next(i for i, line in enumerate(lines) if line.startswith("recipe"))
+    assert lines[header].split()[-1] == "ratio"
+    row = lines[header + 1].split()
+    assert row[0] == "task1_faithful" and float(row[-1]) > 0

@@ -9,6 +9,7 @@ move the target network -> log, evaluate, save. The pieces are TorchRL's: a coll
 from __future__ import annotations
 
 import dataclasses
+import logging
 import random
 import signal
 import threading
@@ -55,6 +56,9 @@ from traffic_dqn.training.metrics import (
     plot_reward_curve,
 )
 from traffic_dqn.training.recipe import BufferConfig, Recipe, recipe_from_dict, to_toml
+
+# TorchRL logs each storage it initialises at INFO level on stdout: noise in a progress bar.
+logging.getLogger("torchrl").setLevel(logging.WARNING)
 
 #: what the replay memory keeps of each tick (the logging keys are left out)
 MEMORY_KEYS = (
