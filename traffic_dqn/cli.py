@@ -80,13 +80,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                             record_every=args.frame_every if args.video else 0)
     print(f"brain {args.brain} (trained {brain['tick']:,} ticks on {brain.get('env', '?')}) "
           f"on {spec.label}, greedy, {args.episodes} episode(s) of up to {args.ticks:,} ticks:")
-    print(f"  ticks            {result.ticks:,}")
-    print(f"  goals reached    {result.goals_reached}")
-    print(f"  on obstacle      {100 * result.share_obstacle:.2f} % of ticks")
-    print(f"  at a border      {100 * result.share_border:.2f} % of ticks")
-    if result.collisions:
-        print(f"  collisions       {result.collisions}")
-    print(f"  mean reward      {result.mean_reward:+.4f}")
+    print("\n".join(result.report_lines()))
     if args.video:
         print(f"video: {write_video(result.frames, args.video)}")
     return 0
@@ -112,7 +106,6 @@ def cmd_app(args: argparse.Namespace) -> int:
 def cmd_transfer(args: argparse.Namespace) -> int:
     from traffic_dqn.training.brain import load_brain
     from traffic_dqn.training.transfer import (
-        count_lines,
         evaluate_run,
         finetune,
         resolve_brain,
@@ -131,7 +124,7 @@ def cmd_transfer(args: argparse.Namespace) -> int:
           f"{short_label(brain.get('env', '?'))}) on {shot.spec.label}"
           + (f" (heading_to={heading})" if heading else "")
           + f", zero-shot, greedy, {args.episodes} episode(s) of up to {args.ticks:,} ticks:")
-    print("\n".join(count_lines(shot.result)))
+    print("\n".join(shot.result.report_lines(with_collisions=True)))
     if not args.finetune:
         return 0
     run_dir = (args.runs_dir / args.name) if args.name else _free_run_dir(args.runs_dir,
@@ -141,7 +134,7 @@ def cmd_transfer(args: argparse.Namespace) -> int:
     after = evaluate_run(new_brain, recipe, ticks=args.ticks, episodes=args.episodes,
                          seed=recipe.seed)
     print("after fine-tuning, greedy, the same episode(s):")
-    print("\n".join(count_lines(after)))
+    print("\n".join(after.report_lines(with_collisions=True)))
     print(f"brain: {new_brain}\norigin: {run_dir / 'origin.toml'}\n"
           f"curve: {run_dir / 'reward_curve.png'}")
     return 0

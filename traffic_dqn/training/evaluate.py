@@ -67,6 +67,20 @@ class EvalResult:
         bad = (self.ticks_on_obstacle + self.ticks_at_border) / max(self.ticks, 1)
         return self.goals_reached >= PASS_MIN_GOALS and bad < PASS_MAX_BAD_SHARE
 
+    def report_lines(self, with_collisions: bool = False) -> list[str]:
+        """The counts ``evaluate`` and ``transfer`` print; collisions when any (or always)."""
+        lines = [
+            f"  ticks            {self.ticks:,}",
+            f"  goals reached    {self.goals_reached}",
+            f"  on obstacle      {100 * self.share_obstacle:.2f} % of ticks",
+            f"  at a border      {100 * self.share_border:.2f} % of ticks",
+        ]
+        if with_collisions or self.collisions:
+            lines.append(f"  collisions       {self.contacts} ({self.collisions} ticks touching "
+                         f"a vehicle)")
+        lines.append(f"  mean reward      {self.mean_reward:+.4f}")
+        return lines
+
     def row(self, tick: int) -> dict[str, float]:
         return {
             "tick": tick,

@@ -185,15 +185,3 @@ def sand_map_recipe(found: ScenarioSandMap, map_path: str | os.PathLike,
     if not any(item.partition("=")[0].strip() == "name" for item in overrides):
         data["name"] = f"{data['name']}_on_{Path(map_path).stem}"
     return recipe_from_dict(data, where=f"sand map recipe (from {base})")
-
-
-def count_lines(result: EvalResult) -> list[str]:
-    """The counts ``evaluate`` prints, collisions always included."""
-    return [
-        f"  ticks            {result.ticks:,}",
-        f"  goals reached    {result.goals_reached}",
-        f"  on obstacle      {100 * result.share_obstacle:.2f} % of ticks",
-        f"  at a border      {100 * result.share_border:.2f} % of ticks",
-        f"  collisions       {result.contacts} ({result.collisions} ticks touching a vehicle)",
-        f"  mean reward      {result.mean_reward:+.4f}",
-    ]
