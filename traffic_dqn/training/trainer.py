@@ -14,6 +14,7 @@ import random
 import signal
 import threading
 import time
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -335,7 +336,9 @@ class Learner:
             )
         load_qnet_state(self.qnet, brain, path)
         if self.target_updater is not None:
-            self.target_updater.init_()
+            with warnings.catch_warnings():  # re-initialising is the point: copy the new weights
+                warnings.filterwarnings("ignore", "Updated already initialized")
+                self.target_updater.init_()
         return brain
 
     def _restore(self, brain: dict[str, Any]) -> None:
