@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
-from collections.abc import Callable
 from typing import Any
 
 import gymnasium as gym
@@ -219,13 +218,10 @@ class DrivingBatchEnv(EnvBase):
         super().close(raise_if_closed=raise_if_closed)
 
 
-def env_factory(spec: EnvSpec, n_envs: int, seed: int) -> Callable[[], DrivingBatchEnv]:
-    """A picklable zero-argument constructor, for TorchRL collectors' worker processes."""
-    return _EnvFactory(spec, n_envs, seed)
-
-
 @dataclasses.dataclass(frozen=True)
-class _EnvFactory:
+class EnvFactory:
+    """A picklable zero-argument constructor, for TorchRL collectors' worker processes."""
+
     spec: EnvSpec
     n_envs: int
     seed: int

@@ -113,15 +113,14 @@ class CsvLog:
         self.path = Path(path)
         self.columns = columns
         self.rows: list[dict[str, float]] = []
-        if self.path.is_file():
-            self.rows = read_csv(self.path)
 
     def append(self, row: dict[str, float]) -> None:
         self.rows.append({c: row[c] for c in self.columns})
 
-    def drop_after(self, tick: int) -> None:
-        """On resume: forget rows the brain had not reached (written after its last save)."""
-        self.rows = [r for r in self.rows if r["tick"] <= tick]
+    def resume(self, tick: int) -> None:
+        """Read the rows written so far, up to the brain's tick (later ones it never reached)."""
+        rows = read_csv(self.path) if self.path.is_file() else []
+        self.rows = [r for r in rows if r["tick"] <= tick]
 
     def flush(self) -> None:
         buffer = io.StringIO()

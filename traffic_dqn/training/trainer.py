@@ -44,8 +44,8 @@ from traffic_dqn.training.brain import (
 from traffic_dqn.training.envs import (
     ONE_PER_PROCESS,
     DrivingBatchEnv,
+    EnvFactory,
     EnvSpec,
-    env_factory,
     parse_env_table,
 )
 from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
@@ -104,7 +104,7 @@ def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatc
                          auto_register_policy_transforms=False)
     # One process per worker (libsumo runs one simulation per process); seeds kept apart.
     factories = [
-        env_factory(spec, cfg.envs, recipe.seed + 1000 * w) for w in range(cfg.workers)
+        EnvFactory(spec, cfg.envs, recipe.seed + 1000 * w) for w in range(cfg.workers)
     ]
     return MultiSyncCollector(
         factories, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1
@@ -183,7 +183,6 @@ class Learner:
                     f"{self.run_dir} already holds a run: continue it with --resume, or choose "
                     f"another run name (--name) so that nothing saved is overwritten"
                 )
-            self.metrics.rows, self.evals.rows = [], []
             if init_brain is not None:
                 self.load_network(init_brain)
         self.run_dir.mkdir(parents=True, exist_ok=True)
@@ -350,8 +349,8 @@ class Learner:
         self.progress = Progress(**brain["progress"])
         self.window.add(np.asarray(brain["score_rewards"]), np.asarray(brain["score_terms"], int))
         self.origin = brain.get("origin")
-        self.metrics.drop_after(self.progress.tick)
-        self.evals.drop_after(self.progress.tick)
+        self.metrics.resume(self.progress.tick)
+        self.evals.resume(self.progress.tick)
 
     def close(self) -> Path:
         """Log the last partial interval, save, and stop the collector."""
