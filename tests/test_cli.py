@@ -110,10 +110,13 @@ def test_errors_are_one_line_without_traceback(runs, tmp_path, capsys):
     brain = load_brain(runs / "faithful-s0" / "brain.pt")
     brain = {k: v for k, v in brain.items() if k not in ("format", "version")}
     save_brain(mismatched, {**brain, "n_inputs": 7})
+    no_recipe = tmp_path / "no_recipe.pt"
+    save_brain(no_recipe, {k: v for k, v in brain.items() if k != "recipe"})
     cases = [
         (["evaluate", str(corrupt)], "not a readable brain file"),
         (["evaluate", str(mismatched)], "takes 7 inputs"),
         (["evaluate", str(tmp_path / "missing.pt")], "no brain file"),
+        (["evaluate", str(no_recipe)], "--env BACKEND:WORLD"),
         (["train", "task1_faithful", "--set", "optim.lrr=1"], "Did you mean 'lr'"),
         (["train", "task1_faithful", "--set", "env.map=nowhere.png"], "nowhere.png"),
         (["evaluate", str(runs / "faithful-s0"), "--env", "sand:no_such_map"], "no_such_map"),

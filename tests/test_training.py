@@ -213,9 +213,10 @@ def test_greedy_rollout_counts_goals_and_sand(faithful_task1):
     from traffic_dqn.training.pictures import qnet_from_brain
 
     qnet, _, spec = qnet_from_brain(faithful_task1 / "brain.pt")
-    result = greedy_rollout(qnet, spec, ticks=2000)
+    result = greedy_rollout(qnet, spec, ticks=2000, trace=True)
     assert result.ticks == 2000
     assert result.goals_reached >= 3
+    assert len(result.trace) == 2001 and result.trace[0] == (400.0, 300.0)  # reset + each tick
     on_sand = greedy_rollout(qnet, EnvSpec("sand", "task2", {}), ticks=500)
     assert on_sand.ticks_on_obstacle > 0  # task2's centre start lies on sand
 

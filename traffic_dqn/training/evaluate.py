@@ -48,6 +48,7 @@ class EvalResult:
     contacts: int = 0  # distinct contacts (one lasting several ticks counts once)
     total_reward: float = 0.0
     frames: list[np.ndarray] = field(default_factory=list, repr=False)
+    trace: list[tuple[float, float]] = field(default_factory=list, repr=False)
 
     @property
     def share_obstacle(self) -> float:
@@ -100,8 +101,10 @@ def greedy_rollout(
     seed: int = 0,
     record_every: int = 0,
     env=None,
+    trace: bool = False,
 ) -> EvalResult:
-    """Drive ``episodes`` episodes of up to ``ticks`` ticks each; optionally record frames.
+    """Drive ``episodes`` episodes of up to ``ticks`` ticks each; optionally record frames
+    (every ``record_every`` ticks) and the car's positions (``trace``).
 
     ``env``: reuse an open Gymnasium env (SUMO allows one per process); else one is made and closed.
     """
@@ -112,7 +115,9 @@ def greedy_rollout(
     result = EvalResult()
     try:
         for episode in range(episodes):
-            obs, _ = env.reset(seed=seed + episode)
+            obs, info = env.reset(seed=seed + episode)
+            if trace:
+                result.trace.append((info["x"], info["y"]))
             contacts = 0  # the env counts the episode's contacts in info["collisions"]
             for t in range(ticks):
                 obs, reward, terminated, truncated, info = env.step(policy(obs))
@@ -123,6 +128,8 @@ def greedy_rollout(
                 result.ticks_at_border += bool(info["at_border"])
                 result.collisions += bool(info.get("collision", False))
                 contacts = int(info.get("collisions", 0))
+                if trace:
+                    result.trace.append((info["x"], info["y"]))
                 if record_every and t % record_every == 0:
                     result.frames.append(env.render())
                 if terminated or truncated:

@@ -6,9 +6,9 @@ import os
 from pathlib import Path
 
 from traffic_dqn.training.agent import make_qnet
-from traffic_dqn.training.brain import check_brain_fits, load_brain, load_qnet_state
-from traffic_dqn.training.envs import EnvSpec, parse_env_table
-from traffic_dqn.training.evaluate import GreedyPolicy
+from traffic_dqn.training.brain import BrainError, check_brain_fits, load_brain, load_qnet_state
+from traffic_dqn.training.envs import BACKENDS, EnvSpec, parse_env_table
+from traffic_dqn.training.evaluate import greedy_rollout
 
 
 def resolve_brain_path(path: str | os.PathLike) -> Path:
@@ -21,13 +21,12 @@ def brain_env_spec(brain: dict, env: str | None) -> EnvSpec:
     trained = parse_env_table(brain["recipe"]["env"]) if "recipe" in brain else None
     if env is None:
         if trained is None:
-            raise ValueError("the brain does not record its env: pass --env BACKEND:WORLD")
+            raise BrainError("the brain does not record the env it trained in: pass "
+                             "--env BACKEND:WORLD, e.g. --env sand:task1")
         return trained.for_evaluation()
     backend, _, world = env.partition(":")
     if not world:
         backend, world = "sand", backend
-    from traffic_dqn.training.envs import BACKENDS
-
     table = {"backend": backend}
     if backend in BACKENDS:
         table[BACKENDS[backend][1]] = world
@@ -62,16 +61,9 @@ def write_drive_picture(brain_path: str | os.PathLike, out: str | os.PathLike,
             return None
         from traffic_dqn.sand_env.render import SandRenderer, save_frame
 
-        policy = GreedyPolicy(qnet)
-        obs, _ = env.reset(seed=seed)
-        trace = [(world.car.x, world.car.y)]
-        for _ in range(ticks):
-            obs, _, terminated, truncated, _ = env.step(policy(obs))
-            trace.append((world.car.x, world.car.y))
-            if terminated or truncated:
-                break
+        result = greedy_rollout(qnet, spec, ticks=ticks, seed=seed, env=env, trace=True)
         renderer = SandRenderer(world)
-        save_frame(renderer.draw(trace), out)
+        save_frame(renderer.draw(result.trace), out)
         renderer.close()
         return Path(out)
     finally:
