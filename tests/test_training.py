@@ -17,7 +17,7 @@ from traffic_dqn.training.envs import DrivingBatchEnv, EnvSpec, parse_env_table
 from traffic_dqn.training.evaluate import greedy_rollout
 from traffic_dqn.training.metrics import read_csv
 from traffic_dqn.training.recipe import RECIPE_DIR, load_recipe
-from traffic_dqn.training.trainer import DistinctSampler, make_buffer, train
+from traffic_dqn.training.trainer import DistinctSampler, Learner, make_buffer, train
 
 QUIET = ["logger.progress=false"]
 
@@ -253,3 +253,30 @@ def test_evaluations_use_the_env_eval_table(tmp_path):
     assert written["env"]["eval"] == {"max_ticks": 0, "random_start": False}
     with pytest.raises(ConfigError, match="cannot change 'map'"):
         parse_env_table({"map": "task1", "eval": {"map": "task2"}})
+
+
+def test_n_step_returns_sum_each_cars_rewards_and_stop_at_episode_ends(tmp_path):
+    n, gamma, cars = 3, 0.9, 4
+    recipe = load_recipe("task1_default", [*QUIET, f"loss.n_steps={n}", f"loss.gamma={gamma}",
+                                           "env.max_ticks=7", "total_ticks=200"])
+    learner = Learner(recipe, tmp_path / "run")
+    seen = []  # the collector's batches as the learner gets them: [cars, 1] each
+    batches = learner._batches
+    learner._batches = (seen.append(b) or b for b in batches)
+    while not learner.done:
+        learner.step()
+    learner.close()
+    raw = torch.cat(seen, dim=1)  # [cars, ticks]
+    memory = learner.memory[:]
+    assert len(memory) == cars * (raw.shape[1] - n)  # the last n ticks wait for their future
+    rewards, done = raw["next", "reward"][..., 0], raw["next", "done"][..., 0]
+    for m in range(len(memory)):
+        t, car = divmod(m, cars)
+        k = next(j + 1 for j in range(n) if j == n - 1 or done[car, t + j])
+        expected = sum(gamma**j * rewards[car, t + j] for j in range(k))
+        assert memory["steps_to_next_obs"][m].item() == k
+        assert memory["next", "reward"][m].item() == pytest.approx(float(expected), abs=1e-6)
+        assert torch.equal(memory["observation"][m], raw["observation"][car, t])
+        assert torch.equal(memory["next", "observation"][m],
+                           raw["next", "observation"][car, t + k - 1])
+    assert (memory["steps_to_next_obs"] < n).any()  # some windows were cut by an episode end

@@ -86,7 +86,10 @@ class BufferConfig:
 @dataclass(frozen=True)
 class LossConfig:
     """``target_update``: ``none`` bootstraps from the online network (the original), ``hard``
-    copies it every ``target_update_interval`` gradient steps, ``soft`` moves by ``tau``."""
+    copies it every ``target_update_interval`` gradient steps, ``soft`` moves by ``tau``.
+    ``n_steps`` > 1 learns from n-step returns: each remembered tick carries the discounted sum
+    of the next ``n_steps`` rewards of its car (TorchRL's ``MultiStepTransform``; 1: the
+    original's one-step target)."""
 
     loss_function: Literal["smooth_l1", "l2"] = "smooth_l1"
     gamma: float = 0.9
@@ -94,8 +97,12 @@ class LossConfig:
     target_update: Literal["none", "hard", "soft"] = "none"
     target_update_interval: int = 1000
     tau: float = 0.005
+    n_steps: int = 1
 
     def __post_init__(self) -> None:
+        if self.n_steps < 1:
+            raise ConfigError(f"loss.n_steps must be at least 1 (1: one-step targets), "
+                              f"not {self.n_steps}")
         if self.double_dqn and self.target_update == "none":
             raise ConfigError("loss.double_dqn needs a target network: set loss.target_update")
 

@@ -29,6 +29,7 @@ from torchrl.data import (
     TensorDictPrioritizedReplayBuffer,
     TensorDictReplayBuffer,
 )
+from torchrl.envs.transforms import MultiStepTransform
 from torchrl.record.loggers import get_logger
 
 from traffic_dqn.config import ConfigError, read_toml
@@ -70,6 +71,8 @@ MEMORY_KEYS = (
     ("next", "done"),
     ("next", "terminated"),
 )
+#: what n-step returns add: how many ticks ahead ("next", "observation") lies
+N_STEP_KEYS = ("steps_to_next_obs",)
 
 
 class DistinctSampler(RandomSampler):
@@ -100,8 +103,9 @@ def make_buffer(cfg: BufferConfig) -> TensorDictReplayBuffer:
 def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatchEnv | None):
     cfg = recipe.collector
     if cfg.workers == 1:
+        # No trajectory ids: nothing here reads them, and they cost up to 0.2 ms a call.
         return Collector(first_env, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
-                         auto_register_policy_transforms=False)
+                         auto_register_policy_transforms=False, track_traj_ids=False)
     # One process per worker (libsumo runs one simulation per process); seeds kept apart.
     factories = [
         EnvFactory(spec, cfg.envs, recipe.seed + 1000 * w) for w in range(cfg.workers)
@@ -166,10 +170,12 @@ class Learner:
 
         self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden)
         actor = make_actor(self.qnet, action_spec)
-        policy, self.egreedy = make_exploring_policy(actor, action_spec, recipe.agent)
+        policy, self.egreedy = make_exploring_policy(self.qnet, actor, action_spec, recipe.agent)
         self.loss_module, self.target_updater = make_loss(actor, action_spec, recipe.loss)
         self.optimizer = torch.optim.Adam(self.loss_module.parameters(), lr=recipe.optim.lr)
         self.memory = make_buffer(recipe.buffer)
+        self._memory_keys = MEMORY_KEYS + (N_STEP_KEYS if recipe.loss.n_steps > 1 else ())
+        self.n_step_returns = self._make_n_step_returns()
 
         self.progress = Progress()
         self.window = ScoreWindow(recipe.logger.score_window)
@@ -201,6 +207,11 @@ class Learner:
         self._losses: list[torch.Tensor] = []
         self.stopped = False
 
+    def _make_n_step_returns(self) -> MultiStepTransform | None:
+        """Turns each car's ticks into n-step transitions (None for one-step targets)."""
+        loss = self.recipe.loss
+        return MultiStepTransform(loss.n_steps, loss.gamma) if loss.n_steps > 1 else None
+
     @property
     def done(self) -> bool:
         return self.stopped or self.progress.tick >= self.recipe.total_ticks
@@ -211,7 +222,8 @@ class Learner:
         started = time.perf_counter()  # training time: collection and learning, not evaluation
 
         # --- remember what the cars did ------------------------------------------------------
-        batch = next(self._batches).reshape(-1)
+        per_car = next(self._batches)
+        batch = per_car.reshape(-1)
         progress.tick += batch.numel()
         nxt = batch["next"]
         self.window.add(nxt["reward"].reshape(-1).numpy(), nxt["reward_term"].numpy())
@@ -219,7 +231,12 @@ class Learner:
         progress.ticks_on_obstacle += int((nxt["reward_term"] == 0).sum())
         progress.collisions += int(nxt["collision"].sum())
         progress.sim_seconds += float(nxt["sim_seconds"].sum()) / self._cars
-        self.memory.extend(batch.select(*MEMORY_KEYS))
+        if self.n_step_returns is None:
+            self.memory.extend(batch.select(*self._memory_keys))
+        else:  # each car's ticks in time order; the last n_steps wait for their future
+            remembered = self.n_step_returns.inv(per_car.reshape(-1, per_car.shape[-1]))
+            if remembered is not None:
+                self.memory.extend(remembered.reshape(-1).select(*self._memory_keys))
         if self.egreedy is not None:
             self.egreedy.step(batch.numel())
 
@@ -285,6 +302,7 @@ class Learner:
                                 seed=self.recipe.seed, env=shared_env)
         if shared_env is not None:
             self.collector.reset()  # the evaluation drove the collector's own car
+            self.n_step_returns = self._make_n_step_returns()  # its ticks now end there
         row = result.row(self.progress.tick)
         self.evals.append(row)
         if self.logger is not None:
