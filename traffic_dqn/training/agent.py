@@ -6,7 +6,7 @@ The original network is Linear(5, 30) -> ReLU -> Linear(30, 3); ``agent.hidden``
 from __future__ import annotations
 
 import torch
-from tensordict.nn import TensorDictModuleBase, TensorDictSequential
+from tensordict.nn import TensorDictModule, TensorDictModuleBase, TensorDictSequential
 from torchrl.data import TensorSpec
 from torchrl.envs.utils import ExplorationType, exploration_type
 from torchrl.modules import MLP, EGreedyModule, QValueActor
@@ -29,34 +29,35 @@ def make_actor(qnet: torch.nn.Module, action_spec: TensorSpec) -> QValueActor:
     return QValueActor(qnet, in_keys=["observation"], spec=action_spec, action_space="categorical")
 
 
-class SoftmaxSampling(TensorDictModuleBase):
-    """The original's exploration: sample the action from softmax(beta * Q).
+class SoftmaxActions(torch.nn.Module):
+    """The original's exploration: the action sampled from softmax(beta * Q).
 
-    Greedy (argmax) when TorchRL's exploration type is deterministic, as in evaluation.
+    Greedy (argmax) when TorchRL's exploration type is deterministic, as in evaluation. One
+    module over the Q-network rather than a chain of TensorDict modules: the collector calls it
+    every tick, and each link of a chain costs about 0.1 ms here.
     """
 
-    in_keys = ["action_value"]
-    out_keys = ["action"]
-
-    def __init__(self, beta: float) -> None:
+    def __init__(self, qnet: torch.nn.Module, beta: float) -> None:
         super().__init__()
+        self.qnet = qnet
         self.beta = beta
 
-    def forward(self, tensordict):
+    def forward(self, observation: torch.Tensor) -> torch.Tensor:
+        q = self.qnet(observation)
         if exploration_type() in (ExplorationType.RANDOM, None):
-            q = tensordict["action_value"]
             probs = torch.softmax(self.beta * q, dim=-1)
-            action = torch.multinomial(probs.reshape(-1, q.shape[-1]), 1).reshape(q.shape[:-1])
-            tensordict.set("action", action)
-        return tensordict
+            return torch.multinomial(probs.reshape(-1, q.shape[-1]), 1).reshape(q.shape[:-1])
+        return q.argmax(-1)
 
 
 def make_exploring_policy(
-    actor: QValueActor, action_spec: TensorSpec, cfg: AgentConfig
-) -> tuple[TensorDictSequential, EGreedyModule | None]:
-    """The collection policy; also returns the epsilon module, whose schedule the loop steps."""
+    qnet: torch.nn.Module, actor: QValueActor, action_spec: TensorSpec, cfg: AgentConfig
+) -> tuple[TensorDictModuleBase, EGreedyModule | None]:
+    """The collection policy (over ``qnet``, the actor's network); also returns the epsilon
+    module, whose schedule the loop steps."""
     if cfg.exploration == "softmax":
-        return TensorDictSequential(actor, SoftmaxSampling(cfg.softmax_beta)), None
+        return TensorDictModule(SoftmaxActions(qnet, cfg.softmax_beta),
+                                in_keys=["observation"], out_keys=["action"]), None
     egreedy = EGreedyModule(
         action_spec,
         eps_init=cfg.epsilon_start,
