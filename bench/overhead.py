@@ -4,10 +4,13 @@ Both loops run the same recipe on the same env in this process: the same number 
 batch, gradient steps per batch, batch size, loss, target network and exploration. The plain loop
 keeps its memory in preallocated tensors and steps Gymnasium envs directly; ours is
 ``traffic_dqn.training.trainer.Learner`` (TorchRL collector, replay buffer, DQNLoss). It prints
-ticks per second of each and their ratio (target: ours / plain >= 0.8).
+ticks per second of each and their ratio (target: ours / plain >= 0.8), then where our time goes:
+each TorchRL piece's cost per call next to the plain loop's code for the same work.
 
     python bench/overhead.py                         # task1, faithful and default presets
     python bench/overhead.py --recipes task1_faithful --ticks 5000
+    python bench/overhead.py --recipes task1_default --set optim.updates_per_batch=1
+    python bench/overhead.py --parts                 # where the time goes, piece by piece
 """
 
 from __future__ import annotations
@@ -23,7 +26,7 @@ import torch
 from traffic_dqn.training.agent import make_qnet
 from traffic_dqn.training.envs import parse_env_table
 from traffic_dqn.training.recipe import Recipe, load_recipe
-from traffic_dqn.training.trainer import Learner
+from traffic_dqn.training.trainer import MEMORY_KEYS, Learner
 
 
 def plain_loop(recipe: Recipe, ticks: int) -> float:
@@ -37,13 +40,30 @@ def plain_loop(recipe: Recipe, ticks: int) -> float:
     target.load_state_dict(qnet.state_dict())
     optimizer = torch.optim.Adam(qnet.parameters(), lr=recipe.optim.lr)
     size, batch_size, gamma = recipe.buffer.size, recipe.buffer.batch_size, recipe.loss.gamma
-    mem_obs = torch.zeros(size, 5)
-    mem_next = torch.zeros(size, 5)
-    mem_action = torch.zeros(size, dtype=torch.int64)
-    mem_reward = torch.zeros(size)
+    mem_obs = np.zeros((size, 5), np.float32)  # numpy: cheap writes of single ticks
+    mem_next = np.zeros((size, 5), np.float32)
+    mem_action = np.zeros(size, np.int64)
+    mem_reward = np.zeros(size, np.float32)
+    mem_steps = np.ones(size, np.float32)
     stored = updates = 0
     loss_fn = torch.nn.functional.smooth_l1_loss if recipe.loss.loss_function == "smooth_l1" \
         else torch.nn.functional.mse_loss
+    n_steps = recipe.loss.n_steps
+    pending: list[list[tuple]] = [[] for _ in range(cars)]  # each car's ticks awaiting n-step sums
+
+    def remember(car: int, final_obs: np.ndarray, flush: bool) -> None:
+        nonlocal stored
+        while pending[car] and (flush or len(pending[car]) == n_steps):
+            window = pending[car]
+            i = stored % size
+            mem_obs[i] = window[0][0]
+            mem_action[i] = window[0][1]
+            mem_reward[i] = sum(gamma**j * w[2] for j, w in enumerate(window))
+            mem_steps[i] = len(window)
+            mem_next[i] = final_obs
+            stored += 1
+            window.pop(0)
+
     steps_per_batch = recipe.collector.frames_per_batch // cars
     tick = 0
     started = None
@@ -53,34 +73,28 @@ def plain_loop(recipe: Recipe, ticks: int) -> float:
                 q = qnet(torch.from_numpy(obs))
                 actions = torch.multinomial(torch.softmax(recipe.agent.softmax_beta * q, -1), 1)
             actions = actions.squeeze(1).tolist()
-            next_obs = np.empty_like(obs)
-            rewards = np.empty(cars, dtype=np.float32)
             for i, env in enumerate(envs):
-                next_obs[i], rewards[i], terminated, truncated, _ = env.step(actions[i])
-                if terminated or truncated:
-                    next_obs[i] = env.reset()[0]
-            idx = torch.arange(stored, stored + cars) % size
-            mem_obs[idx] = torch.from_numpy(obs)
-            mem_next[idx] = torch.from_numpy(next_obs)
-            mem_action[idx] = torch.tensor(actions)
-            mem_reward[idx] = torch.from_numpy(rewards)
-            stored += cars
-            obs = next_obs
+                next_obs, reward, terminated, truncated, _ = env.step(actions[i])
+                pending[i].append((obs[i].copy(), actions[i], float(reward)))
+                remember(i, next_obs, flush=terminated or truncated)
+                obs[i] = env.reset()[0] if terminated or truncated else next_obs
             tick += cars
         if stored > recipe.buffer.learning_starts:
             if started is None:
                 started, start_tick = time.perf_counter(), tick
             for _ in range(recipe.optim.updates_per_batch):
-                b = torch.randint(min(stored, size), (batch_size,))
-                q = qnet(mem_obs[b]).gather(1, mem_action[b, None]).squeeze(1)
+                b = np.random.randint(min(stored, size), size=batch_size)
+                s, a, s_next = map(torch.from_numpy, (mem_obs[b], mem_action[b], mem_next[b]))
+                r, steps = torch.from_numpy(mem_reward[b]), torch.from_numpy(mem_steps[b])
+                q = qnet(s).gather(1, a[:, None]).squeeze(1)
                 with torch.no_grad():
                     bootstrap = target if recipe.loss.target_update != "none" else qnet
                     if recipe.loss.double_dqn:
-                        best = qnet(mem_next[b]).argmax(1, keepdim=True)
-                        next_q = bootstrap(mem_next[b]).gather(1, best).squeeze(1)
+                        best = qnet(s_next).argmax(1, keepdim=True)
+                        next_q = bootstrap(s_next).gather(1, best).squeeze(1)
                     else:
-                        next_q = bootstrap(mem_next[b]).max(1).values
-                loss = loss_fn(q, mem_reward[b] + gamma * next_q)
+                        next_q = bootstrap(s_next).max(1).values
+                loss = loss_fn(q, r + gamma**steps * next_q)
                 optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 optimizer.step()
@@ -104,15 +118,87 @@ def our_loop(recipe: Recipe, ticks: int) -> float:
     return rate
 
 
+def _ms_per_call(fn, calls: int = 300) -> float:
+    fn()  # warm up
+    started = time.perf_counter()
+    for _ in range(calls):
+        fn()
+    return (time.perf_counter() - started) / calls * 1e3
+
+
+def parts(recipe: Recipe) -> list[tuple[str, float, float]]:
+    """(piece, our ms per call, plain ms per call) for one batch of ticks and one update."""
+    cars = recipe.collector.envs
+    with tempfile.TemporaryDirectory() as tmp:
+        learner = Learner(recipe, Path(tmp) / "run")
+        while len(learner.memory) <= max(recipe.buffer.learning_starts, 1000):
+            learner.step()
+        batch = next(learner._batches).reshape(-1).select(*MEMORY_KEYS)
+        sample = learner.memory.sample()
+
+        def our_update():
+            loss = learner.loss_module(sample)["loss"]
+            learner.optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            learner.optimizer.step()
+
+        ours = {
+            "collect a batch": _ms_per_call(lambda: next(learner._batches)),
+            "remember it": _ms_per_call(lambda: learner.memory.extend(batch)),
+            "sample a batch": _ms_per_call(learner.memory.sample),
+            "gradient step": _ms_per_call(our_update),
+        }
+        learner.collector.shutdown()
+
+    spec = parse_env_table(recipe.env)
+    envs = [spec.make_gym() for _ in range(cars)]
+    obs = np.stack([env.reset(seed=i)[0] for i, env in enumerate(envs)])
+    qnet = make_qnet(5, 3, recipe.agent.hidden)
+    optimizer = torch.optim.Adam(qnet.parameters(), lr=recipe.optim.lr)
+    memory = np.zeros((100_000, 12), np.float32)
+    steps = recipe.collector.frames_per_batch // cars
+
+    def plain_collect():
+        for _ in range(steps):
+            with torch.no_grad():
+                q = qnet(torch.from_numpy(obs))
+                actions = torch.multinomial(torch.softmax(recipe.agent.softmax_beta * q, -1), 1)
+            for i, (env, action) in enumerate(zip(envs, actions.squeeze(1).tolist(), strict=True)):
+                obs[i] = env.step(action)[0]
+
+    def plain_update():
+        b = torch.from_numpy(memory[np.random.randint(len(memory), size=len(sample))])
+        q = qnet(b[:, :5]).gather(1, b[:, 10:11].long()).squeeze(1)
+        with torch.no_grad():
+            next_q = qnet(b[:, 5:10]).max(1).values
+        loss = torch.nn.functional.smooth_l1_loss(q, b[:, 11] + recipe.loss.gamma * next_q)
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        optimizer.step()
+
+    rows = np.zeros((batch.numel(), 12), np.float32)
+    plain = {
+        "collect a batch": _ms_per_call(plain_collect),
+        "remember it": _ms_per_call(lambda: memory.__setitem__(slice(0, len(rows)), rows)),
+        "sample a batch": _ms_per_call(
+            lambda: torch.from_numpy(memory[np.random.randint(len(memory), size=len(sample))])),
+        "gradient step": _ms_per_call(plain_update),
+    }
+    return [(name, ours[name], plain[name]) for name in ours]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--recipes", nargs="+", default=["task1_faithful", "task1_default"])
     parser.add_argument("--ticks", type=int, default=4000)
     parser.add_argument("--repeats", type=int, default=3, help="best of N, alternating loops")
+    parser.add_argument("--set", action="append", default=[], help="recipe override, all recipes")
+    parser.add_argument("--parts", action="store_true",
+                        help="also time each piece of one training step, ours and plain")
     args = parser.parse_args()
     torch.set_num_threads(1)
     overrides = ["logger.progress=false", "logger.save_every=100000000",
-                 "logger.log_every=100000000", "total_ticks=100000000"]
+                 "logger.log_every=100000000", "total_ticks=100000000", *args.set]
     print(f"{'recipe':16s} {'cars':>4s} {'upd/tick':>8s} {'ours t/s':>9s} {'plain t/s':>10s} "
           f"{'ratio':>6s}")
     for name in args.recipes:
@@ -124,6 +210,13 @@ def main() -> None:
         utd = recipe.optim.updates_per_batch / recipe.collector.frames_per_batch
         print(f"{name:16s} {recipe.collector.envs:>4d} {utd:>8.2f} {ours:>9,.0f} {plain:>10,.0f} "
               f"{ours / plain:>6.2f}")
+    if args.parts:
+        print(f"\nms per call: {'piece':16s} {'ours':>7s} {'plain':>7s}  (plain: sampling and "
+              f"the update in a few torch calls; its gradient step has no target network)")
+        for name in args.recipes:
+            print(name)
+            for piece, ours_ms, plain_ms in parts(load_recipe(name, overrides)):
+                print(f"             {piece:16s} {ours_ms:>7.3f} {plain_ms:>7.3f}")
 
 
 if __name__ == "__main__":
