@@ -187,8 +187,8 @@ def test_leaving_the_road_raises_the_signals_and_slows_the_car(make_env):
 def test_sensor_off_the_world_reads_one(make_env):
     env = make_env(vehicles=0, warmup_s=0.0)
     env.reset(seed=0)
-    assert env._signal(3.0, env.world_height / 2) == 1.0
-    assert env._signal(env.world_width - 3.0, 5.0) == 1.0
+    assert env._sensor_reading(3.0, env.world_height / 2) == 1.0
+    assert env._sensor_reading(env.world_width - 3.0, 5.0) == 1.0
 
 
 def test_route_heading_follows_the_road_goal_heading_points_at_the_goal(make_env):

@@ -177,7 +177,8 @@ class DrivingEnv(gym.Env):
         raise NotImplementedError
 
     def _signal(self, x: float, y: float) -> float:
-        """Share of obstacle in the sensor window centred on (x, y), in [0, 1]."""
+        """Share of obstacle in the sensor window centred on (x, y), in [0, 1]; called only for
+        windows inside the world (:meth:`_sensor_reading` answers the others)."""
         raise NotImplementedError
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
@@ -214,7 +215,19 @@ class DrivingEnv(gym.Env):
             for off in self._sensor_offsets
         ]
         car.sensor_points = points
-        car.signals = tuple(self._signal(px, py) for px, py in points)
+        car.signals = tuple(self._sensor_reading(px, py) for px, py in points)
+
+    def _sensor_reading(self, x: float, y: float) -> float:
+        """SPEC: a sensor whose window leaves the world reads 1.0; else the backend's signal."""
+        window = self.driving.sensor_window
+        # The window covers int(x) - half .. int(x) - half + window - 1; for the original's 20
+        # cells both reaches are 10 (SPEC: "closer than 10 cells to any border reads 1.0"), for
+        # an odd window the far side reaches one cell further and must stay in the world too.
+        half = window // 2
+        far = window - half
+        if x < half or y < half or x > self.world_width - far or y > self.world_height - far:
+            return 1.0
+        return self._signal(x, y)
 
     def _observation(self) -> np.ndarray:
         car = self.car

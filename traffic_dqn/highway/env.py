@@ -41,7 +41,8 @@ index  name    meaning
 =====  ======  ===========================================================================
 0      front   obstacle share of the 20 x 20-cell (5 x 5 m) window 30 cells (7.5 m) ahead;
                a cell is an obstacle when its centre is off every lane of highway-env's road
-               network or inside another vehicle's (or road object's) footprint
+               network or inside another vehicle's (or road object's) footprint; 1.0 when
+               the window leaves the world (as on sand)
 1      left    the same at heading + 30 deg
 2      right   the same at heading - 30 deg
 3      o       signed angle from the car's velocity to (goal - car), degrees / 180, in

@@ -163,12 +163,6 @@ class SandEnv(DrivingEnv):
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
         half = window // 2
-        # The window covers int(x) - half .. int(x) - half + window - 1; for the original's 20 cells
-        # both reaches are 10 (SPEC: "closer than 10 cells to any border reads 1.0"), for an odd
-        # window the far side reaches one cell further and must stay on the map too.
-        far = window - half
-        if x < half or y < half or x > self.world_width - far or y > self.world_height - far:
-            return 1.0
         x0, y0 = int(x) - half, int(y) - half
         x1, y1 = x0 + window, y0 + window
         s, stride = self._sat, self._sat_stride

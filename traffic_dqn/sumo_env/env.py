@@ -276,9 +276,6 @@ class SumoEnv(DrivingEnv):
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
         half = window // 2
-        far = window - half
-        if x < half or y < half or x > self.world_width - far or y > self.world_height - far:
-            return 1.0
         x0, y0 = int(x) - half, int(y) - half
         count = self.roadmap.off_road_count(x0, y0, window)
         if self._vehicles:
