@@ -41,9 +41,10 @@ def run_one(job: tuple[str, str, int, int, list[str]]) -> dict:
                  "logger.eval_ticks=5000", "logger.progress=false", "logger.log_every=100",
                  "logger.save_every=1000000000", *extra]
     recipe = load_recipe(f"{task}_{preset}", overrides)
-    state = {"streak": 0, "passed_at": None, "score_at": None}
+    state = {"streak": 0, "passed_at": None, "score_at": None, "last": None}
 
     def on_eval(tick, result) -> bool:
+        state["last"] = result
         state["streak"] = state["streak"] + 1 if result.passed else 0
         if state["streak"] >= PASSES_IN_A_ROW and state["passed_at"] is None:
             state["passed_at"] = tick
@@ -67,6 +68,10 @@ def run_one(job: tuple[str, str, int, int, list[str]]) -> dict:
         "passed_at": state["passed_at"], "score_0.08_at": state["score_at"],
         "final_score": last["reward/score"], "ticks": last["tick"],
         "train_ticks_per_s": last["tick"] / max(last["time/wall_seconds"], 1e-9),
+        # why the last evaluation passed or failed: goals and the share of ticks off the road
+        "last_eval_goals": state["last"].goals_reached if state["last"] else None,
+        "last_eval_off_road": (state["last"].share_obstacle + state["last"].share_border
+                               if state["last"] else None),
         "elapsed_s": elapsed,
     }
 
@@ -77,6 +82,12 @@ def _fmt_ticks(values: list) -> str:
         return "-"
     median = statistics.median(done)
     return f"{median:,.0f} ({len(done)}/{len(values)})"
+
+
+def _fmt_last_eval(r: dict) -> str:
+    if r["last_eval_goals"] is None:
+        return "none"
+    return f"{r['last_eval_goals']} goals, {r['last_eval_off_road']:.1%} off the road"
 
 
 def main() -> None:
@@ -98,7 +109,8 @@ def main() -> None:
             results.append(r)
             print(f"  {r['task']:8s} {r['preset']:9s} seed {r['seed']}: pass@ {r['passed_at']}"
                   f"  0.08@ {r['score_0.08_at']}  final {r['final_score']:+.3f}"
-                  f"  {r['train_ticks_per_s']:,.0f} ticks/s", flush=True)
+                  f"  {r['train_ticks_per_s']:,.0f} ticks/s  last evaluation: "
+                  f"{_fmt_last_eval(r)}", flush=True)
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
 
