@@ -12,6 +12,7 @@ import torch
 from traffic_dqn.config import ConfigError
 from traffic_dqn.training import metrics as metrics_module
 from traffic_dqn.training import recipe as recipe_module
+from traffic_dqn.training.agent import make_actor, make_exploring_policy
 from traffic_dqn.training.brain import BrainError, load_brain, save_brain
 from traffic_dqn.training.envs import DrivingBatchEnv, EnvSpec, parse_env_table
 from traffic_dqn.training.evaluate import greedy_rollout
@@ -280,3 +281,47 @@ def test_n_step_returns_sum_each_cars_rewards_and_stop_at_episode_ends(tmp_path)
         assert torch.equal(memory["next", "observation"][m],
                            raw["next", "observation"][car, t + k - 1])
     assert (memory["steps_to_next_obs"] < n).any()  # some windows were cut by an episode end
+
+
+def test_softmax_exploration_samples_softmax_beta_q_and_is_greedy_when_deterministic():
+    from tensordict import TensorDict
+    from torchrl.data import Categorical
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    q_values = torch.tensor([0.0, 0.01, -0.01])
+    qnet = torch.nn.Linear(5, 3)
+    with torch.no_grad():
+        qnet.weight.zero_()
+        qnet.bias.copy_(q_values)
+    spec = Categorical(3)
+    policy, egreedy = make_exploring_policy(qnet, make_actor(qnet, spec), spec,
+                                            recipe_module.AgentConfig(softmax_beta=100.0))
+    assert egreedy is None
+    td = TensorDict({"observation": torch.zeros(20_000, 5)}, [20_000])
+    torch.manual_seed(0)
+    with torch.no_grad():
+        share = torch.bincount(policy(td.clone())["action"], minlength=3) / 20_000
+        assert torch.allclose(share, torch.softmax(100 * q_values, 0), atol=0.015)
+        with set_exploration_type(ExplorationType.DETERMINISTIC):
+            assert (policy(td.clone())["action"] == 1).all()
+
+
+def test_epsilon_exploration_starts_uniform_and_anneals_to_greedy():
+    from tensordict import TensorDict
+    from torchrl.data import Categorical
+
+    qnet = torch.nn.Linear(5, 3)
+    with torch.no_grad():
+        qnet.weight.zero_()
+        qnet.bias.copy_(torch.tensor([0.0, 1.0, 0.0]))
+    spec = Categorical(3)
+    cfg = recipe_module.AgentConfig(exploration="epsilon", epsilon_start=1.0, epsilon_end=0.0,
+                                    epsilon_ticks=100)
+    policy, egreedy = make_exploring_policy(qnet, make_actor(qnet, spec), spec, cfg)
+    td = TensorDict({"observation": torch.zeros(30_000, 5)}, [30_000])
+    torch.manual_seed(0)
+    with torch.no_grad():
+        share = torch.bincount(policy(td.clone())["action"], minlength=3) / 30_000
+        assert torch.allclose(share, torch.full((3,), 1 / 3), atol=0.015)
+        egreedy.step(100)
+        assert (policy(td.clone())["action"] == 1).all()
