@@ -654,6 +654,25 @@ def test_different_seeds_differ_with_random_start():
         env.reset(options={"random_starts": True})
 
 
+def test_random_goals_are_road_cells_far_apart_drawn_from_the_seed():
+    sand = blob_map(9)
+    env = SandEnv(map=sand, random_goals=True, max_ticks=0)
+    pairs = []
+    for seed in (0, 1, 2, 0):
+        env.reset(seed=seed)
+        a, b = env.goal_a, env.goal_b
+        for x, y in (a, b):
+            assert sand[int(x), int(y)] == 0 and 10 <= x <= W - 10 and 10 <= y <= H - 10
+        assert math.hypot(a[0] - b[0], a[1] - b[1]) >= 300
+        assert car(env).goal == a
+        pairs.append((a, b))
+    assert len(set(pairs[:3])) == 3 and pairs[3] == pairs[0]
+    env.reset(seed=3, options={"random_goals": False})  # back to the map's corners
+    assert (env.goal_a, env.goal_b) == ((10, H - 10), (W - 10, 10))
+    with pytest.raises(ConfigError, match=r"valid: \['random_start', 'random_goals'\]"):
+        env.reset(options={"random_goal": True})
+
+
 def test_unknown_config_key_lists_valid_keys():
     """Strict config: an unknown key is a ConfigError naming every valid key."""
     valid = list(SandConfig.__dataclass_fields__) + list(DrivingConfig.__dataclass_fields__)

@@ -182,7 +182,7 @@ class DrivingEnv(gym.Env):
         raise NotImplementedError
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        """(x, y, heading in degrees) of the car at reset."""
+        """(x, y, heading in degrees) of the car at reset; may also move the goals."""
         raise NotImplementedError
 
     def _after_move(self) -> None:

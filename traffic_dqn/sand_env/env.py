@@ -49,7 +49,8 @@ Truncation: after ``max_ticks`` ticks (default 10,000; 0 = never).
 Start: the map's centre heading +x at speed 6, as the original; ``start=(x, y, heading)`` (cells,
 degrees) puts the car there instead; ``random_start=True`` (or ``reset(options={"random_start":
 True})``) draws a road cell and a heading from the reset seed. The goal is A at reset; it flips to
-the other end when the distance falls below 100.
+the other end when the distance falls below 100. ``random_goals=True`` (or the reset option) draws
+A and B too: two road cells at least ``3 x flip_distance`` apart, for training on many trips.
 
 World size: the map's; a ``.png`` or ``.npy`` map of any size (at least 64 x 64) is read at its own
 size, a built-in map at 800 x 600. Goals A and B sit at the map's top-left and bottom-right corners
@@ -83,6 +84,7 @@ class SandConfig:
     version 20. ``goal_a`` / ``goal_b``: the goals in cells instead (``None``: those corners).
     ``start``: the start pose ``(x, y, heading in degrees)`` in cells (``None``: the map's centre
     heading +x). ``random_start``: draw the start pose from the reset seed (overrides ``start``).
+    ``random_goals``: draw goals A and B from the reset seed (overrides the goals above).
     Goals and start must lie on the map.
     """
 
@@ -91,6 +93,11 @@ class SandConfig:
     goal_b: tuple[float, float] | None = None
     start: tuple[float, float, float] | None = None
     random_start: bool = False
+    random_goals: bool = False
+
+
+#: reset options, each overriding the SandConfig field of its name for one episode
+RESET_OPTIONS = ("random_start", "random_goals")
 
 
 class SandEnv(DrivingEnv):
@@ -124,8 +131,9 @@ class SandEnv(DrivingEnv):
         self.sand = (sand != 0).astype(np.uint8)
         self.world_width, self.world_height = self.sand.shape
         cfg, m = self.sand_config, self.sand_config.goal_margin
-        self.goal_a = self._on_map("goal_a", cfg.goal_a) or (m, self.world_height - m)
-        self.goal_b = self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m)
+        self.map_goals = (self._on_map("goal_a", cfg.goal_a) or (m, self.world_height - m),
+                          self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m))
+        self.goal_a, self.goal_b = self.map_goals
         self._on_map("start", cfg.start)
         self.refresh_sand()
 
@@ -171,21 +179,43 @@ class SandEnv(DrivingEnv):
         return count / (window * window)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        unknown = set(options) - {"random_start"}
+        unknown = set(options) - set(RESET_OPTIONS)
         if unknown:
-            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; valid: ['random_start']")
-        if not options.get("random_start", self.sand_config.random_start):
-            if self.sand_config.start is not None:
-                x, y, heading = self.sand_config.start
+            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; "
+                              f"valid: {list(RESET_OPTIONS)}")
+        cfg = self.sand_config
+        road = None
+        if options.get("random_goals", cfg.random_goals):
+            road = self._road_cells()
+            self.goal_a, self.goal_b = self._random_goals(road)
+        else:
+            self.goal_a, self.goal_b = self.map_goals
+        if not options.get("random_start", cfg.random_start):
+            if cfg.start is not None:
+                x, y, heading = cfg.start
                 return float(x), float(y), float(heading) % 360.0
             return self.world_width / 2, self.world_height / 2, 0.0
-        m = int(self.driving.border_margin)
-        road = np.argwhere(self.sand[m:-m, m:-m] == 0)
+        road = self._road_cells() if road is None else road
         if len(road) == 0:
             return self.world_width / 2, self.world_height / 2, 0.0
-        ix, iy = road[self.np_random.integers(len(road))] + m
+        x, y = road[self.np_random.integers(len(road))]
         heading = float(self.np_random.uniform(0.0, 360.0))
-        return float(ix) + 0.5, float(iy) + 0.5, heading
+        return float(x), float(y), heading
+
+    def _road_cells(self) -> np.ndarray:
+        """Centres of the road cells at least ``border_margin`` from every edge, shape (n, 2)."""
+        m = int(self.driving.border_margin)
+        return np.argwhere(self.sand[m:-m, m:-m] == 0) + (m + 0.5)
+
+    def _random_goals(self, road: np.ndarray) -> tuple[tuple[float, float], tuple[float, float]]:
+        """Two road cells at least 3 x flip_distance apart (the map's goals if none are found)."""
+        apart = 3 * self.driving.flip_distance
+        if len(road) >= 2:
+            for _ in range(100):
+                a, b = road[self.np_random.integers(len(road), size=2)]
+                if np.hypot(*(a - b)) >= apart:
+                    return (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
+        return self.map_goals
 
     # --- rendering ---------------------------------------------------------------------------
     def render(self):
