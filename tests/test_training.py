@@ -325,3 +325,11 @@ def test_epsilon_exploration_starts_uniform_and_anneals_to_greedy():
         assert torch.allclose(share, torch.full((3,), 1 / 3), atol=0.015)
         egreedy.step(100)
         assert (policy(td.clone())["action"] == 1).all()
+
+
+def test_set_reaches_nested_tables_and_names_what_is_not_a_table():
+    recipe = load_recipe("task3_default", ["env.eval.random_goals=false", "loss.gamma=0.95"])
+    assert recipe.env["eval"]["random_goals"] is False and recipe.loss.gamma == 0.95
+    assert "random_goals" not in load_recipe("task3_default").env["eval"]  # the file is intact
+    with pytest.raises(ConfigError, match="'seed' is not a table"):
+        load_recipe("task3_default", ["seed.x=1"])

@@ -20,6 +20,7 @@ logger       score window, how often to log, save the brain and evaluate
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import tomllib
 from dataclasses import dataclass, field
@@ -157,22 +158,20 @@ def _parse_value(text: str) -> Any:
 
 
 def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
-    """Apply ``section.key=value`` (or ``key=value`` for top-level keys) to a recipe mapping."""
-    data = {k: dict(v) if isinstance(v, dict) else v for k, v in data.items()}
+    """Apply ``section.key=value`` (``key=value`` for top-level keys, ``env.eval.key=value``
+    for a nested table) to a recipe mapping; the input is not changed."""
+    data = copy.deepcopy(data)
     for item in overrides:
         if "=" not in item:
             raise ConfigError(f"--set {item!r}: expected key=value, e.g. optim.lr=0.0005")
         key, text = item.split("=", 1)
-        path = key.strip().split(".")
-        if len(path) > 2:
-            raise ConfigError(f"--set {key!r}: expected section.key or key")
-        if len(path) == 2:
-            data.setdefault(path[0], {})
-            if not isinstance(data[path[0]], dict):
-                raise ConfigError(f"--set {key!r}: {path[0]!r} is not a table")
-            data[path[0]][path[1]] = _parse_value(text.strip())
-        else:
-            data[path[0]] = _parse_value(text.strip())
+        *tables, leaf = key.strip().split(".")
+        table = data
+        for depth, name in enumerate(tables):
+            table = table.setdefault(name, {})
+            if not isinstance(table, dict):
+                raise ConfigError(f"--set {key!r}: {'.'.join(tables[:depth + 1])!r} is not a table")
+        table[leaf] = _parse_value(text.strip())
     return data
 
 
