@@ -3,7 +3,8 @@
 collect a batch of ticks -> remember it -> a few gradient steps on random batches of memory ->
 move the target network -> log, evaluate, save. The pieces are TorchRL's: a collector
 (``Collector`` in this process, ``MultiSyncCollector`` over worker processes), a
-``TensorDictReplayBuffer`` on ``LazyTensorStorage``, ``DQNLoss`` and its target-network updater.
+``TensorDictReplayBuffer`` on ``LazyTensorStorage`` (fed n-step returns by ``MultiStepTransform``
+when ``loss.n_steps`` > 1), ``DQNLoss`` and its target-network updater.
 """
 
 from __future__ import annotations
