@@ -175,7 +175,6 @@ class Learner:
         self.loss_module, self.target_updater = make_loss(actor, action_spec, recipe.loss)
         self.optimizer = torch.optim.Adam(self.loss_module.parameters(), lr=recipe.optim.lr)
         self.memory = make_buffer(recipe.buffer)
-        self._memory_keys = MEMORY_KEYS + (N_STEP_KEYS if recipe.loss.n_steps > 1 else ())
         self.n_step_returns = self._make_n_step_returns()
 
         self.progress = Progress()
@@ -233,11 +232,11 @@ class Learner:
         progress.collisions += int(nxt["collision"].sum())
         progress.sim_seconds += float(nxt["sim_seconds"].sum()) / self._cars
         if self.n_step_returns is None:
-            self.memory.extend(batch.select(*self._memory_keys))
+            self.memory.extend(batch.select(*MEMORY_KEYS))
         else:  # each car's ticks in time order; the last n_steps wait for their future
             remembered = self.n_step_returns.inv(per_car.reshape(-1, per_car.shape[-1]))
             if remembered is not None:
-                self.memory.extend(remembered.reshape(-1).select(*self._memory_keys))
+                self.memory.extend(remembered.reshape(-1).select(*MEMORY_KEYS, *N_STEP_KEYS))
         if self.egreedy is not None:
             self.egreedy.step(batch.numel())
 
