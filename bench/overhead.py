@@ -2,7 +2,7 @@
 
 Both loops run the same recipe on the same env in this process: the same number of cars, ticks per
 batch, gradient steps per batch, batch size, loss, target network and exploration. The plain loop
-keeps its memory in preallocated tensors and steps Gymnasium envs directly; ours is
+keeps its memory in preallocated numpy arrays and steps Gymnasium envs directly; ours is
 ``traffic_dqn.training.trainer.Learner`` (TorchRL collector, replay buffer, DQNLoss). It prints
 ticks per second of each and their ratio (target: ours / plain >= 0.8), then where our time goes:
 each TorchRL piece's cost per call next to the plain loop's code for the same work.
@@ -29,75 +29,99 @@ from traffic_dqn.training.recipe import Recipe, load_recipe
 from traffic_dqn.training.trainer import MEMORY_KEYS, Learner
 
 
-def plain_loop(recipe: Recipe, ticks: int) -> float:
-    """The same DQN in plain PyTorch; returns ticks per second after learning has started."""
+class PlainMemory:
+    """The plain loop's replay memory: preallocated numpy arrays (cheap writes of single ticks)."""
+
+    def __init__(self, size: int) -> None:
+        self.size, self.stored = size, 0
+        self.obs = np.zeros((size, 5), np.float32)
+        self.next_obs = np.zeros((size, 5), np.float32)
+        self.action = np.zeros(size, np.int64)
+        self.reward = np.zeros(size, np.float32)
+        self.steps = np.ones(size, np.float32)  # ticks from obs to next_obs (n-step returns)
+
+    def add(self, obs, action: int, reward: float, steps: int, next_obs) -> None:
+        i = self.stored % self.size
+        self.obs[i], self.action[i], self.reward[i] = obs, action, reward
+        self.steps[i], self.next_obs[i] = steps, next_obs
+        self.stored += 1
+
+    def sample(self, batch_size: int) -> tuple[torch.Tensor, ...]:
+        b = np.random.randint(min(self.stored, self.size), size=batch_size)
+        return tuple(torch.from_numpy(a[b]) for a in
+                     (self.obs, self.action, self.reward, self.steps, self.next_obs))
+
+
+def plain_gradient_step(recipe: Recipe, qnet, target, optimizer, loss_fn, batch) -> None:
+    """One DQN update as a user would write it, with the recipe's target network and double DQN."""
+    s, a, r, steps, s_next = batch
+    q = qnet(s).gather(1, a[:, None]).squeeze(1)
+    with torch.no_grad():
+        bootstrap = target if recipe.loss.target_update != "none" else qnet
+        if recipe.loss.double_dqn:
+            best = qnet(s_next).argmax(1, keepdim=True)
+            next_q = bootstrap(s_next).gather(1, best).squeeze(1)
+        else:
+            next_q = bootstrap(s_next).max(1).values
+    loss = loss_fn(q, r + recipe.loss.gamma**steps * next_q)
+    optimizer.zero_grad(set_to_none=True)
+    loss.backward()
+    optimizer.step()
+
+
+def _plain_parts(recipe: Recipe):
+    """The plain loop's envs, first observations, networks, optimizer and loss function."""
     spec = parse_env_table(recipe.env)
-    cars = recipe.collector.envs
-    envs = [spec.make_gym() for _ in range(cars)]
+    envs = [spec.make_gym() for _ in range(recipe.collector.envs)]
     obs = np.stack([env.reset(seed=recipe.seed + i)[0] for i, env in enumerate(envs)])
     qnet = make_qnet(5, 3, recipe.agent.hidden)
     target = make_qnet(5, 3, recipe.agent.hidden)
     target.load_state_dict(qnet.state_dict())
     optimizer = torch.optim.Adam(qnet.parameters(), lr=recipe.optim.lr)
-    size, batch_size, gamma = recipe.buffer.size, recipe.buffer.batch_size, recipe.loss.gamma
-    mem_obs = np.zeros((size, 5), np.float32)  # numpy: cheap writes of single ticks
-    mem_next = np.zeros((size, 5), np.float32)
-    mem_action = np.zeros(size, np.int64)
-    mem_reward = np.zeros(size, np.float32)
-    mem_steps = np.ones(size, np.float32)
-    stored = updates = 0
     loss_fn = torch.nn.functional.smooth_l1_loss if recipe.loss.loss_function == "smooth_l1" \
         else torch.nn.functional.mse_loss
-    n_steps = recipe.loss.n_steps
+    return envs, obs, qnet, target, optimizer, loss_fn
+
+
+def _plain_actions(recipe: Recipe, qnet, obs: np.ndarray) -> list[int]:
+    with torch.no_grad():
+        q = qnet(torch.from_numpy(obs))
+        return torch.multinomial(torch.softmax(recipe.agent.softmax_beta * q, -1), 1) \
+            .squeeze(1).tolist()
+
+
+def plain_loop(recipe: Recipe, ticks: int) -> float:
+    """The same DQN in plain PyTorch; returns ticks per second after learning has started."""
+    envs, obs, qnet, target, optimizer, loss_fn = _plain_parts(recipe)
+    cars, gamma, n_steps = len(envs), recipe.loss.gamma, recipe.loss.n_steps
+    memory = PlainMemory(recipe.buffer.size)
     pending: list[list[tuple]] = [[] for _ in range(cars)]  # each car's ticks awaiting n-step sums
 
     def remember(car: int, final_obs: np.ndarray, flush: bool) -> None:
-        nonlocal stored
-        while pending[car] and (flush or len(pending[car]) == n_steps):
-            window = pending[car]
-            i = stored % size
-            mem_obs[i] = window[0][0]
-            mem_action[i] = window[0][1]
-            mem_reward[i] = sum(gamma**j * w[2] for j, w in enumerate(window))
-            mem_steps[i] = len(window)
-            mem_next[i] = final_obs
-            stored += 1
+        window = pending[car]
+        while window and (flush or len(window) == n_steps):
+            reward = sum(gamma**j * w[2] for j, w in enumerate(window))
+            memory.add(window[0][0], window[0][1], reward, len(window), final_obs)
             window.pop(0)
 
     steps_per_batch = recipe.collector.frames_per_batch // cars
-    tick = 0
+    tick = updates = 0
     started = None
     while tick < ticks:
         for _ in range(steps_per_batch):
-            with torch.no_grad():
-                q = qnet(torch.from_numpy(obs))
-                actions = torch.multinomial(torch.softmax(recipe.agent.softmax_beta * q, -1), 1)
-            actions = actions.squeeze(1).tolist()
+            actions = _plain_actions(recipe, qnet, obs)
             for i, env in enumerate(envs):
                 next_obs, reward, terminated, truncated, _ = env.step(actions[i])
                 pending[i].append((obs[i].copy(), actions[i], float(reward)))
                 remember(i, next_obs, flush=terminated or truncated)
                 obs[i] = env.reset()[0] if terminated or truncated else next_obs
             tick += cars
-        if stored > recipe.buffer.learning_starts:
+        if memory.stored > recipe.buffer.learning_starts:
             if started is None:
                 started, start_tick = time.perf_counter(), tick
             for _ in range(recipe.optim.updates_per_batch):
-                b = np.random.randint(min(stored, size), size=batch_size)
-                s, a, s_next = map(torch.from_numpy, (mem_obs[b], mem_action[b], mem_next[b]))
-                r, steps = torch.from_numpy(mem_reward[b]), torch.from_numpy(mem_steps[b])
-                q = qnet(s).gather(1, a[:, None]).squeeze(1)
-                with torch.no_grad():
-                    bootstrap = target if recipe.loss.target_update != "none" else qnet
-                    if recipe.loss.double_dqn:
-                        best = qnet(s_next).argmax(1, keepdim=True)
-                        next_q = bootstrap(s_next).gather(1, best).squeeze(1)
-                    else:
-                        next_q = bootstrap(s_next).max(1).values
-                loss = loss_fn(q, r + gamma**steps * next_q)
-                optimizer.zero_grad(set_to_none=True)
-                loss.backward()
-                optimizer.step()
+                batch = memory.sample(recipe.buffer.batch_size)
+                plain_gradient_step(recipe, qnet, target, optimizer, loss_fn, batch)
                 updates += 1
                 if recipe.loss.target_update == "hard" and \
                         updates % recipe.loss.target_update_interval == 0:
@@ -150,39 +174,29 @@ def parts(recipe: Recipe) -> list[tuple[str, float, float]]:
         }
         learner.collector.shutdown()
 
-    spec = parse_env_table(recipe.env)
-    envs = [spec.make_gym() for _ in range(cars)]
-    obs = np.stack([env.reset(seed=i)[0] for i, env in enumerate(envs)])
-    qnet = make_qnet(5, 3, recipe.agent.hidden)
-    optimizer = torch.optim.Adam(qnet.parameters(), lr=recipe.optim.lr)
-    memory = np.zeros((100_000, 12), np.float32)
+    envs, obs, qnet, target, optimizer, loss_fn = _plain_parts(recipe)
+    memory = PlainMemory(recipe.buffer.size)
+    for _ in range(1000):
+        memory.add(obs[0], 0, 0.0, 1, obs[0])
     steps = recipe.collector.frames_per_batch // cars
 
     def plain_collect():
         for _ in range(steps):
-            with torch.no_grad():
-                q = qnet(torch.from_numpy(obs))
-                actions = torch.multinomial(torch.softmax(recipe.agent.softmax_beta * q, -1), 1)
-            for i, (env, action) in enumerate(zip(envs, actions.squeeze(1).tolist(), strict=True)):
+            for i, (env, action) in enumerate(zip(envs, _plain_actions(recipe, qnet, obs),
+                                                  strict=True)):
                 obs[i] = env.step(action)[0]
 
-    def plain_update():
-        b = torch.from_numpy(memory[np.random.randint(len(memory), size=len(sample))])
-        q = qnet(b[:, :5]).gather(1, b[:, 10:11].long()).squeeze(1)
-        with torch.no_grad():
-            next_q = qnet(b[:, 5:10]).max(1).values
-        loss = torch.nn.functional.smooth_l1_loss(q, b[:, 11] + recipe.loss.gamma * next_q)
-        optimizer.zero_grad(set_to_none=True)
-        loss.backward()
-        optimizer.step()
+    def plain_remember():
+        for i in range(batch.numel()):
+            memory.add(obs[i % cars], 0, 0.0, 1, obs[i % cars])
 
-    rows = np.zeros((batch.numel(), 12), np.float32)
+    batch_size = recipe.buffer.batch_size
     plain = {
         "collect a batch": _ms_per_call(plain_collect),
-        "remember it": _ms_per_call(lambda: memory.__setitem__(slice(0, len(rows)), rows)),
-        "sample a batch": _ms_per_call(
-            lambda: torch.from_numpy(memory[np.random.randint(len(memory), size=len(sample))])),
-        "gradient step": _ms_per_call(plain_update),
+        "remember it": _ms_per_call(plain_remember),
+        "sample a batch": _ms_per_call(lambda: memory.sample(batch_size)),
+        "gradient step": _ms_per_call(lambda: plain_gradient_step(
+            recipe, qnet, target, optimizer, loss_fn, memory.sample(batch_size))),
     }
     return [(name, ours[name], plain[name]) for name in ours]
 
@@ -211,8 +225,8 @@ def main() -> None:
         print(f"{name:16s} {recipe.collector.envs:>4d} {utd:>8.2f} {ours:>9,.0f} {plain:>10,.0f} "
               f"{ours / plain:>6.2f}")
     if args.parts:
-        print(f"\nms per call: {'piece':16s} {'ours':>7s} {'plain':>7s}  (plain: sampling and "
-              f"the update in a few torch calls; its gradient step has no target network)")
+        print(f"\nms per call: {'piece':16s} {'ours':>7s} {'plain':>7s}  (plain's gradient step "
+              f"includes sampling its batch)")
         for name in args.recipes:
             print(name)
             for piece, ours_ms, plain_ms in parts(load_recipe(name, overrides)):
