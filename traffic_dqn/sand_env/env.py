@@ -64,7 +64,7 @@ the moved position *before* the border clamp, and the observation's ``o`` uses t
 
 from __future__ import annotations
 
-import array
+import math
 import os
 from dataclasses import dataclass
 from typing import Any
@@ -73,6 +73,7 @@ import numpy as np
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
+from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sand_env import maps
 
 
@@ -123,19 +124,20 @@ class SandEnv(DrivingEnv):
 
     # --- the map -----------------------------------------------------------------------------
     def set_map(self, sand: np.ndarray) -> None:
-        """Replace the map (the app paints into it); the sensors see the change on the next tick."""
+        """Use ``sand`` (a copy, 0/1) as the map and place the goals on it; before a reset."""
         sand = np.asarray(sand)
         if sand.ndim != 2 or sand.shape[0] < 64 or sand.shape[1] < 64:
             raise maps.MapError(f"a sand map must be a 2-D array of at least 64 x 64 cells, "
                                 f"got shape {sand.shape}")
-        self.sand = (sand != 0).astype(np.uint8)
+        self.grid = ObstacleGrid(sand)
+        self.sand = self.grid.cells
+        self._sand_stale = False
         self.world_width, self.world_height = self.sand.shape
         cfg, m = self.sand_config, self.sand_config.goal_margin
         self.map_goals = (self._on_map("goal_a", cfg.goal_a) or (m, self.world_height - m),
                           self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m))
         self.goal_a, self.goal_b = self.map_goals
         self._on_map("start", cfg.start)
-        self.refresh_sand()
 
     def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
         """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
@@ -149,34 +151,58 @@ class SandEnv(DrivingEnv):
             )
         return point
 
+    def swap_map(self, sand: np.ndarray) -> None:
+        """Replace the map mid-episode (the app's map keys): the car keeps its place (moved inside
+        the border of a smaller map) and the end it drives to. A map the config's goals or start
+        do not fit raises and leaves the old map."""
+        before, heading_for_a = self.sand, self.car.goal == self.goal_a
+        try:
+            self.set_map(sand)
+        except (maps.MapError, ConfigError):
+            self.set_map(before)
+            raise
+        self.car.goal = self.goal_a if heading_for_a else self.goal_b
+        self.place_car(self.car.x, self.car.y)
+
+    def paint(self, points: list[tuple[float, float]], brush: int, value: int = 1) -> None:
+        """Stamp a ``brush`` x ``brush`` square of ``value`` (1 sand, 0 road) along the stroke
+        through ``points`` (cells); the sensors see it from the next tick on."""
+        maps.stamp_stroke(self.sand, points, brush, value)
+        self._sand_stale = True
+
+    def clear_sand(self) -> None:
+        """Make the whole map road; the sensors see it from the next tick on."""
+        self.sand[:] = 0
+        self._sand_stale = True
+
     def refresh_sand(self) -> None:
-        """Rebuild the lookup tables after ``self.sand`` was changed in place."""
-        w, h = self.sand.shape
-        # Summed-area table with a zero first row and column: any window sum costs 4 lookups.
-        # A flat array of machine ints indexes several times faster than numpy scalars (and no
-        # slower than a list), at 8 bytes a cell: a SUMO network's map can have millions.
-        table = np.zeros((w + 1, h + 1), dtype=np.int64)
-        table[1:, 1:] = self.sand.cumsum(0).cumsum(1)
-        self._sat = array.array("q", table.tobytes())
-        self._sat_stride = h + 1
-        self._sand_bytes = self.sand.tobytes()
+        """Rebuild the sensors' lookups now, after ``self.sand`` was edited in place."""
+        self.grid.refresh()
+        self._sand_stale = False
+
+    def place_car(self, x: float, y: float, heading: float | None = None) -> None:
+        """Move the car to ``(x, y)`` (held inside the border margin), keeping its speed; a new
+        ``heading`` (degrees) turns its velocity with it. Sensors are read on the next tick."""
+        car, margin = self.car, self.driving.border_margin
+        car.x = min(max(x, margin), self.world_width - margin)
+        car.y = min(max(y, margin), self.world_height - margin)
+        if heading is not None:
+            speed, rad = math.hypot(car.vx, car.vy), math.radians(heading)
+            car.heading = heading % 360.0
+            car.vx, car.vy = speed * math.cos(rad), speed * math.sin(rad)
 
     # --- what DrivingEnv asks of a backend ---------------------------------------------------
+    def _after_move(self) -> None:
+        if self._sand_stale:  # painted since the last tick: once however many strokes came in
+            self.refresh_sand()
+
     def _obstacle_at(self, x: float, y: float) -> bool:
-        ix, iy = int(x), int(y)
-        if not (0 <= ix < self.world_width and 0 <= iy < self.world_height):
-            return True
-        return self._sand_bytes[ix * self.world_height + iy] != 0
+        return self.grid.blocked(x, y)
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
         half = window // 2
-        x0, y0 = int(x) - half, int(y) - half
-        x1, y1 = x0 + window, y0 + window
-        s, stride = self._sat, self._sat_stride
-        row0, row1 = x0 * stride, x1 * stride
-        count = s[row1 + y1] - s[row0 + y1] - s[row1 + y0] + s[row0 + y0]
-        return count / (window * window)
+        return self.grid.count(int(x) - half, int(y) - half, window) / (window * window)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
         unknown = set(options) - set(RESET_OPTIONS)

@@ -10,7 +10,6 @@ per network file and cell size (PIL, a few milliseconds) and cached in the proce
 
 from __future__ import annotations
 
-import array
 import functools
 import math
 from dataclasses import dataclass
@@ -19,6 +18,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw
 
+from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sumo_env.scenario import SumoError
 
 #: the largest raster we build (a 5 x 5 km city at 0.25 m/cell would be 400 million cells)
@@ -81,14 +81,8 @@ class RoadMap:
                 f"{MAX_CELLS:,}; use a larger cell_size or a smaller network"
             )
         self.road = self._rasterise(lanes, junctions)
-        self.sand = np.ascontiguousarray(~self.road, dtype=np.uint8)
-        # Summed-area table with a zero first row and column (any window sum costs 4 lookups),
-        # as compact machine ints that index into plain Python ints fast.
-        table = np.zeros((self.width + 1, self.height + 1), dtype=np.int32)
-        table[1:, 1:] = self.sand.cumsum(0, dtype=np.int32).cumsum(1, dtype=np.int32)
-        self._sat = array.array("i", table.tobytes())
-        self._stride = self.height + 1
-        self._sand_bytes = self.sand.tobytes()
+        self.grid = ObstacleGrid(~self.road)
+        self.sand = self.grid.cells
         self._read_edges(net)
 
     # --- the raster ----------------------------------------------------------------------------
@@ -118,17 +112,11 @@ class RoadMap:
         return self.origin[0] + x * self.cell_size, self.origin[1] + y * self.cell_size
 
     def off_road(self, x: float, y: float) -> bool:
-        ix, iy = int(x), int(y)
-        if not (0 <= ix < self.width and 0 <= iy < self.height):
-            return True
-        return self._sand_bytes[ix * self.height + iy] != 0
+        return self.grid.blocked(x, y)
 
     def off_road_count(self, x0: int, y0: int, window: int) -> int:
         """Off-road cells in ``[x0, x0 + window) x [y0, y0 + window)`` (inside the world)."""
-        s, stride = self._sat, self._stride
-        row0, row1 = x0 * stride, (x0 + window) * stride
-        y1 = y0 + window
-        return s[row1 + y1] - s[row0 + y1] - s[row1 + y0] + s[row0 + y0]
+        return self.grid.count(x0, y0, window)
 
     # --- the centre lines ----------------------------------------------------------------------
     def _read_edges(self, net) -> None:
