@@ -692,7 +692,7 @@ def test_unknown_config_key_lists_valid_keys():
 # --- Rendering ---------------------------------------------------------------------------------
 def test_render_rgb_array_headless_shows_car_sensors_and_sand():
     """rgb_array: an (H, W, 3) uint8 frame, map y up drawn screen y down."""
-    from traffic_dqn.sand_env import render
+    from traffic_dqn import render
 
     sand = empty()
     sand[50:150, 20:80] = 1  # bottom-left: screen rows 520..579

@@ -299,3 +299,27 @@ def test_rgb_array_frame_in_the_sand_style(make_env):
     colours = {tuple(c) for c in frame.reshape(-1, 3)[:: 7].tolist()}
     assert (0, 0, 0) in colours and (64, 200, 64) in colours  # road and off-road (sand green)
     assert (255, 255, 255) in colours  # the car
+
+
+def test_the_frame_describes_traffic_as_rectangles_of_their_own_colour(make_env):
+    """Other vehicles are boxes in the traffic colour, drawn as such; the ego is white."""
+    from traffic_dqn import render
+
+    env = make_env(render_mode="rgb_array", view=(1200, 900), vehicles=60, warmup_s=20.0)
+    env.reset(seed=0)
+    env.step(0)
+    frame = env.frame()
+    assert frame.size == (min(1200, env.world_width), min(900, env.world_height))
+    assert frame.obstacles.shape == frame.size
+    assert frame.egos[0].body.colour == render.CAR and frame.egos[0].goal == env.car.goal
+    assert frame.vehicles and all(box.colour == render.TRAFFIC for box in frame.vehicles)
+    assert len(frame.vehicles) == len(env.sim.all_vehicles())
+    (ox, oy), (width, height) = frame.origin, frame.size
+    inside = [box for box in frame.vehicles
+              if 20 < box.x - ox < width - 20 and 20 < box.y - oy < height - 20]
+    assert inside, "the warm grid has traffic inside a 300 x 225 m view"
+    picture = env.render()
+    box = inside[0]
+    assert tuple(picture[int(height - (box.y - oy)), int(box.x - ox)]) == render.TRAFFIC
+    whole = env.frame(whole_world=True)
+    assert whole.origin == (0, 0) and whole.size == (env.world_width, env.world_height)

@@ -41,6 +41,7 @@ import gymnasium as gym
 import numpy as np
 
 from traffic_dqn.config import ConfigError
+from traffic_dqn.render import CAR, Box, Ego, Frame
 
 REWARD_TERMS = ("obstacle", "closer", "away", "border")
 ACTION_NAMES = ("straight", "left", "right")
@@ -191,10 +192,69 @@ class DrivingEnv(gym.Env):
     def _extra_info(self, info: dict[str, Any]) -> None:
         """Hook: add backend-specific facts to ``info``."""
 
+    def _heading_target(self) -> tuple[float, float]:
+        """Hook: the point the observation's ``o`` measures the heading to (the goal)."""
+        return self.car.goal
+
+    def _static_obstacles(self) -> np.ndarray | None:
+        """Hook: the world's fixed obstacle cells for :meth:`frame` (None: drawn elsewhere)."""
+        return None
+
+    def _make_renderer(self):
+        """Hook: what draws :meth:`frame`'s pictures (``draw(frame)``, ``close()``)."""
+        from traffic_dqn.render import FrameRenderer
+
+        return FrameRenderer(human=self.render_mode == "human", fps=self.metadata["render_fps"],
+                             caption=f"traffic_dqn: {type(self).__name__}")
+
+    # --- rendering, options, the end: the same for every backend -----------------------------
+    #: the keys ``reset(options=...)`` accepts; any other is an error naming these
+    reset_options: tuple[str, ...] = ()
+
+    def _set_render_mode(self, render_mode: str | None) -> None:
+        """Check and keep ``render_mode``; a backend calls this first in its ``__init__``."""
+        modes = self.metadata["render_modes"]
+        if render_mode is not None and render_mode not in modes:
+            raise ConfigError(f"render_mode {render_mode!r} is not one of {modes}")
+        self.render_mode = render_mode
+        self._renderer = None
+
+    def ego_view(self) -> Ego:
+        """The car as a picture shows it: body, sensor points and readings, goal."""
+        car = self.car
+        body = Box(car.x, car.y, car.heading, CAR_LENGTH, CAR_WIDTH, CAR)
+        return Ego(body, tuple(car.sensor_points), car.signals, car.goal)
+
+    def frame(self, trace: tuple[tuple[float, float], ...] = (), whole_world: bool = True) -> Frame:
+        """What a picture of this tick shows (:mod:`traffic_dqn.render`): the world (a backend
+        may show a part of it unless ``whole_world``), the car, its sensors, goals A and B, and
+        ``trace`` (points the car drove through)."""
+        return Frame(origin=(0, 0), size=(int(self.world_width), int(self.world_height)),
+                     obstacles=self._static_obstacles(), egos=(self.ego_view(),),
+                     goals=(("A", self.goal_a), ("B", self.goal_b)), trace=tuple(trace))
+
+    def render(self):
+        if self.render_mode is None:
+            return None
+        if self._renderer is None:
+            self._renderer = self._make_renderer()
+        return self._renderer.draw(self.frame())
+
+    def close(self) -> None:
+        if getattr(self, "_renderer", None) is not None:
+            self._renderer.close()
+            self._renderer = None
+        super().close()
+
     # --- the task ----------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         options = dict(options or {})
+        unknown = sorted(set(options) - set(self.reset_options))
+        if unknown:
+            valid = (f"valid: {list(self.reset_options)}" if self.reset_options
+                     else f"{type(self).__name__} takes none")
+            raise ConfigError(f"unknown reset option(s) {unknown}; {valid}")
         x, y, heading = self._start_pose(options)
         car = self.car = CarState(x=x, y=y, heading=heading, goal=self.goal_a)
         rad = math.radians(heading)
@@ -231,7 +291,8 @@ class DrivingEnv(gym.Env):
 
     def _observation(self) -> np.ndarray:
         car = self.car
-        o = heading_error(car.vx, car.vy, car.goal[0] - car.x, car.goal[1] - car.y)
+        tx, ty = self._heading_target()
+        o = heading_error(car.vx, car.vy, tx - car.x, ty - car.y)
         front, left, right = car.signals
         return np.array((front, left, right, o, -o), dtype=np.float32)
 

@@ -139,9 +139,9 @@ class App:
         self._rate = (time.perf_counter(), self.learner.progress.tick, 0.0)
         self._closed = False
         try:
-            from traffic_dqn.sand_env.render import _pygame
+            from traffic_dqn.render import import_pygame
 
-            self.pg = pg = _pygame()
+            self.pg = pg = import_pygame()
             pg.display.init()
             pg.font.init()
             pg.display.set_caption("traffic_dqn: sand map (the car learns live)")
@@ -159,7 +159,7 @@ class App:
     # --- the map -----------------------------------------------------------------------------
     def _set_sand(self, sand: np.ndarray) -> None:
         """Swap in a whole map; the car keeps its place (inside the map) and its goal's end."""
-        from traffic_dqn.sand_env.render import SandRenderer
+        from traffic_dqn.render import FrameRenderer
 
         env, car = self.env, self.env.car
         heading_for_a = car.goal == env.goal_a
@@ -176,7 +176,8 @@ class App:
         car.goal = env.goal_a if heading_for_a else env.goal_b
         self._sand_dirty = False
         if self.renderer is None or old_shape != env.sand.shape:
-            self.renderer = SandRenderer(env)
+            self.renderer = FrameRenderer()
+            self.scene = self.pg.Surface(env.sand.shape)
             self._layout()
 
     def clear(self) -> None:
@@ -365,8 +366,8 @@ class App:
     def draw(self) -> None:
         pg, screen = self.pg, self.screen
         screen.fill(BACKGROUND)
-        scene = self.renderer.surface
-        self.renderer.draw_scene(scene)
+        scene = self.scene
+        self.renderer.draw_scene(scene, self.env.frame())
         if scene.get_size() == self.view.size:
             screen.blit(scene, self.view)
         else:
@@ -573,7 +574,7 @@ class App:
     # --- pictures, the loop, the end -----------------------------------------------------------
     def screenshot(self, path: str | os.PathLike) -> Path:
         """Draw a frame and write the whole window as a PNG (atomically)."""
-        from traffic_dqn.sand_env.render import save_frame
+        from traffic_dqn.render import save_frame
 
         self.draw()
         frame = np.transpose(self.pg.surfarray.array3d(self.screen), (1, 0, 2))

@@ -125,6 +125,7 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from traffic_dqn.config import ConfigError, unknown_key_message
 from traffic_dqn.driving import DrivingEnv, split_config
+from traffic_dqn.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS, Frame
 
 #: Off-road margin around the road network's bounding box; the world's border lies beyond it.
 WORLD_PADDING_M = 20.0
@@ -308,6 +309,8 @@ def _fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
 class HighwayEnv(DrivingEnv):
     """The driving task on a highway-env scenario; see the module docstring."""
 
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 15}
+
     def __init__(
         self, scenario: str = "highway", render_mode: str | None = None, **config: Any
     ) -> None:
@@ -315,11 +318,9 @@ class HighwayEnv(DrivingEnv):
             raise ConfigError(
                 f"unknown scenario {scenario!r} for Highway-v0; valid: {', '.join(SCENARIOS)}"
             )
-        if render_mode not in (None, "rgb_array"):
-            raise ConfigError(f"render_mode {render_mode!r} is not one of [None, 'rgb_array']")
+        self._set_render_mode(render_mode)
         self.scenario = SCENARIOS[scenario]
         self.scenario_name = scenario
-        self.render_mode = render_mode
         self.world_config, self.driving = split_config(
             {"max_ticks": self.scenario.max_ticks, **config}, HighwayConfig, "Highway-v0"
         )
@@ -327,7 +328,7 @@ class HighwayEnv(DrivingEnv):
 
         settings = self.world_config
         self.policy_frequency = settings.policy_frequency or self.scenario.policy_frequency
-        self.metadata = {"render_modes": ["rgb_array"], "render_fps": self.policy_frequency}
+        self.metadata = {**self.metadata, "render_fps": self.policy_frequency}
         highway_settings = {
             **settings.highway_config,
             "simulation_frequency": self.policy_frequency * settings.simulation_steps,
@@ -347,7 +348,6 @@ class HighwayEnv(DrivingEnv):
         self._collision = False
         self._collisions = 0
         self._footprints = np.zeros((0, 6))
-        self._viewer = None
         super().__init__()
 
     def _check_highway_config(self, overrides: Mapping[str, Any]) -> None:
@@ -426,8 +426,6 @@ class HighwayEnv(DrivingEnv):
 
     # --- what DrivingEnv asks of a backend -----------------------------------------------------
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        if options:
-            raise ConfigError(f"unknown reset option(s) {sorted(options)}; Highway-v0 takes none")
         self.highway.reset(seed=int(self.np_random.integers(2**31 - 1)))
         planned = self.highway.vehicle
         goal_a = self.world_config.goal
@@ -516,49 +514,55 @@ class HighwayEnv(DrivingEnv):
         info["speed"] = self.speed_mps
 
     # --- rendering -----------------------------------------------------------------------------
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self._viewer is None:
-            if "DISPLAY" not in os.environ and "WAYLAND_DISPLAY" not in os.environ:
-                os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
-            self._viewer = EnvViewer(self.highway)
-            # EnvViewer switches itself off under SDL's "dummy" driver (black frames), but drawing
-            # onto its offscreen surface needs no video driver at all.
-            self._viewer.enabled = True
-        self._ego.color = VehicleGraphics.RED if self._collision else VehicleGraphics.EGO_COLOR
-        self._viewer.display()
-        self._draw_task(self._viewer.sim_surface)
-        return self._viewer.get_image()
+    def _make_renderer(self) -> HighwayPicture:
+        return HighwayPicture(self)
 
-    def _draw_task(self, surface) -> None:
-        """The three sensor windows and the goals, over highway-env's picture."""
+    def close(self) -> None:
+        super().close()
+        self.highway.close()
+
+
+class HighwayPicture:
+    """highway-env's own picture of the road (offscreen), with the task's three sensor windows
+    and its goals drawn over it from the env's :class:`~traffic_dqn.render.Frame`."""
+
+    def __init__(self, env: HighwayEnv) -> None:
+        if "DISPLAY" not in os.environ and "WAYLAND_DISPLAY" not in os.environ:
+            os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+        self.env = env
+        self.viewer = EnvViewer(env.highway)
+        # EnvViewer switches itself off under SDL's "dummy" driver (black frames), but drawing
+        # onto its offscreen surface needs no video driver at all.
+        self.viewer.enabled = True
+
+    def draw(self, frame: Frame) -> np.ndarray:
+        env = self.env
+        env.ego.color = VehicleGraphics.RED if env._collision else VehicleGraphics.EGO_COLOR
+        self.viewer.display()
+        self._draw_task(self.viewer.sim_surface, frame)
+        return self.viewer.get_image()
+
+    def _draw_task(self, surface, frame: Frame) -> None:
         import pygame
 
-        from traffic_dqn.sand_env.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS
-
-        half = self.driving.sensor_window / 2
-        for (px, py), colour, signal in zip(
-            self.car.sensor_points, SENSOR_COLOURS, self.car.signals, strict=True
-        ):
+        to_metres, half = self.env.to_metres, self.env.driving.sensor_window / 2
+        (ego,) = frame.egos
+        for (px, py), colour, signal in zip(ego.sensors, SENSOR_COLOURS, ego.signals, strict=True):
             corners = [
-                surface.vec2pix(self.to_metres(px + dx, py + dy))
+                surface.vec2pix(to_metres(px + dx, py + dy))
                 for dx, dy in ((-half, -half), (half, -half), (half, half), (-half, half))
             ]
             # A thick outline: the sensor sees an obstacle.
             pygame.draw.polygon(surface, colour, corners, 1 if signal == 0 else 3)
-            pygame.draw.circle(surface, colour, surface.vec2pix(self.to_metres(px, py)), 3)
-        for goal in (self.goal_a, self.goal_b):
-            point = self.to_metres(*goal)
+            pygame.draw.circle(surface, colour, surface.vec2pix(to_metres(px, py)), 3)
+        for _, goal in frame.goals:
+            point = to_metres(*goal)
             if surface.is_visible(point):
-                colour = GOAL_ACTIVE if goal == self.car.goal else GOAL_IDLE
+                colour = GOAL_ACTIVE if goal == ego.goal else GOAL_IDLE
                 pygame.draw.circle(surface, colour, surface.vec2pix(point), 8, 3)
 
     def close(self) -> None:
-        # Only drop the viewer: EnvViewer.close() would pygame.quit() for the whole process.
-        self._viewer = None
-        self.highway.close()
-        super().close()
+        """Drops the viewer only: EnvViewer.close() would pygame.quit() for the whole process."""
 
 
 __all__ = ["HighwayEnv", "HighwayConfig", "SCENARIOS", "Scenario", "TaskDrivenVehicle"]

@@ -97,12 +97,11 @@ class SandConfig:
     random_goals: bool = False
 
 
-#: reset options, each overriding the SandConfig field of its name for one episode
-RESET_OPTIONS = ("random_start", "random_goals")
-
-
 class SandEnv(DrivingEnv):
     """The original sand-map car; see the module docstring for spaces and rewards."""
+
+    #: each overrides the SandConfig field of its name for one episode
+    reset_options = ("random_start", "random_goals")
 
     def __init__(
         self,
@@ -110,14 +109,9 @@ class SandEnv(DrivingEnv):
         render_mode: str | None = None,
         **config: Any,
     ) -> None:
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ConfigError(
-                f"render_mode {render_mode!r} is not one of {self.metadata['render_modes']}"
-            )
-        self.render_mode = render_mode
+        self._set_render_mode(render_mode)
         self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
         self.map_name = map if isinstance(map, str) else "custom"
-        self._renderer = None
         # a map file is read at its own size; a built-in map is 800 x 600
         self.set_map(maps.load_map(map, None, None) if not isinstance(map, np.ndarray) else map)
         super().__init__()
@@ -205,10 +199,6 @@ class SandEnv(DrivingEnv):
         return self.grid.count(int(x) - half, int(y) - half, window) / (window * window)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        unknown = set(options) - set(RESET_OPTIONS)
-        if unknown:
-            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; "
-                              f"valid: {list(RESET_OPTIONS)}")
         cfg = self.sand_config
         road = None
         if options.get("random_goals", cfg.random_goals):
@@ -243,21 +233,8 @@ class SandEnv(DrivingEnv):
                     return (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
         return self.map_goals
 
-    # --- rendering ---------------------------------------------------------------------------
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self._renderer is None:
-            from traffic_dqn.sand_env.render import SandRenderer
-
-            self._renderer = SandRenderer(self, human=self.render_mode == "human")
-        return self._renderer.draw()
-
-    def close(self) -> None:
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
-        super().close()
+    def _static_obstacles(self) -> np.ndarray:
+        return self.sand
 
 
 __all__ = ["SandEnv", "SandConfig", "DrivingConfig"]

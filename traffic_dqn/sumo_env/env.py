@@ -108,9 +108,9 @@ from traffic_dqn.driving import (
     CAR_WIDTH,
     DrivingConfig,
     DrivingEnv,
-    heading_error,
     split_config,
 )
+from traffic_dqn.render import TRAFFIC, Box, Frame
 from traffic_dqn.sumo_env.geometry import footprint_mask, rectangles_touch
 from traffic_dqn.sumo_env.roadmap import load_roadmap
 from traffic_dqn.sumo_env.route import RouteGuide
@@ -123,11 +123,11 @@ from traffic_dqn.sumo_env.scenario import (
 )
 from traffic_dqn.sumo_env.simulation import Simulation
 
-RESET_OPTIONS = ("random_start",)
-
 
 class SumoEnv(DrivingEnv):
     """The driving task on a SUMO network; see the module docstring for spaces and rewards."""
+
+    reset_options = ("random_start",)
 
     def __init__(
         self,
@@ -135,10 +135,7 @@ class SumoEnv(DrivingEnv):
         render_mode: str | None = None,
         **config: Any,
     ) -> None:
-        modes = DrivingEnv.metadata["render_modes"]
-        if render_mode is not None and render_mode not in modes:
-            raise ConfigError(f"render_mode {render_mode!r} is not one of {modes}")
-        self.render_mode = render_mode
+        self._set_render_mode(render_mode)
         source = load_scenario(scenario)
         self.scenario = source.name
         where = f"Sumo-v0 (scenario {source.name!r})"
@@ -188,7 +185,6 @@ class SumoEnv(DrivingEnv):
         self._touching = False
         self._collisions = 0
         self._speed = 0.0
-        self._renderer = None
 
     def _goal_cells(self, name: str, metres: tuple[float, float]) -> tuple[float, float]:
         x, y = self.roadmap.to_cells(*metres)
@@ -209,9 +205,6 @@ class SumoEnv(DrivingEnv):
         return super().reset(seed=seed, options=options)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        unknown = set(options) - set(RESET_OPTIONS)
-        if unknown:
-            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; valid: {RESET_OPTIONS}")
         cfg, rng = self.config, self.np_random
         if self._seeded or self._traffic_seed is None:
             self._traffic_seed = int(rng.integers(2**31 - 1))
@@ -288,15 +281,11 @@ class SumoEnv(DrivingEnv):
                 count += int((covered & self.roadmap.road[x0:x0 + window, y0:y0 + window]).sum())
         return count / (window * window)
 
-    def _observation(self) -> np.ndarray:
-        if self.config.heading_to == "goal":
-            return super()._observation()
+    def _heading_target(self) -> tuple[float, float]:
         car = self.car
-        tx, ty = self.guide.waypoint(car.x, car.y, car.goal)
-        # DrivingEnv's observation with the waypoint in the goal's place
-        o = heading_error(car.vx, car.vy, tx - car.x, ty - car.y)
-        front, left, right = car.signals
-        return np.array((front, left, right, o, -o), dtype=np.float32)
+        if self.config.heading_to == "goal":
+            return car.goal
+        return self.guide.waypoint(car.x, car.y, car.goal)
 
     def _extra_info(self, info: dict[str, Any]) -> None:
         info["collision"] = self._touching
@@ -308,15 +297,25 @@ class SumoEnv(DrivingEnv):
         terminated = terminated or (self.config.end_on_collision and info["collision"])
         return observation, reward, terminated, truncated, info
 
-    # --- rendering and the end -----------------------------------------------------------------
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self._renderer is None:
-            from traffic_dqn.sumo_env.render import SumoRenderer
-
-            self._renderer = SumoRenderer(self, human=self.render_mode == "human")
-        return self._renderer.draw()
+    # --- pictures and the end ----------------------------------------------------------------
+    def frame(self, trace: tuple[tuple[float, float], ...] = (),
+              whole_world: bool = False) -> Frame:
+        """The picture around the car: a window of ``view`` cells (the whole world if smaller, or
+        with ``whole_world``) with every other vehicle as a rectangle of its own colour; goals
+        outside the window are drawn at its edge."""
+        car = self.car
+        width, height = self.world_width, self.world_height
+        if not whole_world:
+            width, height = min(self.config.view[0], width), min(self.config.view[1], height)
+        x0 = int(min(max(car.x - width / 2, 0), self.world_width - width))
+        y0 = int(min(max(car.y - height / 2, 0), self.world_height - height))
+        vehicles, (half_length, half_width) = self.vehicle_footprints(everywhere=True)
+        boxes = tuple(Box(x, y, math.degrees(heading), 2 * half_length, 2 * half_width, TRAFFIC)
+                      for x, y, heading in vehicles)
+        return Frame(origin=(x0, y0), size=(width, height),
+                     obstacles=self.sand[x0:x0 + width, y0:y0 + height], egos=(self.ego_view(),),
+                     goals=(("A", self.goal_a), ("B", self.goal_b)), vehicles=boxes,
+                     trace=tuple(trace))
 
     def vehicle_footprints(self, everywhere: bool = False):
         """Other vehicles as rows of centre x, y (cells) and heading (radians), and their half
@@ -327,12 +326,9 @@ class SumoEnv(DrivingEnv):
         return self._vehicles, self._vehicle_half
 
     def close(self) -> None:
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
+        super().close()
         if hasattr(self, "sim"):
             self.sim.close()
-        super().close()
 
 
 __all__ = ["SumoEnv", "SumoConfig", "SumoError", "DrivingConfig"]

@@ -59,11 +59,11 @@ def write_drive_picture(brain_path: str | os.PathLike, out: str | os.PathLike,
         world = env.unwrapped
         if not hasattr(world, "sand"):
             return None
-        from traffic_dqn.sand_env.render import SandRenderer, save_frame
+        from traffic_dqn.render import FrameRenderer, save_frame
 
         result = greedy_rollout(qnet, spec, ticks=ticks, seed=seed, env=env, trace=True)
-        renderer = SandRenderer(world)
-        save_frame(renderer.draw(result.trace), out)
+        renderer = FrameRenderer()
+        save_frame(renderer.draw(world.frame(result.trace, whole_world=True)), out)
         renderer.close()
         return Path(out)
     finally:
