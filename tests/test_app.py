@@ -8,8 +8,9 @@ import torch
 from PIL import Image
 
 from traffic_dqn.app import App
+from traffic_dqn.app.model import ScoreCurve
 from traffic_dqn.app.session import app_recipe
-from traffic_dqn.app.window import CURVE, ScoreCurve
+from traffic_dqn.app.view import CURVE
 from traffic_dqn.cli import main
 from traffic_dqn.sand_env import maps
 from traffic_dqn.training.brain import load_brain
@@ -39,7 +40,7 @@ def key(app, name):
 
 
 def screen(app, x, y):
-    sx, sy = app.to_screen(x, y)
+    sx, sy = app.view.to_screen(x, y)
     return round(sx), round(sy)
 
 
@@ -54,20 +55,20 @@ def drag(app, points, button=1):
 
 
 def click(app, label_start):
-    button = next(b for b in app.buttons if b.label().startswith(label_start))
+    button = next(b for b in app.view.buttons if b.label().startswith(label_start))
     app.handle_event(event(app, "MOUSEBUTTONDOWN", pos=button.rect.center, button=1))
     app.handle_event(event(app, "MOUSEBUTTONUP", pos=button.rect.center, button=1))
 
 
 def test_a_drag_paints_sand_that_the_sensors_see_on_the_next_tick(make_app):
     app = make_app()
-    env = app.learner.env.envs[0].unwrapped
-    assert env is app.env and env.sand.sum() == 0
+    env = app.model.env
+    assert env is app.model.learner.driven_env and env.sand.sum() == 0
     app.tick()
     assert env.car.signals == (0.0, 0.0, 0.0)
     for _ in range(4):
         key(app, "RIGHTBRACKET")  # 20 -> 30 -> 40 -> 60 -> 80
-    assert app.brush == 80
+    assert app.model.brush == 80
     x, y = env.car.x, env.car.y
     drag(app, [(x - 10, y - 20), (x + 30, y - 20), (x + 30, y + 20), (x - 10, y + 20)])
     assert env.sand[int(x) + 30, int(y)] == 1
@@ -79,7 +80,7 @@ def test_a_drag_paints_sand_that_the_sensors_see_on_the_next_tick(make_app):
 
 def test_a_fast_long_drag_leaves_no_gaps_and_painting_reaches_every_border(make_app):
     app = make_app()
-    sand = app.env.sand
+    sand = app.model.env.sand
     drag(app, [(15, 300), (785, 300), (15, 580)])  # two events: 770 and 870 cells long
     assert sand[5:795, 290:308].all()  # screen row 300 is cell row 299
     for t in np.linspace(0, 1, 200):
@@ -91,7 +92,7 @@ def test_a_fast_long_drag_leaves_no_gaps_and_painting_reaches_every_border(make_
     drag(app, [(1, 1), (799, 1), (799, 599), (1, 599), (1, 1)])
     for edge in (sand[0, :], sand[799, :], sand[:, 0], sand[:, 599]):
         assert edge.all()
-    app.clear()
+    app.model.clear()
     app.handle_event(event(app, "MOUSEBUTTONDOWN", pos=screen(app, 400, 300), button=1))
     app.handle_event(event(app, "MOUSEMOTION", pos=(-50, 900), rel=(0, 0), buttons=(1, 0, 0)))
     app.handle_event(event(app, "MOUSEBUTTONUP", pos=(-50, 900), button=1))
@@ -100,12 +101,12 @@ def test_a_fast_long_drag_leaves_no_gaps_and_painting_reaches_every_border(make_
 
 def test_right_drag_erases(make_app):
     app = make_app(map_spec="task3")
-    sand = app.env.sand
+    sand = app.model.env.sand
     before = sand.sum()
     app.handle_event(event(app, "KEYDOWN", key=app.pg.K_m, mod=0))  # task3 -> complex
-    assert app.map_name == "complex"
+    assert app.model.map_name == "complex"
     np.testing.assert_array_equal(sand, maps.builtin_map("task3"))  # a new array, old untouched
-    sand = app.env.sand
+    sand = app.model.env.sand
     sand[:] = 1
     drag(app, [(100, 100), (700, 100)], button=3)
     assert not sand[95:705, 90:108].any()
@@ -119,10 +120,10 @@ def test_save_then_load_round_trips_the_brain_and_the_map(make_app, tmp_path):
     for _ in range(110):  # learning starts after 100 transitions
         app.tick()
     key(app, "s")
-    app.wait_for_save()
-    assert "saved" in app.status[0] and not app.status[1]
-    saved_qnet = {k: v.clone() for k, v in app.learner.qnet.state_dict().items()}
-    saved_sand = app.env.sand.copy()
+    app.model.wait_for_save()
+    assert "saved" in app.model.status[0] and not app.model.status[1]
+    saved_qnet = {k: v.clone() for k, v in app.model.learner.qnet.state_dict().items()}
+    saved_sand = app.model.env.sand.copy()
     brain = load_brain(tmp_path / "saved" / "brain.pt")
     for name, tensor in saved_qnet.items():
         assert torch.equal(brain["qnet"][name], tensor)
@@ -131,14 +132,15 @@ def test_save_then_load_round_trips_the_brain_and_the_map(make_app, tmp_path):
     for _ in range(10):
         app.tick()
     drag(app, [(500, 100), (700, 500)])
-    assert not all(torch.equal(saved_qnet[k], v) for k, v in app.learner.qnet.state_dict().items())
+    qnet = app.model.learner.qnet
+    assert not all(torch.equal(saved_qnet[k], v) for k, v in qnet.state_dict().items())
     key(app, "l")
-    assert "loaded" in app.status[0] and not app.status[1]
-    for name, tensor in app.learner.qnet.state_dict().items():
+    assert "loaded" in app.model.status[0] and not app.model.status[1]
+    for name, tensor in app.model.learner.qnet.state_dict().items():
         assert torch.equal(tensor, saved_qnet[name])
-    np.testing.assert_array_equal(app.env.sand, saved_sand)
+    np.testing.assert_array_equal(app.model.env.sand, saved_sand)
     saved_opt = brain["optimizer"]["state"]
-    for index, state in app.learner.optimizer.state_dict()["state"].items():
+    for index, state in app.model.learner.optimizer.state_dict()["state"].items():
         assert torch.equal(state["exp_avg"], saved_opt[index]["exp_avg"])
     app.tick()  # and it goes on learning
 
@@ -147,29 +149,29 @@ def test_a_bad_file_on_load_says_so_and_keeps_the_state(make_app, tmp_path, caps
     app = make_app()
     drag(app, [(100, 100), (300, 400)])
     app.tick()
-    sand = app.env.sand.copy()
-    qnet = {k: v.clone() for k, v in app.learner.qnet.state_dict().items()}
+    sand = app.model.env.sand.copy()
+    qnet = {k: v.clone() for k, v in app.model.learner.qnet.state_dict().items()}
 
     def unchanged():
-        np.testing.assert_array_equal(app.env.sand, sand)
-        for name, tensor in app.learner.qnet.state_dict().items():
+        np.testing.assert_array_equal(app.model.env.sand, sand)
+        for name, tensor in app.model.learner.qnet.state_dict().items():
             assert torch.equal(tensor, qnet[name])
 
-    assert not app.load(tmp_path / "nothing-here")
-    text, error = app.status
+    assert not app.model.load(tmp_path / "nothing-here")
+    text, error = app.model.status
     assert error and "load failed" in text and "map file not found" in text
     unchanged()
-    app.save(wait=True)
+    app.model.save(wait=True)
     (tmp_path / "saved" / "brain.pt").write_bytes(b"not a brain")
     key(app, "l")
-    text, error = app.status
+    text, error = app.model.status
     assert error and "brain.pt" in text and "corrupt or truncated" in text
     assert "load failed" in capsys.readouterr().err
     unchanged()
-    app.save(wait=True)
+    app.model.save(wait=True)
     (tmp_path / "saved" / "map.png").write_bytes(b"\x89PNG broken")
-    assert not app.load()
-    assert "map.png" in app.status[0] and "not a readable PNG" in app.status[0]
+    assert not app.model.load()
+    assert "map.png" in app.model.status[0] and "not a readable PNG" in app.model.status[0]
     unchanged()
     app.draw()  # the message is drawn, not raised
     app.tick()
@@ -179,17 +181,17 @@ def test_pause_stops_ticks_and_painting_still_works(make_app):
     app = make_app()
     app.tick()
     key(app, "SPACE")
-    assert app.paused
-    tick = app.learner.progress.tick
+    assert app.model.paused
+    tick = app.model.learner.progress.tick
     for _ in range(5):
         assert app.tick() == 0
-    assert app.learner.progress.tick == tick
+    assert app.model.learner.progress.tick == tick
     drag(app, [(200, 200)])
-    assert app.env.sand[195:205, 195:205].all()
+    assert app.model.env.sand[195:205, 195:205].all()
     click(app, "Resume")
-    assert not app.paused and app.tick() == 1 and app.learner.progress.tick == tick + 1
+    assert not app.model.paused and app.tick() == 1 and app.model.learner.progress.tick == tick + 1
     click(app, "Speed")
-    assert app.fast and app.tick(limit=7) == 7
+    assert app.model.fast and app.tick(limit=7) == 7
 
 
 def test_the_screenshot_shows_the_car_and_the_score_curve(make_app, tmp_path):
@@ -198,15 +200,15 @@ def test_the_screenshot_shows_the_car_and_the_score_curve(make_app, tmp_path):
         app.tick()
     path = app.screenshot(tmp_path / "shot.png")
     picture = np.asarray(Image.open(path).convert("RGB"))
-    assert picture.shape[:2] == app.screen.get_size()[::-1]
-    cx, cy = (round(c) for c in app.to_screen(app.env.car.x, app.env.car.y))
+    assert picture.shape[:2] == app.view.screen.get_size()[::-1]
+    cx, cy = (round(c) for c in app.view.to_screen(app.model.env.car.x, app.model.env.car.y))
     near_car = picture[max(cy - 12, 0) : cy + 12, max(cx - 12, 0) : cx + 12]
     assert (near_car == 255).all(axis=2).sum() >= 30  # the white car
-    r = app.curve_rect
+    r = app.view.curve_rect
     curve = picture[r.top : r.bottom, r.left : r.right]
     assert (curve == CURVE).all(axis=2).sum() >= 60  # the orange score line
-    ticks, scores = app.curve.data()
-    assert ticks[-1] == 60 and scores[-1] == pytest.approx(app.learner.window.score())
+    ticks, scores = app.model.curve.data()
+    assert ticks[-1] == 60 and scores[-1] == pytest.approx(app.model.learner.window.score())
 
 
 def test_a_map_of_another_size_is_shown_scaled(make_app, tmp_path):
@@ -214,18 +216,19 @@ def test_a_map_of_another_size_is_shown_scaled(make_app, tmp_path):
     big[700:900, :] = 1
     maps.save_map(big, tmp_path / "big.png")
     app = make_app(map_spec=str(tmp_path / "big.png"))
-    assert app.env.sand.shape == (1600, 1200) and app.scale == 1000 / 1600
-    assert app.env.goal_b == (1590, 10)
-    np.testing.assert_array_equal(app.env.sand, big)
+    assert app.model.env.sand.shape == (1600, 1200) and app.view.scale == 1000 / 1600
+    assert app.model.env.goal_b == (1590, 10)
+    np.testing.assert_array_equal(app.model.env.sand, big)
     drag(app, [(200, 1000), (400, 1000)])
-    assert app.env.sand[200:400, 995:1005].all()
+    assert app.model.env.sand[200:400, 995:1005].all()
     app.tick()
     app.draw()
     app.handle_event(event(app, "VIDEORESIZE", w=700, h=700, size=(700, 700)))
-    assert app.screen.get_size() == (700, 700) and app.view.w <= 400
+    assert app.view.screen.get_size() == (700, 700) and app.view.map_rect.w <= 400
     key(app, "1")  # a built-in map: 800 x 600 again
-    assert app.env.sand.shape == (800, 600) and app.map_name == "task1"
-    assert app.env.car.x <= 790 and app.env.car.goal in (app.env.goal_a, app.env.goal_b)
+    assert app.model.env.sand.shape == (800, 600) and app.model.map_name == "task1"
+    env = app.model.env
+    assert env.car.x <= 790 and env.car.goal in (env.goal_a, env.goal_b)
     app.tick()
 
 
@@ -238,7 +241,7 @@ def test_events_from_the_queue(make_app):
         pg.event.post(event(app, kind, **attrs))
     pg.event.post(event(app, "QUIT"))
     app.process_events()
-    assert app.env.sand[45:55, 45:55].all() and not app.running
+    assert app.model.env.sand[45:55, 45:55].all() and not app.running
 
 
 def test_the_app_recipe_has_one_car_one_tick_per_step_and_no_periodic_saves():
@@ -284,3 +287,42 @@ def test_cli_app_headless_run_and_screenshot(tmp_path, capsys, monkeypatch):
     assert main(["app", "--recipe", "highway_default"]) == 2
     assert "sand recipe" in capsys.readouterr().err
     assert not (tmp_path / "runs").exists()
+
+
+def test_the_model_runs_without_a_window(tmp_path):
+    """AppModel alone: paint, learn, save and load, through the env's and learner's public doors."""
+    from traffic_dqn.app.model import AppModel
+
+    model = AppModel(map_spec="task1", run_dir=tmp_path / "run", save_dir=tmp_path / "saved")
+    try:
+        env = model.env
+        assert env is model.learner.driven_env
+        model.brush = 40
+        model.paint([(env.car.x + 30, env.car.y)], 1)
+        assert env.car.signals == (0.0, 0.0, 0.0)  # read before the stroke
+        assert model.tick() == 1 and env.car.signals[0] > 0.5  # the next tick sees it
+        assert model.save(wait=True) and "saved" in model.status[0]
+        model.clear()
+        assert env.sand.sum() == 0
+        assert model.load() and env.sand.sum() > 0
+    finally:
+        model.close(save_run=False)
+
+
+def test_a_failed_background_save_is_reported_once():
+    from traffic_dqn.app.saving import BackgroundSave
+
+    saver = BackgroundSave()
+    assert saver.poll() is None and not saver.busy
+
+    def broken() -> str:
+        raise OSError("disk full")
+
+    saver.start(broken)
+    assert saver.busy
+    with pytest.raises(RuntimeError, match="still running"):
+        saver.start(lambda: "second")
+    assert saver.wait() == ("save failed: disk full", True)
+    assert saver.poll() is None and not saver.busy
+    saver.start(lambda: "wrote it")
+    assert saver.wait() == ("wrote it", False)

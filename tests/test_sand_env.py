@@ -796,3 +796,48 @@ def test_an_invalid_action_is_refused(action):
     env.reset(seed=0)
     with pytest.raises(ValueError, match="action must be 0"):
         env.step(action)
+
+
+# --- editing the map and moving the car (the app's doors) --------------------------------------
+def test_paint_and_clear_are_seen_from_the_next_tick_on():
+    env = SandEnv(map=empty(), max_ticks=0)
+    env.reset(seed=0)
+    ahead = (env.car.x + 6 + 30, env.car.y)  # the front sensor's point after the next move
+    env.paint([ahead], 20, 1)
+    assert env.sand[int(ahead[0]), int(ahead[1])] == 1 and env.car.signals == (0.0, 0.0, 0.0)
+    obs, *_ = env.step(0)
+    assert obs[0] == 1.0 and obs[1] < 1.0
+    env.paint([(0, 0), (W - 1, 0)], 20, 1)  # a stroke along the bottom edge, no gaps
+    assert env.sand[:, :10].all()
+    env.clear_sand()
+    assert env.sand.sum() == 0
+    obs, *_ = env.step(0)
+    assert obs[0] == 0.0
+
+
+def test_swap_map_keeps_the_car_inside_and_its_goal_end_and_refuses_a_map_that_does_not_fit():
+    env = SandEnv(map=empty(1600, 1200), max_ticks=0)
+    env.reset(seed=0)
+    env.place_car(1500.0, 1100.0)
+    env.step(0)
+    env.car.goal = env.goal_b
+    env.swap_map(blob_map(3))
+    assert env.sand.shape == (W, H) and env.goal_b == (W - 10, 10)
+    assert (env.car.x, env.car.y) == (W - 10, H - 10) and env.car.goal == env.goal_b
+    env.step(1)
+    bad = SandEnv(map=empty(1600, 1200), goal_a=(1500.0, 1100.0))
+    bad.reset(seed=0)
+    before = bad.sand
+    with pytest.raises(ConfigError, match="goal_a"):
+        bad.swap_map(empty())
+    assert bad.sand.shape == before.shape and bad.goal_a == (1500.0, 1100.0)
+
+
+def test_place_car_moves_it_within_the_border_and_turns_its_velocity():
+    env = SandEnv(map=empty(), max_ticks=0)
+    env.reset(seed=0)
+    env.place_car(-50.0, 300.0, heading=90.0)
+    assert (env.car.x, env.car.y, env.car.heading) == (10.0, 300.0, 90.0)
+    assert env.car.vx == pytest.approx(0.0, abs=1e-12) and env.car.vy == pytest.approx(6.0)
+    *_, info = env.step(0)
+    assert (info["x"], info["y"]) == pytest.approx((10.0, 306.0))

@@ -342,6 +342,12 @@ class Learner:
                               self.run_dir / "reward_curve.png")
         return brain_path
 
+    @property
+    def driven_env(self):
+        """The Gymnasium env (unwrapped) of the first car this learner drives in this process, for
+        the app to watch and edit; None when the cars live in worker processes."""
+        return self.env.envs[0].unwrapped if self.env is not None else None
+
     def load_network(self, path: str | Path) -> dict[str, Any]:
         """Start from another brain's network (a transfer, or the app's load button)."""
         brain = load_brain(path)
