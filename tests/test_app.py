@@ -7,7 +7,7 @@ import pytest
 import torch
 from PIL import Image
 
-from traffic_dqn.app import App
+from traffic_dqn.app import App, AppModel
 from traffic_dqn.app.model import ScoreCurve
 from traffic_dqn.app.session import app_recipe
 from traffic_dqn.app.view import CURVE
@@ -22,7 +22,8 @@ def make_app(tmp_path):
 
     def make(**kwargs):
         kwargs.setdefault("map_spec", "task1")
-        app = App(run_dir=tmp_path / f"run{len(apps)}", save_dir=tmp_path / "saved", **kwargs)
+        app = App(AppModel(run_dir=tmp_path / f"run{len(apps)}", save_dir=tmp_path / "saved",
+                           **kwargs))
         apps.append(app)
         return app
 
@@ -291,8 +292,6 @@ def test_cli_app_headless_run_and_screenshot(tmp_path, capsys, monkeypatch):
 
 def test_the_model_runs_without_a_window(tmp_path):
     """AppModel alone: paint, learn, save and load, through the env's and learner's public doors."""
-    from traffic_dqn.app.model import AppModel
-
     model = AppModel(map_spec="task1", run_dir=tmp_path / "run", save_dir=tmp_path / "saved")
     try:
         env = model.env

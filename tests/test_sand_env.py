@@ -9,7 +9,6 @@ the world at that pose (the only place the tests touch ``env.unwrapped.car``).
 from __future__ import annotations
 
 import math
-import re
 import subprocess
 import sys
 import warnings
@@ -20,10 +19,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import traffic_dqn  # noqa: F401 - registers traffic_dqn/Sand-v0
-from traffic_dqn import driving
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS, DrivingConfig
-from traffic_dqn.sand_env import env as env_module
 from traffic_dqn.sand_env.env import SandConfig, SandEnv
 
 W, H = 800, 600
@@ -577,21 +574,6 @@ def test_info_rewards_carry_the_fired_term():
             assert reward == getattr(env.driving, f"reward_{term}")
             seen.add(term)
     assert seen == set(REWARD_TERMS)
-
-
-def reward_table(doc: str) -> dict[str, float]:
-    rows = re.findall(r"^(\w+)\s{2,}.*?\s([+-]\d+\.\d+)\s*$", doc, flags=re.MULTILINE)
-    return {term: float(value) for term, value in rows if term in REWARD_TERMS}
-
-
-@pytest.mark.parametrize("module", [env_module, driving], ids=["sand_env.env", "driving"])
-def test_docstring_reward_table_matches_config_defaults(module):
-    """The reward tables in the docstrings are the ``DrivingConfig`` defaults (and SPEC's)."""
-    table = reward_table(module.__doc__)
-    assert set(table) == set(REWARD_TERMS)
-    defaults = DrivingConfig()
-    assert table == {term: getattr(defaults, f"reward_{term}") for term in REWARD_TERMS}
-    assert table == {"obstacle": -1.0, "closer": 0.1, "away": -0.2, "border": -1.0}
 
 
 # --- Gymnasium ---------------------------------------------------------------------------------

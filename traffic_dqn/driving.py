@@ -15,12 +15,38 @@ One tick, in the original's order:
 6. the reward term is chosen (table below), then the position is clamped to the border margin,
 7. the goal flips to the other end when the distance fell below ``flip_distance``.
 
+Observation, ``Box(-1, 1, (5,), float32)``:
+
+=====  ======  ===========================================================================
+index  name    meaning
+=====  ======  ===========================================================================
+0      front   obstacle share in the ``sensor_window`` (20 x 20 cell) window centred
+               ``sensor_distance`` (30) cells ahead (heading + 0 deg); 1.0 when the window
+               would leave the world (the sensor is within 10 cells of an edge)
+1      left    the same at heading + 30 deg
+2      right   the same at heading - 30 deg
+3      o       signed angle from the car's velocity to (target - car), degrees / 180, in
+               (-1, 1]; negative when the target is to the left, 0 when dead ahead; the
+               target is the goal
+4      -o      minus index 3
+=====  ======  ===========================================================================
+
+Action, ``Discrete(3)``:
+
+=====  ========  ===================================
+index  name      effect on the heading (after moving)
+=====  ========  ===================================
+0      straight  + 0 deg
+1      left      + 20 deg (counter-clockwise)
+2      right     - 20 deg (clockwise)
+=====  ========  ===================================
+
 Reward terms (exactly one fires per tick; each is visible in ``info["rewards"]``):
 
 =========  ==================================================================  =======
 term       when                                                                default
 =========  ==================================================================  =======
-obstacle   the car's cell is an obstacle (sand; off-road or a vehicle)         -1.0
+obstacle   the car's cell is an obstacle (the car then slows to 1 cell/tick)   -1.0
 closer     on the road, distance to the goal strictly smaller than last tick   +0.1
 away       on the road, otherwise                                              -0.2
 border     within ``border_margin`` of an edge (overrides the rows above)      -1.0
@@ -28,6 +54,14 @@ border     within ``border_margin`` of an edge (overrides the rows above)      -
 
 The remembered distance starts at 0, so the first reward of an episode is ``away`` (or worse),
 and on the tick after a flip it still refers to the old goal, as in the original.
+
+Termination: never; the original task is continuous. Truncation: after ``max_ticks`` ticks
+(default 10,000; 0 = never). ``info`` has :data:`INFO_KEYS` at every reset and step.
+
+Each backend's module docstring says what differs there in one table, its rows named
+``observation[i]``, ``action[i]``, ``reward.TERM``, ``info.KEY`` (the keys it adds to ``info``),
+``termination`` or ``truncation``; ``tests/test_contract.py`` checks those tables against every
+backend's spaces, reward terms and ``info``.
 """
 
 from __future__ import annotations

@@ -35,9 +35,10 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from traffic_dqn.app.model import AppModel
 from traffic_dqn.app.window import App
 
-__all__ = ["App", "launch"]
+__all__ = ["App", "AppModel", "launch"]
 
 
 def launch(
@@ -52,7 +53,8 @@ def launch(
     screenshot: str | None = None,
 ) -> int:
     """What ``traffic-dqn app`` does: build the app, run it until it closes, save the run."""
-    app = App(recipe, map_spec, brain, save_dir, run_dir, overrides, fast=fast or ticks is not None)
+    app = App(AppModel(recipe, map_spec, brain, save_dir, run_dir, overrides,
+                       fast=fast or ticks is not None))
     print(f"run folder: {run_dir}\nsave folder: {save_dir}", flush=True)
     if ticks is None and os.environ.get("SDL_VIDEODRIVER") == "dummy":
         print("no display: running headless until Ctrl-C (give --ticks N to stop by itself)",

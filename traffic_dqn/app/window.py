@@ -12,7 +12,6 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from traffic_dqn.app import session
 from traffic_dqn.app.model import AppModel
 from traffic_dqn.app.view import AppView, Button
 from traffic_dqn.sand_env import maps
@@ -21,23 +20,13 @@ FPS = 60  # real time: the original's 60 ticks per second, one tick a frame
 
 
 class App:
-    """The interactive sand map: a car learning live through the training stack, in a window.
-
-    The arguments are :class:`~traffic_dqn.app.model.AppModel`'s. ``model`` holds the state and
-    the actions (``app.model.clear()``, ``app.model.save()``, ...); ``view`` draws it.
+    """The interactive sand map in a window: ``model`` (an :class:`AppModel`) holds the state
+    and the actions (``app.model.clear()``, ``app.model.save()``, ...), ``view`` draws it. A
+    window that cannot open stops the model's learner (nothing of the run is written).
     """
 
-    def __init__(
-        self,
-        recipe: str | os.PathLike = session.DEFAULT_RECIPE,
-        map_spec: str | None = None,
-        brain: str | os.PathLike | None = None,
-        save_dir: str | os.PathLike = Path("runs") / "app-saved",
-        run_dir: str | os.PathLike = Path("runs") / "app",
-        overrides: list[str] = (),
-        fast: bool = False,
-    ) -> None:
-        self.model = model = AppModel(recipe, map_spec, brain, save_dir, run_dir, overrides, fast)
+    def __init__(self, model: AppModel) -> None:
+        self.model = model
         self.running = True
         self._stroke: tuple[int, int] | None = None  # (mouse button, value painted)
         self._last_paint: tuple[float, float] | None = None

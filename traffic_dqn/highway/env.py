@@ -34,56 +34,31 @@ Off the road the car slows to 1 cell/tick (0.25 m). ``max_ticks`` is highway-env
 duration where that covers the trip to the goal (highway, racetrack), else two minutes; set it to
 override.
 
-Observation, ``Box(-1, 1, (5,), float32)``:
+Observation, action, reward, termination and truncation: the shared task's
+(:mod:`traffic_dqn.driving`, distances and positions in cells), with these differences:
 
-=====  ======  ===========================================================================
-index  name    meaning
-=====  ======  ===========================================================================
-0      front   obstacle share of the 20 x 20-cell (5 x 5 m) window 30 cells (7.5 m) ahead;
-               a cell is an obstacle when its centre is off every lane of highway-env's road
-               network or inside another vehicle's (or road object's) footprint; 1.0 when
-               the window leaves the world (as on sand)
-1      left    the same at heading + 30 deg
-2      right   the same at heading - 30 deg
-3      o       signed angle from the car's velocity to (goal - car), degrees / 180, in
-               (-1, 1]; negative when the goal is to the left, 0 when dead ahead
-4      -o      minus index 3
-=====  ======  ===========================================================================
+===============  ===========================================================================
+part             in highway-env
+===============  ===========================================================================
+observation[0]   a cell is an obstacle when its centre is off every lane of highway-env's
+                 road network or inside another vehicle's (or road object's) footprint; the
+                 window is 5 x 5 m, 7.5 m ahead; the same for the left and right
+action[1]        a direct heading change, as on sand (not highway-env's bicycle model or
+                 steering action): left here is left on highway-env's screen too; the car is
+                 a highway-env ``Vehicle`` whose pose the task sets every tick, so the other
+                 vehicles see, follow and avoid it with their own models
+reward.obstacle  off the road, or the car touches another vehicle (highway-env's collision
+                 test)
+info.collision   the car touched a vehicle this tick
+info.collisions  collisions since reset, each contact counted once however many ticks it lasts
+info.speed       the car's speed, m/s
+truncation       ``max_ticks`` defaults per scenario (table above)
+===============  ===========================================================================
 
-Action, ``Discrete(3)``: a direct heading change of the car, as on sand (not highway-env's bicycle
-model or its steering action); the car is a highway-env ``Vehicle`` whose pose the task sets every
-tick, so the other vehicles see, follow and avoid it with their own models:
-
-=====  ========  =============================================
-index  name      effect on the heading (after moving)
-=====  ========  =============================================
-0      straight  + 0 deg
-1      left      + 20 deg (counter-clockwise, left on screen)
-2      right     - 20 deg (clockwise)
-=====  ========  =============================================
-
-Reward: one named term per tick, as every backend (:data:`traffic_dqn.driving.REWARD_TERMS`):
-
-=========  ===================================================================  ======
-term       when                                                                 reward
-=========  ===================================================================  ======
-obstacle   the car's cell is off the road, or the car touches another vehicle    -1.0
-           (highway-env's collision test); the car also slows to 1 cell/tick
-closer     on the road, distance to the goal strictly smaller than last tick's   +0.1
-away       on the road, otherwise                                                -0.2
-border     within 10 cells of the world's edge (the position is clamped)         -1.0
-=========  ===================================================================  ======
-
-``info`` has :data:`traffic_dqn.driving.INFO_KEYS` (distances and positions in cells) plus
-``collision`` (the car touched a vehicle this tick), ``collisions`` (collisions since reset, each
-contact counted once however many ticks it lasts) and ``speed`` (the car's speed in m/s).
-
-Termination: never, as on sand; a collision does not end the episode. Vehicles that crashed (the
-one the car hit, or two of the traffic) leave the road on the next tick (``clear_wrecks=True``, the
-default); highway-env's own rule, ``clear_wrecks=False``, stops them for good, which in episodes
-longer than highway-env's jams the roads (the intersection: 50 vehicles and 11 ticks/s after 600
-random ticks).
-Truncation: after ``max_ticks`` ticks (per-scenario default above; 0 = never).
+A collision does not end the episode. Vehicles that crashed (the one the car hit, or two of the
+traffic) leave the road on the next tick (``clear_wrecks=True``, the default); highway-env's own
+rule, ``clear_wrecks=False``, stops them for good, which in episodes longer than highway-env's
+jams the roads (the intersection: 50 vehicles and 11 ticks/s after 600 random ticks).
 
 Goals. A is ``goal`` (highway-env metres) or, by default, a point far along the route highway-env
 plans for its ego: the route's end, followed on while the road neither branches, ends nor turns

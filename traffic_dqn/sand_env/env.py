@@ -8,43 +8,16 @@ in :class:`~traffic_dqn.driving.DrivingConfig` (car, sensors, reward) and :class
 Coordinates: ``sand[x, y]``, y grows up, origin bottom-left; headings in degrees counter-clockwise
 from +x.
 
-Observation, ``Box(-1, 1, (5,), float32)``:
+Observation, action, reward, termination and truncation: the shared task's
+(:mod:`traffic_dqn.driving`, whose tables are the original's), with the obstacle made concrete:
 
-=====  ======  ===========================================================================
-index  name    meaning
-=====  ======  ===========================================================================
-0      front   sand share in the 20 x 20 window 30 cells ahead (heading + 0 deg); 1.0 when
-               the window would leave the map (the sensor is within 10 cells of an edge)
-1      left    the same at heading + 30 deg
-2      right   the same at heading - 30 deg
-3      o       signed angle from the car's velocity to (goal - car), degrees / 180, in
-               (-1, 1]; negative when the goal is to the left, 0 when dead ahead
-4      -o      minus index 3
-=====  ======  ===========================================================================
-
-Action, ``Discrete(3)``:
-
-=====  ========  ===================================
-index  name      effect on the heading (after moving)
-=====  ========  ===================================
-0      straight  + 0 deg
-1      left      + 20 deg (counter-clockwise)
-2      right     - 20 deg (clockwise)
-=====  ========  ===================================
-
-Reward: one named term per tick, see :mod:`traffic_dqn.driving` (``obstacle`` is sand here):
-
-=========  ============================================================  ======
-term       when                                                          reward
-=========  ============================================================  ======
-obstacle   the car's cell is sand (the car also slows to 1 cell/tick)    -1.0
-closer     road, distance to the goal strictly smaller than last tick's  +0.1
-away       road, otherwise                                               -0.2
-border     within 10 cells of an edge (the position is clamped)          -1.0
-=========  ============================================================  ======
-
-Termination: never; the original task is continuous.
-Truncation: after ``max_ticks`` ticks (default 10,000; 0 = never).
+===============  ===========================================================================
+part             on the sand map
+===============  ===========================================================================
+observation[0]   the obstacle share is the share of sand cells (painted cells of the map);
+                 the same for the left and right sensors
+reward.obstacle  the car's cell is sand
+===============  ===========================================================================
 
 Start: the map's centre heading +x at speed 6, as the original; ``start=(x, y, heading)`` (cells,
 degrees) puts the car there instead; ``random_start=True`` (or ``reset(options={"random_start":

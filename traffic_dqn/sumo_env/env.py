@@ -18,52 +18,24 @@ map, or nearest the bottom-left and top-right corners if those lie farther apart
 Keyword arguments are flat: ``scenario``, ``render_mode``, any :class:`SumoConfig` key (they
 override the scenario file's) and any :class:`~traffic_dqn.driving.DrivingConfig` key.
 
-Observation, ``Box(-1, 1, (5,), float32)``:
+Observation, action, reward, termination and truncation: the shared task's
+(:mod:`traffic_dqn.driving`), with these differences:
 
-=====  ======  ===========================================================================
-index  name    meaning
-=====  ======  ===========================================================================
-0      front   obstacle share (off-road or a vehicle) in the 20 x 20 cell window 30 cells
-               ahead (heading + 0 deg); 1.0 when the window would leave the world
-1      left    the same at heading + 30 deg
-2      right   the same at heading - 30 deg
-3      o       signed angle from the car's velocity to its target, degrees / 180, in
-               (-1, 1]; negative when the target is to the left, 0 when dead ahead. The target
-               is set by ``heading_to``: ``route`` (default) a waypoint ``route_lookahead``
-               cells down the fastest road route to the goal (SUMO's findRoute; the
-               shortest where speeds are equal), ``goal`` the goal itself
-4      -o      minus index 3
-=====  ======  ===========================================================================
-
-Action, ``Discrete(3)``:
-
-=====  ========  ===================================
-index  name      effect on the heading (after moving)
-=====  ========  ===================================
-0      straight  + 0 deg
-1      left      + 20 deg (counter-clockwise)
-2      right     - 20 deg (clockwise)
-=====  ========  ===================================
-
-Reward: one named term per tick, as on sand:
-
-=========  ============================================================  ======
-term       when                                                          reward
-=========  ============================================================  ======
-obstacle   the car is off the road, or touches another vehicle (the car  -1.0
-           then also slows to 1 cell/tick, 2.5 m/s)
-closer     road, distance to the goal strictly smaller than last tick's  +0.1
-away       road, otherwise                                               -0.2
-border     within 10 cells of the world's edge (the position is clamped) -1.0
-=========  ============================================================  ======
-
-``info``: the shared keys (``traffic_dqn.driving.INFO_KEYS``) plus ``collision`` (the car's
-footprint overlaps another vehicle's this tick), ``collisions`` (contacts since reset; a
-contact lasting several ticks counts once) and ``speed`` (the car's speed this tick, m/s).
-
-Termination: never, unless ``end_on_collision=True``: then a tick with ``collision`` ends the
-episode (``terminated``, not truncated: the crash is part of the task, not a time limit).
-Truncation: after ``max_ticks`` ticks (default 10,000; 0 = never).
+===============  ===========================================================================
+part             in SUMO
+===============  ===========================================================================
+observation[0]   a cell is an obstacle when it is off the road (off every lane and junction)
+                 or under another vehicle's footprint; the same for the left and right
+observation[3]   the target is set by ``heading_to``: ``route`` (default) a waypoint
+                 ``route_lookahead`` cells down the fastest road route to the goal (SUMO's
+                 findRoute; the shortest where speeds are equal), ``goal`` the goal itself
+reward.obstacle  the car is off the road, or touches another vehicle (1 cell/tick is 2.5 m/s)
+info.collision   the car's footprint overlaps another vehicle's this tick
+info.collisions  contacts since reset; a contact lasting several ticks counts once
+info.speed       the car's speed this tick, m/s
+termination      only with ``end_on_collision=True``: a tick with ``collision`` ends the
+                 episode (``terminated``, not truncated: the crash is part of the task)
+===============  ===========================================================================
 
 Goals A and B are the scenario's (metres); the car shuttles between them and the goal flips
 within ``flip_distance`` (100 cells, 25 m), as on sand. Start: on the road near B, on the edge

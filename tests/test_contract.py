@@ -1,0 +1,132 @@
+"""The task's contract, written once in :mod:`traffic_dqn.driving` and a table of differences in
+each backend's module docstring, checked against every backend's spaces, reward terms and info."""
+
+from __future__ import annotations
+
+import re
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from traffic_dqn import driving
+from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS, DrivingConfig
+
+BORDER = re.compile(r"^=+(?:\s+=+)+\s*$")
+
+
+def doc_tables(doc: str) -> list[tuple[list[str], list[list[str]]]]:
+    """Every reST simple table in ``doc`` as (header cells, rows of cells); a line whose first
+    column is blank continues the row above."""
+    lines = doc.splitlines()
+    borders = [i for i, line in enumerate(lines) if BORDER.match(line)]
+    found = []
+    for top, below_header, bottom in zip(borders[::3], borders[1::3], borders[2::3], strict=False):
+        starts = [m.start() for m in re.finditer(r"=+", lines[top])]
+
+        def cells(line: str, starts=starts) -> list[str]:
+            ends = starts[1:] + [None]
+            return [line[a:b].strip() for a, b in zip(starts, ends, strict=True)]
+
+        header = cells(lines[top + 1])
+        rows: list[list[str]] = []
+        for line in lines[below_header + 1:bottom]:
+            row = cells(line.ljust(len(lines[top])))
+            if row[0] or not rows:
+                rows.append(row)
+            else:
+                rows[-1] = [f"{a} {b}".strip() for a, b in zip(rows[-1], row, strict=True)]
+        found.append((header, rows))
+    return found
+
+
+def table(doc: str, *header: str) -> list[list[str]]:
+    """The rows of the one table in ``doc`` whose header starts with ``header``."""
+    (rows,) = [rows for cells, rows in doc_tables(doc) if tuple(cells[:len(header)]) == header]
+    return rows
+
+
+SHARED = driving.__doc__
+OBSERVATION_ROWS = table(SHARED, "index", "name", "meaning")
+ACTION_ROWS = table(SHARED, "index", "name", "effect on the heading (after moving)")
+REWARD_ROWS = table(SHARED, "term")
+
+
+def make_sand():
+    from traffic_dqn.sand_env.env import SandEnv
+
+    return SandEnv(map="task2")
+
+
+def make_sumo():
+    from traffic_dqn.sumo_env.env import SumoEnv
+
+    return SumoEnv("grid", vehicles=20, warmup_s=5.0)
+
+
+def make_highway():
+    from traffic_dqn.highway.env import HighwayEnv
+
+    return HighwayEnv("highway")
+
+
+@pytest.fixture(params=[make_sand, make_sumo, make_highway], ids=["sand", "sumo", "highway"])
+def backend(request):
+    env = request.param()
+    env.reset(seed=0)
+    infos = [env.step(tick % 3)[-1] for tick in range(5)]
+    yield env, infos
+    env.close()
+
+
+def test_the_shared_tables_are_the_spaces_and_rewards_of_every_backend(backend):
+    env, _ = backend
+    (low, high, size, dtype), = re.findall(
+        r"Observation, ``Box\((-?\d+), (-?\d+), \((\d+),\), (\w+)\)``", SHARED)
+    assert env.observation_space == gym.spaces.Box(int(low), int(high), (int(size),),
+                                                   dtype=np.dtype(dtype))
+    assert [int(i) for i, *_ in OBSERVATION_ROWS] == list(range(int(size)))
+    assert [name for _, name, _ in OBSERVATION_ROWS] == ["front", "left", "right", "o", "-o"]
+    for (*_, meaning), angle in zip(OBSERVATION_ROWS, env.driving.sensor_angles, strict=False):
+        assert f"heading {'-' if angle < 0 else '+'} {abs(angle):.0f} deg" in meaning
+
+    (n_actions,) = re.findall(r"Action, ``Discrete\((\d+)\)``", SHARED)
+    assert env.action_space == gym.spaces.Discrete(int(n_actions))
+    assert [int(i) for i, *_ in ACTION_ROWS] == list(range(int(n_actions)))
+    turns = [re.match(r"([+-]) (\d+) deg", effect).groups() for *_, effect in ACTION_ROWS]
+    assert tuple(float(sign + degrees) for sign, degrees in turns) == env._rotations
+
+    assert tuple(term for term, *_ in REWARD_ROWS) == REWARD_TERMS
+    assert {term: float(value) for term, _, value in REWARD_ROWS} == env._term_rewards
+    defaults = DrivingConfig()
+    assert env._term_rewards == {t: getattr(defaults, f"reward_{t}") for t in REWARD_TERMS}
+
+
+def test_each_backend_documents_only_its_differences_and_all_of_its_extra_info(backend):
+    env, infos = backend
+    doc = __import__(type(env).__module__, fromlist=["_"]).__doc__
+    assert not any(header[:2] == ["index", "name"] for header, _ in doc_tables(doc)), \
+        "the shared observation and action tables belong in traffic_dqn.driving"
+    differences = table(doc, "part")
+    documented_info = set()
+    for part, meaning in differences:
+        assert meaning, part
+        kind = re.fullmatch(r"(observation|action)\[(\d+)\]|reward\.(\w+)|info\.(\w+)"
+                            r"|termination|truncation", part)
+        assert kind, f"{part!r} is not a part of the contract"
+        if kind.group(1) == "observation":
+            assert int(kind.group(2)) < env.observation_space.shape[0]
+        elif kind.group(1) == "action":
+            assert int(kind.group(2)) < env.action_space.n
+        elif kind.group(3):
+            assert kind.group(3) in REWARD_TERMS
+        elif kind.group(4):
+            documented_info.add(kind.group(4))
+    for info in infos:
+        assert set(info) - set(INFO_KEYS) == documented_info
+        assert set(INFO_KEYS) <= set(info)
+
+
+def test_a_table_parser_that_sees_continuations():
+    doc = "x\n\n===  ====\na    b\n===  ====\n1    one\n     more\n2    two\n===  ====\n"
+    assert doc_tables(doc) == [(["a", "b"], [["1", "one more"], ["2", "two"]])]
