@@ -325,3 +325,22 @@ def test_a_failed_background_save_is_reported_once():
     assert saver.poll() is None and not saver.busy
     saver.start(lambda: "wrote it")
     assert saver.wait() == ("wrote it", False)
+
+
+def test_the_brush_outline_follows_the_pointer_and_turns_red_while_erasing(make_app, tmp_path):
+    from traffic_dqn.app.view import BRUSH_ERASE, BRUSH_PAINT
+
+    app = make_app()
+    pos = screen(app, 600, 150)
+    app.handle_event(event(app, "MOUSEMOTION", pos=pos, rel=(0, 0), buttons=(0, 0, 0)))
+
+    def outline(colour):
+        picture = np.asarray(Image.open(app.screenshot(tmp_path / "brush.png")).convert("RGB"))
+        around = picture[pos[1] - 15 : pos[1] + 15, pos[0] - 15 : pos[0] + 15]
+        return (around == colour).all(axis=2).sum()
+
+    assert outline(BRUSH_PAINT) >= 60 and outline(BRUSH_ERASE) == 0
+    app.handle_event(event(app, "MOUSEBUTTONDOWN", pos=pos, button=3))
+    assert outline(BRUSH_ERASE) >= 60 and outline(BRUSH_PAINT) == 0
+    app.handle_event(event(app, "MOUSEBUTTONUP", pos=pos, button=3))
+    assert outline(BRUSH_PAINT) >= 60
