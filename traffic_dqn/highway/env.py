@@ -100,6 +100,7 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from traffic_dqn.config import ConfigError, unknown_key_message
 from traffic_dqn.driving import DrivingEnv, split_config
+from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS, Frame
 
 #: Off-road margin around the road network's bounding box; the world's border lies beyond it.
@@ -356,14 +357,15 @@ class HighwayEnv(DrivingEnv):
         reach = d.sensor_distance + d.sensor_window + max(d.road_speed, d.obstacle_speed)
         self._pad = math.ceil(reach) + 1
         pad = self._pad
-        self._road = np.zeros(
+        road = np.zeros(
             (int(self.world_width) + 2 * pad, int(self.world_height) + 2 * pad), dtype=bool
         )
         corners = np.empty_like(corners_m)
         corners[..., 0] = (corners_m[..., 0] - self._x_min) / scale + pad
         corners[..., 1] = (self._y_max - corners_m[..., 1]) / scale + pad
         for quad in corners:
-            _fill_convex(self._road, quad)
+            _fill_convex(road, quad)
+        self.grid = ObstacleGrid(~road)
 
     def to_cells(self, point_m) -> tuple[float, float]:
         """highway-env world metres (x, y) -> the task's cell coordinates."""
@@ -454,13 +456,12 @@ class HighwayEnv(DrivingEnv):
     def _obstacle_at(self, x: float, y: float) -> bool:
         """DrivingEnv asks this at the car's position: off the road, or touching a vehicle."""
         pad = self._pad
-        return self._collision or not self._road[math.floor(x) + pad, math.floor(y) + pad]
+        return self._collision or self.grid.blocked(math.floor(x) + pad, math.floor(y) + pad)
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
         x0 = math.floor(x) - window // 2 + self._pad
         y0 = math.floor(y) - window // 2 + self._pad
-        free = self._road[x0 : x0 + window, y0 : y0 + window]
         footprints = self._footprints
         if len(footprints):
             scale = self._metres_per_cell
@@ -475,13 +476,15 @@ class HighwayEnv(DrivingEnv):
                 offsets = np.arange(window) + 0.5 - self._pad
                 xs = (self._x_min + (x0 + offsets) * scale)[:, None]
                 ys = (self._y_max - (y0 + offsets) * scale)[None, :]
-                free = free.copy()
+                free = self.grid.cells[x0 : x0 + window, y0 : y0 + window] == 0
                 for px, py, cos_h, sin_h, half_length, half_width in near:
                     dx, dy = xs - px, ys - py
                     free &= (np.abs(dx * cos_h + dy * sin_h) > half_length) | (
                         np.abs(dy * cos_h - dx * sin_h) > half_width
                     )
-        return 1.0 - np.count_nonzero(free) / (window * window)
+                return 1.0 - np.count_nonzero(free) / (window * window)
+        free_count = window * window - self.grid.count(x0, y0, window)
+        return 1.0 - free_count / (window * window)
 
     def _extra_info(self, info: dict[str, Any]) -> None:
         info["collision"] = self._collision
