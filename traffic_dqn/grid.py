@@ -1,4 +1,5 @@
-"""A world's obstacle cells with constant-time window counts: the sand map and SUMO's road raster.
+"""A world's obstacle cells with constant-time window counts: the sand map, SUMO's road raster and
+highway-env's road raster all read their sensors from one :class:`ObstacleGrid`.
 
 ``cells[x, y]`` (uint8, 1 = obstacle) in world cells, y growing up, as every backend counts them.
 A summed-area table with a zero first row and column answers "how many obstacle cells in this
