@@ -344,3 +344,13 @@ def test_the_brush_outline_follows_the_pointer_and_turns_red_while_erasing(make_
     assert outline(BRUSH_ERASE) >= 60 and outline(BRUSH_PAINT) == 0
     app.handle_event(event(app, "MOUSEBUTTONUP", pos=pos, button=3))
     assert outline(BRUSH_PAINT) >= 60
+
+
+def test_the_model_and_the_saver_import_no_pygame():
+    import subprocess
+    import sys
+
+    code = ("import sys, traffic_dqn.app.model, traffic_dqn.app.saving, traffic_dqn.render; "
+            "print('pygame' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
