@@ -34,56 +34,31 @@ Off the road the car slows to 1 cell/tick (0.25 m). ``max_ticks`` is highway-env
 duration where that covers the trip to the goal (highway, racetrack), else two minutes; set it to
 override.
 
-Observation, ``Box(-1, 1, (5,), float32)``:
+Observation, action, reward, termination and truncation: the shared task's
+(:mod:`traffic_dqn.driving`, distances and positions in cells), with these differences:
 
-=====  ======  ===========================================================================
-index  name    meaning
-=====  ======  ===========================================================================
-0      front   obstacle share of the 20 x 20-cell (5 x 5 m) window 30 cells (7.5 m) ahead;
-               a cell is an obstacle when its centre is off every lane of highway-env's road
-               network or inside another vehicle's (or road object's) footprint; 1.0 when
-               the window leaves the world (as on sand)
-1      left    the same at heading + 30 deg
-2      right   the same at heading - 30 deg
-3      o       signed angle from the car's velocity to (goal - car), degrees / 180, in
-               (-1, 1]; negative when the goal is to the left, 0 when dead ahead
-4      -o      minus index 3
-=====  ======  ===========================================================================
+===============  ===========================================================================
+part             in highway-env
+===============  ===========================================================================
+observation[0]   a cell is an obstacle when its centre is off every lane of highway-env's
+                 road network or inside another vehicle's (or road object's) footprint; the
+                 window is 5 x 5 m, 7.5 m ahead; the same for the left and right
+action[1]        a direct heading change, as on sand (not highway-env's bicycle model or
+                 steering action): left here is left on highway-env's screen too; the car is
+                 a highway-env ``Vehicle`` whose pose the task sets every tick, so the other
+                 vehicles see, follow and avoid it with their own models
+reward.obstacle  off the road, or the car touches another vehicle (highway-env's collision
+                 test)
+info.collision   the car touched a vehicle this tick
+info.collisions  collisions since reset, each contact counted once however many ticks it lasts
+info.speed       the car's speed, m/s
+truncation       ``max_ticks`` defaults per scenario (table above)
+===============  ===========================================================================
 
-Action, ``Discrete(3)``: a direct heading change of the car, as on sand (not highway-env's bicycle
-model or its steering action); the car is a highway-env ``Vehicle`` whose pose the task sets every
-tick, so the other vehicles see, follow and avoid it with their own models:
-
-=====  ========  =============================================
-index  name      effect on the heading (after moving)
-=====  ========  =============================================
-0      straight  + 0 deg
-1      left      + 20 deg (counter-clockwise, left on screen)
-2      right     - 20 deg (clockwise)
-=====  ========  =============================================
-
-Reward: one named term per tick, as every backend (:data:`traffic_dqn.driving.REWARD_TERMS`):
-
-=========  ===================================================================  ======
-term       when                                                                 reward
-=========  ===================================================================  ======
-obstacle   the car's cell is off the road, or the car touches another vehicle    -1.0
-           (highway-env's collision test); the car also slows to 1 cell/tick
-closer     on the road, distance to the goal strictly smaller than last tick's   +0.1
-away       on the road, otherwise                                                -0.2
-border     within 10 cells of the world's edge (the position is clamped)         -1.0
-=========  ===================================================================  ======
-
-``info`` has :data:`traffic_dqn.driving.INFO_KEYS` (distances and positions in cells) plus
-``collision`` (the car touched a vehicle this tick), ``collisions`` (collisions since reset, each
-contact counted once however many ticks it lasts) and ``speed`` (the car's speed in m/s).
-
-Termination: never, as on sand; a collision does not end the episode. Vehicles that crashed (the
-one the car hit, or two of the traffic) leave the road on the next tick (``clear_wrecks=True``, the
-default); highway-env's own rule, ``clear_wrecks=False``, stops them for good, which in episodes
-longer than highway-env's jams the roads (the intersection: 50 vehicles and 11 ticks/s after 600
-random ticks).
-Truncation: after ``max_ticks`` ticks (per-scenario default above; 0 = never).
+A collision does not end the episode. Vehicles that crashed (the one the car hit, or two of the
+traffic) leave the road on the next tick (``clear_wrecks=True``, the default); highway-env's own
+rule, ``clear_wrecks=False``, stops them for good, which in episodes longer than highway-env's
+jams the roads (the intersection: 50 vehicles and 11 ticks/s after 600 random ticks).
 
 Goals. A is ``goal`` (highway-env metres) or, by default, a point far along the route highway-env
 plans for its ego: the route's end, followed on while the road neither branches, ends nor turns
@@ -125,6 +100,8 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from traffic_dqn.config import ConfigError, unknown_key_message
 from traffic_dqn.driving import DrivingEnv, split_config
+from traffic_dqn.grid import ObstacleGrid
+from traffic_dqn.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS, Frame
 
 #: Off-road margin around the road network's bounding box; the world's border lies beyond it.
 WORLD_PADDING_M = 20.0
@@ -308,6 +285,8 @@ def _fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
 class HighwayEnv(DrivingEnv):
     """The driving task on a highway-env scenario; see the module docstring."""
 
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 15}
+
     def __init__(
         self, scenario: str = "highway", render_mode: str | None = None, **config: Any
     ) -> None:
@@ -315,11 +294,9 @@ class HighwayEnv(DrivingEnv):
             raise ConfigError(
                 f"unknown scenario {scenario!r} for Highway-v0; valid: {', '.join(SCENARIOS)}"
             )
-        if render_mode not in (None, "rgb_array"):
-            raise ConfigError(f"render_mode {render_mode!r} is not one of [None, 'rgb_array']")
+        self._set_render_mode(render_mode)
         self.scenario = SCENARIOS[scenario]
         self.scenario_name = scenario
-        self.render_mode = render_mode
         self.world_config, self.driving = split_config(
             {"max_ticks": self.scenario.max_ticks, **config}, HighwayConfig, "Highway-v0"
         )
@@ -327,7 +304,7 @@ class HighwayEnv(DrivingEnv):
 
         settings = self.world_config
         self.policy_frequency = settings.policy_frequency or self.scenario.policy_frequency
-        self.metadata = {"render_modes": ["rgb_array"], "render_fps": self.policy_frequency}
+        self.metadata = {**self.metadata, "render_fps": self.policy_frequency}
         highway_settings = {
             **settings.highway_config,
             "simulation_frequency": self.policy_frequency * settings.simulation_steps,
@@ -347,7 +324,6 @@ class HighwayEnv(DrivingEnv):
         self._collision = False
         self._collisions = 0
         self._footprints = np.zeros((0, 6))
-        self._viewer = None
         super().__init__()
 
     def _check_highway_config(self, overrides: Mapping[str, Any]) -> None:
@@ -381,14 +357,15 @@ class HighwayEnv(DrivingEnv):
         reach = d.sensor_distance + d.sensor_window + max(d.road_speed, d.obstacle_speed)
         self._pad = math.ceil(reach) + 1
         pad = self._pad
-        self._road = np.zeros(
+        road = np.zeros(
             (int(self.world_width) + 2 * pad, int(self.world_height) + 2 * pad), dtype=bool
         )
         corners = np.empty_like(corners_m)
         corners[..., 0] = (corners_m[..., 0] - self._x_min) / scale + pad
         corners[..., 1] = (self._y_max - corners_m[..., 1]) / scale + pad
         for quad in corners:
-            _fill_convex(self._road, quad)
+            _fill_convex(road, quad)
+        self.grid = ObstacleGrid(~road)
 
     def to_cells(self, point_m) -> tuple[float, float]:
         """highway-env world metres (x, y) -> the task's cell coordinates."""
@@ -426,8 +403,6 @@ class HighwayEnv(DrivingEnv):
 
     # --- what DrivingEnv asks of a backend -----------------------------------------------------
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        if options:
-            raise ConfigError(f"unknown reset option(s) {sorted(options)}; Highway-v0 takes none")
         self.highway.reset(seed=int(self.np_random.integers(2**31 - 1)))
         planned = self.highway.vehicle
         goal_a = self.world_config.goal
@@ -481,13 +456,12 @@ class HighwayEnv(DrivingEnv):
     def _obstacle_at(self, x: float, y: float) -> bool:
         """DrivingEnv asks this at the car's position: off the road, or touching a vehicle."""
         pad = self._pad
-        return self._collision or not self._road[math.floor(x) + pad, math.floor(y) + pad]
+        return self._collision or self.grid.blocked(math.floor(x) + pad, math.floor(y) + pad)
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
         x0 = math.floor(x) - window // 2 + self._pad
         y0 = math.floor(y) - window // 2 + self._pad
-        free = self._road[x0 : x0 + window, y0 : y0 + window]
         footprints = self._footprints
         if len(footprints):
             scale = self._metres_per_cell
@@ -502,13 +476,15 @@ class HighwayEnv(DrivingEnv):
                 offsets = np.arange(window) + 0.5 - self._pad
                 xs = (self._x_min + (x0 + offsets) * scale)[:, None]
                 ys = (self._y_max - (y0 + offsets) * scale)[None, :]
-                free = free.copy()
+                free = self.grid.cells[x0 : x0 + window, y0 : y0 + window] == 0
                 for px, py, cos_h, sin_h, half_length, half_width in near:
                     dx, dy = xs - px, ys - py
                     free &= (np.abs(dx * cos_h + dy * sin_h) > half_length) | (
                         np.abs(dy * cos_h - dx * sin_h) > half_width
                     )
-        return 1.0 - np.count_nonzero(free) / (window * window)
+                return 1.0 - np.count_nonzero(free) / (window * window)
+        free_count = window * window - self.grid.count(x0, y0, window)
+        return 1.0 - free_count / (window * window)
 
     def _extra_info(self, info: dict[str, Any]) -> None:
         info["collision"] = self._collision
@@ -516,49 +492,55 @@ class HighwayEnv(DrivingEnv):
         info["speed"] = self.speed_mps
 
     # --- rendering -----------------------------------------------------------------------------
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self._viewer is None:
-            if "DISPLAY" not in os.environ and "WAYLAND_DISPLAY" not in os.environ:
-                os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
-            self._viewer = EnvViewer(self.highway)
-            # EnvViewer switches itself off under SDL's "dummy" driver (black frames), but drawing
-            # onto its offscreen surface needs no video driver at all.
-            self._viewer.enabled = True
-        self._ego.color = VehicleGraphics.RED if self._collision else VehicleGraphics.EGO_COLOR
-        self._viewer.display()
-        self._draw_task(self._viewer.sim_surface)
-        return self._viewer.get_image()
+    def _make_renderer(self) -> HighwayPicture:
+        return HighwayPicture(self)
 
-    def _draw_task(self, surface) -> None:
-        """The three sensor windows and the goals, over highway-env's picture."""
+    def close(self) -> None:
+        super().close()
+        self.highway.close()
+
+
+class HighwayPicture:
+    """highway-env's own picture of the road (offscreen), with the task's three sensor windows
+    and its goals drawn over it from the env's :class:`~traffic_dqn.render.Frame`."""
+
+    def __init__(self, env: HighwayEnv) -> None:
+        if "DISPLAY" not in os.environ and "WAYLAND_DISPLAY" not in os.environ:
+            os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+        self.env = env
+        self.viewer = EnvViewer(env.highway)
+        # EnvViewer switches itself off under SDL's "dummy" driver (black frames), but drawing
+        # onto its offscreen surface needs no video driver at all.
+        self.viewer.enabled = True
+
+    def draw(self, frame: Frame) -> np.ndarray:
+        env = self.env
+        env.ego.color = VehicleGraphics.RED if env._collision else VehicleGraphics.EGO_COLOR
+        self.viewer.display()
+        self._draw_task(self.viewer.sim_surface, frame)
+        return self.viewer.get_image()
+
+    def _draw_task(self, surface, frame: Frame) -> None:
         import pygame
 
-        from traffic_dqn.sand_env.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS
-
-        half = self.driving.sensor_window / 2
-        for (px, py), colour, signal in zip(
-            self.car.sensor_points, SENSOR_COLOURS, self.car.signals, strict=True
-        ):
+        to_metres, half = self.env.to_metres, self.env.driving.sensor_window / 2
+        (ego,) = frame.egos
+        for (px, py), colour, signal in zip(ego.sensors, SENSOR_COLOURS, ego.signals, strict=True):
             corners = [
-                surface.vec2pix(self.to_metres(px + dx, py + dy))
+                surface.vec2pix(to_metres(px + dx, py + dy))
                 for dx, dy in ((-half, -half), (half, -half), (half, half), (-half, half))
             ]
             # A thick outline: the sensor sees an obstacle.
             pygame.draw.polygon(surface, colour, corners, 1 if signal == 0 else 3)
-            pygame.draw.circle(surface, colour, surface.vec2pix(self.to_metres(px, py)), 3)
-        for goal in (self.goal_a, self.goal_b):
-            point = self.to_metres(*goal)
+            pygame.draw.circle(surface, colour, surface.vec2pix(to_metres(px, py)), 3)
+        for _, goal in frame.goals:
+            point = to_metres(*goal)
             if surface.is_visible(point):
-                colour = GOAL_ACTIVE if goal == self.car.goal else GOAL_IDLE
+                colour = GOAL_ACTIVE if goal == ego.goal else GOAL_IDLE
                 pygame.draw.circle(surface, colour, surface.vec2pix(point), 8, 3)
 
     def close(self) -> None:
-        # Only drop the viewer: EnvViewer.close() would pygame.quit() for the whole process.
-        self._viewer = None
-        self.highway.close()
-        super().close()
+        """Drops the viewer only: EnvViewer.close() would pygame.quit() for the whole process."""
 
 
 __all__ = ["HighwayEnv", "HighwayConfig", "SCENARIOS", "Scenario", "TaskDrivenVehicle"]

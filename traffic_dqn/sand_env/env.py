@@ -8,43 +8,16 @@ in :class:`~traffic_dqn.driving.DrivingConfig` (car, sensors, reward) and :class
 Coordinates: ``sand[x, y]``, y grows up, origin bottom-left; headings in degrees counter-clockwise
 from +x.
 
-Observation, ``Box(-1, 1, (5,), float32)``:
+Observation, action, reward, termination and truncation: the shared task's
+(:mod:`traffic_dqn.driving`, whose tables are the original's), with the obstacle made concrete:
 
-=====  ======  ===========================================================================
-index  name    meaning
-=====  ======  ===========================================================================
-0      front   sand share in the 20 x 20 window 30 cells ahead (heading + 0 deg); 1.0 when
-               the window would leave the map (the sensor is within 10 cells of an edge)
-1      left    the same at heading + 30 deg
-2      right   the same at heading - 30 deg
-3      o       signed angle from the car's velocity to (goal - car), degrees / 180, in
-               (-1, 1]; negative when the goal is to the left, 0 when dead ahead
-4      -o      minus index 3
-=====  ======  ===========================================================================
-
-Action, ``Discrete(3)``:
-
-=====  ========  ===================================
-index  name      effect on the heading (after moving)
-=====  ========  ===================================
-0      straight  + 0 deg
-1      left      + 20 deg (counter-clockwise)
-2      right     - 20 deg (clockwise)
-=====  ========  ===================================
-
-Reward: one named term per tick, see :mod:`traffic_dqn.driving` (``obstacle`` is sand here):
-
-=========  ============================================================  ======
-term       when                                                          reward
-=========  ============================================================  ======
-obstacle   the car's cell is sand (the car also slows to 1 cell/tick)    -1.0
-closer     road, distance to the goal strictly smaller than last tick's  +0.1
-away       road, otherwise                                               -0.2
-border     within 10 cells of an edge (the position is clamped)          -1.0
-=========  ============================================================  ======
-
-Termination: never; the original task is continuous.
-Truncation: after ``max_ticks`` ticks (default 10,000; 0 = never).
+===============  ===========================================================================
+part             on the sand map
+===============  ===========================================================================
+observation[0]   the obstacle share is the share of sand cells (painted cells of the map);
+                 the same for the left and right sensors
+reward.obstacle  the car's cell is sand
+===============  ===========================================================================
 
 Start: the map's centre heading +x at speed 6, as the original; ``start=(x, y, heading)`` (cells,
 degrees) puts the car there instead; ``random_start=True`` (or ``reset(options={"random_start":
@@ -64,7 +37,7 @@ the moved position *before* the border clamp, and the observation's ``o`` uses t
 
 from __future__ import annotations
 
-import array
+import math
 import os
 from dataclasses import dataclass
 from typing import Any
@@ -73,6 +46,7 @@ import numpy as np
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
+from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sand_env import maps
 
 
@@ -96,12 +70,11 @@ class SandConfig:
     random_goals: bool = False
 
 
-#: reset options, each overriding the SandConfig field of its name for one episode
-RESET_OPTIONS = ("random_start", "random_goals")
-
-
 class SandEnv(DrivingEnv):
     """The original sand-map car; see the module docstring for spaces and rewards."""
+
+    #: each overrides the SandConfig field of its name for one episode
+    reset_options = ("random_start", "random_goals")
 
     def __init__(
         self,
@@ -109,33 +82,29 @@ class SandEnv(DrivingEnv):
         render_mode: str | None = None,
         **config: Any,
     ) -> None:
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ConfigError(
-                f"render_mode {render_mode!r} is not one of {self.metadata['render_modes']}"
-            )
-        self.render_mode = render_mode
+        self._set_render_mode(render_mode)
         self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
         self.map_name = map if isinstance(map, str) else "custom"
-        self._renderer = None
         # a map file is read at its own size; a built-in map is 800 x 600
         self.set_map(maps.load_map(map, None, None) if not isinstance(map, np.ndarray) else map)
         super().__init__()
 
     # --- the map -----------------------------------------------------------------------------
     def set_map(self, sand: np.ndarray) -> None:
-        """Replace the map (the app paints into it); the sensors see the change on the next tick."""
+        """Use ``sand`` (a copy, 0/1) as the map and place the goals on it; before a reset."""
         sand = np.asarray(sand)
         if sand.ndim != 2 or sand.shape[0] < 64 or sand.shape[1] < 64:
             raise maps.MapError(f"a sand map must be a 2-D array of at least 64 x 64 cells, "
                                 f"got shape {sand.shape}")
-        self.sand = (sand != 0).astype(np.uint8)
+        self.grid = ObstacleGrid(sand)
+        self.sand = self.grid.cells
+        self._sand_stale = False
         self.world_width, self.world_height = self.sand.shape
         cfg, m = self.sand_config, self.sand_config.goal_margin
         self.map_goals = (self._on_map("goal_a", cfg.goal_a) or (m, self.world_height - m),
                           self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m))
         self.goal_a, self.goal_b = self.map_goals
         self._on_map("start", cfg.start)
-        self.refresh_sand()
 
     def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
         """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
@@ -149,40 +118,60 @@ class SandEnv(DrivingEnv):
             )
         return point
 
+    def swap_map(self, sand: np.ndarray) -> None:
+        """Replace the map mid-episode (the app's map keys): the car keeps its place (moved inside
+        the border of a smaller map) and the end it drives to. A map the config's goals or start
+        do not fit raises and leaves the old map."""
+        before, heading_for_a = self.sand, self.car.goal == self.goal_a
+        try:
+            self.set_map(sand)
+        except (maps.MapError, ConfigError):
+            self.set_map(before)
+            raise
+        self.car.goal = self.goal_a if heading_for_a else self.goal_b
+        self.place_car(self.car.x, self.car.y)
+
+    def paint(self, points: list[tuple[float, float]], brush: int, value: int = 1) -> None:
+        """Stamp a ``brush`` x ``brush`` square of ``value`` (1 sand, 0 road) along the stroke
+        through ``points`` (cells); the sensors see it from the next tick on."""
+        maps.stamp_stroke(self.sand, points, brush, value)
+        self._sand_stale = True
+
+    def clear_sand(self) -> None:
+        """Make the whole map road; the sensors see it from the next tick on."""
+        self.sand[:] = 0
+        self._sand_stale = True
+
     def refresh_sand(self) -> None:
-        """Rebuild the lookup tables after ``self.sand`` was changed in place."""
-        w, h = self.sand.shape
-        # Summed-area table with a zero first row and column: any window sum costs 4 lookups.
-        # A flat array of machine ints indexes several times faster than numpy scalars (and no
-        # slower than a list), at 8 bytes a cell: a SUMO network's map can have millions.
-        table = np.zeros((w + 1, h + 1), dtype=np.int64)
-        table[1:, 1:] = self.sand.cumsum(0).cumsum(1)
-        self._sat = array.array("q", table.tobytes())
-        self._sat_stride = h + 1
-        self._sand_bytes = self.sand.tobytes()
+        """Rebuild the sensors' lookups now, after ``self.sand`` was edited in place."""
+        self.grid.refresh()
+        self._sand_stale = False
+
+    def place_car(self, x: float, y: float, heading: float | None = None) -> None:
+        """Move the car to ``(x, y)`` (held inside the border margin), keeping its speed; a new
+        ``heading`` (degrees) turns its velocity with it. Sensors are read on the next tick."""
+        car, margin = self.car, self.driving.border_margin
+        car.x = min(max(x, margin), self.world_width - margin)
+        car.y = min(max(y, margin), self.world_height - margin)
+        if heading is not None:
+            speed, rad = math.hypot(car.vx, car.vy), math.radians(heading)
+            car.heading = heading % 360.0
+            car.vx, car.vy = speed * math.cos(rad), speed * math.sin(rad)
 
     # --- what DrivingEnv asks of a backend ---------------------------------------------------
+    def _after_move(self) -> None:
+        if self._sand_stale:  # painted since the last tick: once however many strokes came in
+            self.refresh_sand()
+
     def _obstacle_at(self, x: float, y: float) -> bool:
-        ix, iy = int(x), int(y)
-        if not (0 <= ix < self.world_width and 0 <= iy < self.world_height):
-            return True
-        return self._sand_bytes[ix * self.world_height + iy] != 0
+        return self.grid.blocked(x, y)
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
         half = window // 2
-        x0, y0 = int(x) - half, int(y) - half
-        x1, y1 = x0 + window, y0 + window
-        s, stride = self._sat, self._sat_stride
-        row0, row1 = x0 * stride, x1 * stride
-        count = s[row1 + y1] - s[row0 + y1] - s[row1 + y0] + s[row0 + y0]
-        return count / (window * window)
+        return self.grid.count(int(x) - half, int(y) - half, window) / (window * window)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        unknown = set(options) - set(RESET_OPTIONS)
-        if unknown:
-            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; "
-                              f"valid: {list(RESET_OPTIONS)}")
         cfg = self.sand_config
         road = None
         if options.get("random_goals", cfg.random_goals):
@@ -217,21 +206,8 @@ class SandEnv(DrivingEnv):
                     return (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
         return self.map_goals
 
-    # --- rendering ---------------------------------------------------------------------------
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self._renderer is None:
-            from traffic_dqn.sand_env.render import SandRenderer
-
-            self._renderer = SandRenderer(self, human=self.render_mode == "human")
-        return self._renderer.draw()
-
-    def close(self) -> None:
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
-        super().close()
+    def _static_obstacles(self) -> np.ndarray:
+        return self.sand
 
 
 __all__ = ["SandEnv", "SandConfig", "DrivingConfig"]

@@ -18,52 +18,24 @@ map, or nearest the bottom-left and top-right corners if those lie farther apart
 Keyword arguments are flat: ``scenario``, ``render_mode``, any :class:`SumoConfig` key (they
 override the scenario file's) and any :class:`~traffic_dqn.driving.DrivingConfig` key.
 
-Observation, ``Box(-1, 1, (5,), float32)``:
+Observation, action, reward, termination and truncation: the shared task's
+(:mod:`traffic_dqn.driving`), with these differences:
 
-=====  ======  ===========================================================================
-index  name    meaning
-=====  ======  ===========================================================================
-0      front   obstacle share (off-road or a vehicle) in the 20 x 20 cell window 30 cells
-               ahead (heading + 0 deg); 1.0 when the window would leave the world
-1      left    the same at heading + 30 deg
-2      right   the same at heading - 30 deg
-3      o       signed angle from the car's velocity to its target, degrees / 180, in
-               (-1, 1]; negative when the target is to the left, 0 when dead ahead. The target
-               is set by ``heading_to``: ``route`` (default) a waypoint ``route_lookahead``
-               cells down the fastest road route to the goal (SUMO's findRoute; the
-               shortest where speeds are equal), ``goal`` the goal itself
-4      -o      minus index 3
-=====  ======  ===========================================================================
-
-Action, ``Discrete(3)``:
-
-=====  ========  ===================================
-index  name      effect on the heading (after moving)
-=====  ========  ===================================
-0      straight  + 0 deg
-1      left      + 20 deg (counter-clockwise)
-2      right     - 20 deg (clockwise)
-=====  ========  ===================================
-
-Reward: one named term per tick, as on sand:
-
-=========  ============================================================  ======
-term       when                                                          reward
-=========  ============================================================  ======
-obstacle   the car is off the road, or touches another vehicle (the car  -1.0
-           then also slows to 1 cell/tick, 2.5 m/s)
-closer     road, distance to the goal strictly smaller than last tick's  +0.1
-away       road, otherwise                                               -0.2
-border     within 10 cells of the world's edge (the position is clamped) -1.0
-=========  ============================================================  ======
-
-``info``: the shared keys (``traffic_dqn.driving.INFO_KEYS``) plus ``collision`` (the car's
-footprint overlaps another vehicle's this tick), ``collisions`` (contacts since reset; a
-contact lasting several ticks counts once) and ``speed`` (the car's speed this tick, m/s).
-
-Termination: never, unless ``end_on_collision=True``: then a tick with ``collision`` ends the
-episode (``terminated``, not truncated: the crash is part of the task, not a time limit).
-Truncation: after ``max_ticks`` ticks (default 10,000; 0 = never).
+===============  ===========================================================================
+part             in SUMO
+===============  ===========================================================================
+observation[0]   a cell is an obstacle when it is off the road (off every lane and junction)
+                 or under another vehicle's footprint; the same for the left and right
+observation[3]   the target is set by ``heading_to``: ``route`` (default) a waypoint
+                 ``route_lookahead`` cells down the fastest road route to the goal (SUMO's
+                 findRoute; the shortest where speeds are equal), ``goal`` the goal itself
+reward.obstacle  the car is off the road, or touches another vehicle (1 cell/tick is 2.5 m/s)
+info.collision   the car's footprint overlaps another vehicle's this tick
+info.collisions  contacts since reset; a contact lasting several ticks counts once
+info.speed       the car's speed this tick, m/s
+termination      only with ``end_on_collision=True``: a tick with ``collision`` ends the
+                 episode (``terminated``, not truncated: the crash is part of the task)
+===============  ===========================================================================
 
 Goals A and B are the scenario's (metres); the car shuttles between them and the goal flips
 within ``flip_distance`` (100 cells, 25 m), as on sand. Start: on the road near B, on the edge
@@ -108,9 +80,9 @@ from traffic_dqn.driving import (
     CAR_WIDTH,
     DrivingConfig,
     DrivingEnv,
-    heading_error,
     split_config,
 )
+from traffic_dqn.render import TRAFFIC, Box, Frame
 from traffic_dqn.sumo_env.geometry import footprint_mask, rectangles_touch
 from traffic_dqn.sumo_env.roadmap import load_roadmap
 from traffic_dqn.sumo_env.route import RouteGuide
@@ -123,11 +95,11 @@ from traffic_dqn.sumo_env.scenario import (
 )
 from traffic_dqn.sumo_env.simulation import Simulation
 
-RESET_OPTIONS = ("random_start",)
-
 
 class SumoEnv(DrivingEnv):
     """The driving task on a SUMO network; see the module docstring for spaces and rewards."""
+
+    reset_options = ("random_start",)
 
     def __init__(
         self,
@@ -135,10 +107,7 @@ class SumoEnv(DrivingEnv):
         render_mode: str | None = None,
         **config: Any,
     ) -> None:
-        modes = DrivingEnv.metadata["render_modes"]
-        if render_mode is not None and render_mode not in modes:
-            raise ConfigError(f"render_mode {render_mode!r} is not one of {modes}")
-        self.render_mode = render_mode
+        self._set_render_mode(render_mode)
         source = load_scenario(scenario)
         self.scenario = source.name
         where = f"Sumo-v0 (scenario {source.name!r})"
@@ -188,7 +157,6 @@ class SumoEnv(DrivingEnv):
         self._touching = False
         self._collisions = 0
         self._speed = 0.0
-        self._renderer = None
 
     def _goal_cells(self, name: str, metres: tuple[float, float]) -> tuple[float, float]:
         x, y = self.roadmap.to_cells(*metres)
@@ -209,9 +177,6 @@ class SumoEnv(DrivingEnv):
         return super().reset(seed=seed, options=options)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
-        unknown = set(options) - set(RESET_OPTIONS)
-        if unknown:
-            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; valid: {RESET_OPTIONS}")
         cfg, rng = self.config, self.np_random
         if self._seeded or self._traffic_seed is None:
             self._traffic_seed = int(rng.integers(2**31 - 1))
@@ -288,15 +253,11 @@ class SumoEnv(DrivingEnv):
                 count += int((covered & self.roadmap.road[x0:x0 + window, y0:y0 + window]).sum())
         return count / (window * window)
 
-    def _observation(self) -> np.ndarray:
-        if self.config.heading_to == "goal":
-            return super()._observation()
+    def _heading_target(self) -> tuple[float, float]:
         car = self.car
-        tx, ty = self.guide.waypoint(car.x, car.y, car.goal)
-        # DrivingEnv's observation with the waypoint in the goal's place
-        o = heading_error(car.vx, car.vy, tx - car.x, ty - car.y)
-        front, left, right = car.signals
-        return np.array((front, left, right, o, -o), dtype=np.float32)
+        if self.config.heading_to == "goal":
+            return car.goal
+        return self.guide.waypoint(car.x, car.y, car.goal)
 
     def _extra_info(self, info: dict[str, Any]) -> None:
         info["collision"] = self._touching
@@ -308,15 +269,25 @@ class SumoEnv(DrivingEnv):
         terminated = terminated or (self.config.end_on_collision and info["collision"])
         return observation, reward, terminated, truncated, info
 
-    # --- rendering and the end -----------------------------------------------------------------
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self._renderer is None:
-            from traffic_dqn.sumo_env.render import SumoRenderer
-
-            self._renderer = SumoRenderer(self, human=self.render_mode == "human")
-        return self._renderer.draw()
+    # --- pictures and the end ----------------------------------------------------------------
+    def frame(self, trace: tuple[tuple[float, float], ...] = (),
+              whole_world: bool = False) -> Frame:
+        """The picture around the car: a window of ``view`` cells (the whole world if smaller, or
+        with ``whole_world``) with every other vehicle as a rectangle of its own colour; goals
+        outside the window are drawn at its edge."""
+        car = self.car
+        width, height = self.world_width, self.world_height
+        if not whole_world:
+            width, height = min(self.config.view[0], width), min(self.config.view[1], height)
+        x0 = int(min(max(car.x - width / 2, 0), self.world_width - width))
+        y0 = int(min(max(car.y - height / 2, 0), self.world_height - height))
+        vehicles, (half_length, half_width) = self.vehicle_footprints(everywhere=True)
+        boxes = tuple(Box(x, y, math.degrees(heading), 2 * half_length, 2 * half_width, TRAFFIC)
+                      for x, y, heading in vehicles)
+        return Frame(origin=(x0, y0), size=(width, height),
+                     obstacles=self.sand[x0:x0 + width, y0:y0 + height], egos=(self.ego_view(),),
+                     goals=(("A", self.goal_a), ("B", self.goal_b)), vehicles=boxes,
+                     trace=tuple(trace))
 
     def vehicle_footprints(self, everywhere: bool = False):
         """Other vehicles as rows of centre x, y (cells) and heading (radians), and their half
@@ -327,12 +298,9 @@ class SumoEnv(DrivingEnv):
         return self._vehicles, self._vehicle_half
 
     def close(self) -> None:
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
+        super().close()
         if hasattr(self, "sim"):
             self.sim.close()
-        super().close()
 
 
 __all__ = ["SumoEnv", "SumoConfig", "SumoError", "DrivingConfig"]
