@@ -74,6 +74,7 @@ import numpy as np
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
 from traffic_dqn.sand_env import maps
+from traffic_dqn.sand_env.random_maps import random_map
 
 
 @dataclass(frozen=True)
@@ -85,7 +86,9 @@ class SandConfig:
     ``start``: the start pose ``(x, y, heading in degrees)`` in cells (``None``: the map's centre
     heading +x). ``random_start``: draw the start pose from the reset seed (overrides ``start``).
     ``random_goals``: draw goals A and B from the reset seed (overrides the goals above).
-    Goals and start must lie on the map.
+    Goals and start must lie on the map. ``random_maps``: with ``map = "random"``, each reset
+    draws one of the generated maps ``random:0`` .. ``random:<random_maps - 1>`` from the reset
+    seed (:mod:`~traffic_dqn.sand_env.random_maps`).
     """
 
     goal_margin: float = 10.0
@@ -94,8 +97,15 @@ class SandConfig:
     start: tuple[float, float, float] | None = None
     random_start: bool = False
     random_goals: bool = False
+    random_maps: int = 64
+
+    def __post_init__(self) -> None:
+        if self.random_maps < 1:
+            raise ConfigError(f"random_maps must be at least 1, got {self.random_maps}")
 
 
+#: the map source that gives every episode a generated map (SandConfig.random_maps)
+RANDOM_MAP = "random"
 #: reset options, each overriding the SandConfig field of its name for one episode
 RESET_OPTIONS = ("random_start", "random_goals")
 
@@ -117,8 +127,11 @@ class SandEnv(DrivingEnv):
         self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
         self.map_name = map if isinstance(map, str) else "custom"
         self._renderer = None
-        # a map file is read at its own size; a built-in map is 800 x 600
-        self.set_map(maps.load_map(map, None, None) if not isinstance(map, np.ndarray) else map)
+        # a map file is read at its own size; a built-in map is 800 x 600; "random" changes at reset
+        if isinstance(map, np.ndarray):
+            self.set_map(map)
+        else:
+            self.set_map(maps.load_map("random:0" if map == RANDOM_MAP else map, None, None))
         super().__init__()
 
     # --- the map -----------------------------------------------------------------------------
@@ -184,6 +197,8 @@ class SandEnv(DrivingEnv):
             raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; "
                               f"valid: {list(RESET_OPTIONS)}")
         cfg = self.sand_config
+        if self.map_name == RANDOM_MAP:
+            self.set_map(random_map(int(self.np_random.integers(cfg.random_maps))))
         road = None
         if options.get("random_goals", cfg.random_goals):
             road = self._road_cells()

@@ -17,6 +17,7 @@ Map sources accepted by :func:`load_map`
       corridor), ``task3`` (open field with seven wall strokes), ``complex`` (winding corridors).
       They are stroke sources under ``maps/`` next to this module, traced from the paper's
       screenshots (no map data of the original exists).
+    * ``random:<index>`` -- generated map number ``index`` (:mod:`.random_maps`).
     * ``.toml`` -- a stroke source, small and hand-editable::
 
           width = 800          # the size the points are given in (default 800 x 600); a map of
@@ -156,6 +157,11 @@ def load_map(
         raise ValueError("give both width and height, or neither (None: the source's own size)")
     if isinstance(spec, str) and spec in BUILTIN_MAPS:
         return builtin_map(spec, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
+    from traffic_dqn.sand_env import random_maps  # it paints with this module's strokes
+
+    index = random_maps.parse_random_source(spec)
+    if index is not None:
+        return random_maps.random_map(index, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
     path = Path(spec)
     suffix = path.suffix.lower()
     if suffix not in MAP_SUFFIXES:
