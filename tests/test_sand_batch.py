@@ -2,10 +2,9 @@
 
 Both are driven with the same seeds (car i: seed + i) and the same random actions, through resets
 (``reset(mask=...)`` on the batch, ``reset()`` on the scalar env), goal flips, borders, sand and
-truncation. Compared exactly: positions, headings, sensors, rewards, reward terms and every
-discrete fact. Compared float-tight: ``distance`` (the batch's sqrt is within an ulp of
-``math.hypot``) and ``o`` (numpy's arctan2 may differ from ``math.atan2`` in the last bit of the
-float64 before the float32 cast).
+truncation. Compared bit for bit: observations, positions, headings, rewards, reward terms and
+every discrete fact; ``distance`` to 1e-15 (CPython's ``math.hypot`` has its own algorithm, the
+batch calls the C library's ``hypot``: they differ in the last bit about once in 160 calls).
 """
 
 from __future__ import annotations
@@ -23,19 +22,12 @@ EXACT_KEYS = ("x", "y", "heading", "goal_x", "goal_y", "tick", "goals_reached", 
               "at_border", "goal_reached")
 
 
-def angle_gap(a, b):
-    """|a - b| for o values, as angles / 180 (1 and -1 + tiny are neighbours)."""
-    return np.abs((np.asarray(a, np.float64) - b + 1.0) % 2.0 - 1.0)
-
-
 def assert_same_car(i, obs, info, scalar_obs, scalar_info, at):
     where = f"car {i} at {at}"
-    assert np.array_equal(obs[i, :3], scalar_obs[:3]), where
-    assert angle_gap(obs[i, 3], scalar_obs[3]) <= 2e-7, where
-    assert angle_gap(obs[i, 4], scalar_obs[4]) <= 2e-7, where
+    assert np.array_equal(obs[i], scalar_obs), where
     for key in EXACT_KEYS:
         assert info[key][i] == scalar_info[key], (where, key)
-    assert info["distance"][i] == pytest.approx(scalar_info["distance"], rel=1e-14), where
+    assert info["distance"][i] == pytest.approx(scalar_info["distance"], rel=1e-15), where
     term = info["reward_term"][i]
     assert (REWARD_TERMS[term] if term >= 0 else "") == scalar_info["reward_term"], where
     for name, value in scalar_info["rewards"].items():
@@ -93,6 +85,11 @@ def test_batch_matches_scalar_envs_from_a_given_start_off_the_road():
     """start=(x, y, heading) near a corner: border clamps and sand from the first tick."""
     seen = drive_side_by_side("complex", ticks=300, max_ticks=100, start=(5.0, 7.5, 225.0))
     assert seen["at_border"] > 0 and seen["resets"] == 15
+
+
+def test_batch_matches_scalar_envs_with_many_cars():
+    """Enough cars with headings of their own that they share (and fight over) cached rows."""
+    drive_side_by_side("task3", n_cars=300, ticks=25, max_ticks=10, random_start=True)
 
 
 def test_batch_matches_scalar_envs_on_random_maps():

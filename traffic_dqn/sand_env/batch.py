@@ -1,10 +1,11 @@
-"""N sand-map cars stepped together with array operations: the batch world of ``Sand-v0``.
+"""N sand-map cars stepped together in one compiled loop: the batch world of ``Sand-v0``.
 
 :class:`SandBatch` holds N independent copies of :class:`~traffic_dqn.sand_env.env.SandEnv`'s world
-(the cars do not see each other) and steps them all with one pass of numpy operations: no Python
-loop per car per tick. The rules are Sand-v0's (``traffic_dqn/driving.py``'s ``DrivingEnv.step``
-and ``SandEnv``'s sensors), written a second time for arrays; ``tests/test_sand_batch.py`` drives
-N batched cars and N scalar envs side by side and compares them step by step.
+(the cars do not see each other) and steps them all in one call of a numba-compiled kernel: no
+Python per car per tick. The rules are Sand-v0's (``traffic_dqn/driving.py``'s ``DrivingEnv.step``
+and ``SandEnv``'s sensors), written a second time, line for line, in :func:`_step_cars`;
+``tests/test_sand_batch.py`` drives N batched cars and N scalar envs side by side and compares
+them step by step.
 
 Same inputs as Sand-v0: ``SandBatch(n_cars, map, **config)`` takes exactly Sand-v0's keywords
 (checked by Sand-v0 itself, with the same errors), and car ``i`` reset with ``seed`` is Sand-v0
@@ -15,16 +16,17 @@ a finished car keeps its state until ``reset(mask=...)``.
 ``reward_term`` (int64 index into :data:`~traffic_dqn.driving.REWARD_TERMS`, -1 at reset) and
 ``rewards`` (term -> float32 ``(N,)``), plus ``collision`` (always False on sand).
 
-How it stays exact and fast:
+Why numba, and why it stays exact: the same rules as numpy array operations (the first version of
+this module) ran at 0.45 of a bare float32 numpy loop, because exactness needs float64 cos/sin,
+which numpy runs 50 times slower than float32 here; compiled, the kernel calls the C library's
+``cos``, ``sin`` and ``atan2`` as CPython's ``math`` does, in the same order on the same float64
+values, so positions, sensors, rewards and observations agree bit for bit. Only ``distance``
+may differ in the last bit (``math.hypot`` has its own algorithm in CPython 3.11).
 
-* positions, headings and distances are float64, as in the scalar env, so trajectories agree
-  bit for bit; ``np.cos``/``np.sin`` equal ``math.cos``/``math.sin`` here, ``np.hypot`` and
-  ``np.arctan2`` can differ from ``math``'s in the last bit (distance and ``o``, see the test);
-* each map's summed-area table is stored modulo 2**16 (``uint16``): a window's count (at most
-  ``window**2`` = 400) comes out exact from wrapping arithmetic, and the table is 1 MB instead
-  of 4, so the 12 corner lookups of the three sensors are one ``np.take`` that stays in cache;
-* ``map = "random"``: each car draws one of ``random_maps`` generated maps at reset (as Sand-v0
-  does); the maps of the pool are painted when first drawn, ~1.5 MB each.
+Memory: each map's sensor table (sand count of the window at every low corner, ``uint16``) and
+its cells (``uint8``), about 1.4 MB for 800 x 600; with ``map = "random"`` each car draws one of
+``random_maps`` generated maps at reset (as Sand-v0 does), and a map of that pool is painted the
+first time a car draws it.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ import math
 from typing import Any
 
 import gymnasium as gym
+import numba
 import numpy as np
 from gymnasium.utils import seeding
 
@@ -41,10 +44,9 @@ from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
 from traffic_dqn.sand_env.env import RANDOM_MAP, SandEnv
 from traffic_dqn.sand_env.random_maps import random_map
 
-#: ``info`` keys that hold one number per car, beside ``reward_term`` and ``rewards``
-_FACT_KEYS = tuple(key for key in INFO_KEYS if key not in ("reward_term", "rewards"))
-_FACT_DTYPES = {"on_obstacle": bool, "at_border": bool, "goal_reached": bool,
-                "goals_reached": np.int64, "tick": np.int64, "collision": bool}
+#: per-car ``info`` arrays the kernels write, beside the car state (x, y, heading, tick, ...)
+_INFO_DTYPES = {"distance": np.float64, "on_obstacle": bool, "at_border": bool,
+                "goal_reached": bool, "goal_x": np.float64, "goal_y": np.float64}
 
 
 class _MapTables:
@@ -94,21 +96,163 @@ class _MapTables:
         return int(counts[-1]) if len(counts) else 0
 
 
-def _python_mod_360(value: np.ndarray, out: np.ndarray) -> None:
-    """Python's ``value % 360.0`` bit for bit (np.remainder is too, at 4 times the cost)."""
-    np.fmod(value, 360.0, out=out)
-    # Python adds the divisor to a negative remainder, and turns -0.0 into +0.0 (x + 0.0 does).
-    np.copyto(out, np.where(out < 0.0, out + 360.0, out + 0.0))
+# --- the kernels: Sand-v0's rules for one car at a time, compiled ----------------------------
+# ``world`` holds the float numbers: sensor distance, obstacle speed, road speed, border margin,
+# flip distance, map width, map height; ``grid`` the integers: sensor window, count table
+# stride, count table size per map, cells per map, map height.
+_WORLD = ("sensor_distance", "obstacle_speed", "road_speed", "border_margin", "flip_distance")
+#: rows of the shared trig cache (a power of 2), and the factor that spreads headings over them
+_TRIG_ROWS, _TRIG_SPREAD = 4096, 1_000_003.0
 
 
-def _distance(dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
-    """Euclidean distance, within an ulp of Sand-v0's ``math.hypot`` (np.hypot is closer, but
-    8 times slower here; no decision has been seen to change)."""
-    return np.sqrt(dx * dx + dy * dy)
+@numba.njit(cache=True, nogil=True, inline="always")
+def _trig(heading, offsets, trig_heading, trig):
+    """Row of ``trig`` with cos and sin of radians(heading) + each sensor angle, then of the
+    heading itself, as Sand-v0 computes them.
+
+    A cache shared by all cars, because the C library's cos and sin are most of a tick's cost
+    and cars that start alike (the centre, heading 0) only ever meet the few headings that
+    turn_degrees steps lead to. A row serves only the exact heading it was made for; a car
+    with a heading of its own (random starts) finds its rows overwritten and recomputes.
+    """
+    row = int(heading * _TRIG_SPREAD) & (trig_heading.shape[0] - 1)
+    if trig_heading[row] != heading:
+        rad = math.radians(heading)
+        for k in range(3):
+            trig[row, 2 * k] = math.cos(rad + offsets[k])
+            trig[row, 2 * k + 1] = math.sin(rad + offsets[k])
+        trig[row, 6] = math.cos(rad)
+        trig[row, 7] = math.sin(rad)
+        trig_heading[row] = heading
+    return row
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _find_cells(i, x, y, trig, row, world, grid, map_index, cells):
+    """Where Sand-v0's ``_read_sensors`` and ``_obstacle_at`` look for car i at (x, y): the flat
+    index of each sensor window's count (-1: the window leaves the map, reads 1.0) and of the
+    car's cell (-1: off the map, an obstacle), into ``cells[i]``."""
+    dist, width, height = world[0], world[5], world[6]
+    window, stride, count_size, map_cells, map_height = grid[0], grid[1], grid[2], grid[3], grid[4]
+    half = window // 2
+    far = window - half
+    for k in range(3):
+        px = x + dist * trig[row, 2 * k]
+        py = y + dist * trig[row, 2 * k + 1]
+        if px < half or py < half or px > width - far or py > height - far:
+            cells[i, k] = -1
+        else:
+            cells[i, k] = map_index[i] * count_size + (int(px) - half) * stride + int(py) - half
+    ix, iy = int(x), int(y)
+    if 0 <= ix < width and 0 <= iy < height:
+        cells[i, 3] = map_index[i] * map_cells + ix * map_height + iy
+    else:
+        cells[i, 3] = -1
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _read_cells(i, cells, counts, sand, window, obs, on_obstacle):
+    """The sensor signals (obs[i, :3]) and the sand test at the cells _find_cells found."""
+    for k in range(3):
+        cell = cells[i, k]
+        obs[i, k] = 1.0 if cell < 0 else counts[cell] / (window * window)
+    on_obstacle[i] = cells[i, 3] < 0 or sand[cells[i, 3]] != 0
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _heading_error(vx, vy, dx, dy):
+    """driving.heading_error."""
+    o = -math.atan2(vx * dy - vy * dx, vx * dx + vy * dy) / math.pi
+    return 1.0 if o <= -1.0 else o
+
+
+@numba.njit(cache=True, nogil=True)
+def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_heading, trig,
+                counts, sand, map_index, cells, obs, distance, on_obstacle):
+    """DrivingEnv.reset after the start pose: velocity, sensors, distance, observation."""
+    for i in cars:
+        row = _trig(heading[i], offsets, trig_heading, trig)
+        vx[i] = world[2] * trig[row, 6]
+        vy[i] = world[2] * trig[row, 7]
+        _find_cells(i, x[i], y[i], trig, row, world, grid, map_index, cells)
+        _read_cells(i, cells, counts, sand, grid[0], obs, on_obstacle)
+        dx, dy = goal_a[i, 0] - x[i], goal_a[i, 1] - y[i]
+        distance[i] = math.hypot(dx, dy)
+        o = _heading_error(vx[i], vy[i], dx, dy)
+        obs[i, 3] = o
+        obs[i, 4] = -o
+
+
+@numba.njit(cache=True, nogil=True)
+def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_is_b,
+               last_distance, goals_reached, tick, offsets, world, grid, trig_heading, trig,
+               heading_trig, counts, sand, map_index, cells, obs, term, distance, on_obstacle,
+               at_border, goal_reached, goal_x, goal_y):
+    """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py).
+
+    In three passes over the cars, so that the table reads of the middle one (most of them miss
+    the cache) wait for memory all at once rather than one car after another.
+    """
+    n = x.shape[0]
+    for i in range(n):  # move, turn, find the cells the sensors and the sand test read
+        tick[i] += 1
+        x[i] += vx[i]
+        y[i] += vy[i]
+        heading[i] = (heading[i] + rotations[actions[i]]) % 360.0
+        row = _trig(heading[i], offsets, trig_heading, trig)
+        _find_cells(i, x[i], y[i], trig, row, world, grid, map_index, cells)
+        # (a later car may take this cache row over before the third pass)
+        heading_trig[i, 0], heading_trig[i, 1] = trig[row, 6], trig[row, 7]
+    for i in range(n):
+        _read_cells(i, cells, counts, sand, grid[0], obs, on_obstacle)
+
+    obstacle_speed, road_speed, margin, flip = world[1], world[2], world[3], world[4]
+    width, height = world[5], world[6]
+    for i in range(n):
+        xi, yi, on = x[i], y[i], on_obstacle[i]
+        gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
+        d = math.hypot(gx - xi, gy - yi)
+        speed = obstacle_speed if on else road_speed
+        vxi, vyi = speed * heading_trig[i, 0], speed * heading_trig[i, 1]
+        if on:
+            t = 0  # indices into REWARD_TERMS: obstacle, closer, away, border
+        elif d < last_distance[i]:
+            t = 1
+        else:
+            t = 2
+
+        border = False
+        if xi < margin:
+            xi, border = margin, True
+        elif xi > width - margin:
+            xi, border = width - margin, True
+        if yi < margin:
+            yi, border = margin, True
+        elif yi > height - margin:
+            yi, border = height - margin, True
+        if border:
+            t = 3
+
+        flipped = d < flip
+        if flipped:
+            goal_is_b[i] = not goal_is_b[i]
+            goals_reached[i] += 1
+            gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
+        last_distance[i] = d
+
+        o = _heading_error(vxi, vyi, gx - xi, gy - yi)
+        obs[i, 3] = o
+        obs[i, 4] = -o
+        x[i], y[i], vx[i], vy[i] = xi, yi, vxi, vyi
+        term[i] = t
+        distance[i] = d
+        at_border[i] = border
+        goal_reached[i] = flipped
+        goal_x[i], goal_y[i] = gx, gy
 
 
 class SandBatch:
-    """``n_cars`` Sand-v0 cars on one map (or on generated maps), stepped with array operations.
+    """``n_cars`` Sand-v0 cars on one map (or on generated maps), stepped in one compiled loop.
 
     See the module docstring for the contract; ``reset`` and ``step`` return arrays with one row
     per car, and ``info`` one array per key.
@@ -132,34 +276,25 @@ class SandBatch:
         self.width, self.height = w, h = template.world_width, template.world_height
         self.map_goals = template.map_goals
         self.random_maps = template.map_name == RANDOM_MAP
-        self.maps = _MapTables(w, h, d.sensor_window, cfg.random_maps if self.random_maps else 1)
-        self._margin_cells = int(d.border_margin)
-        self._filled = np.zeros(len(self.maps.road_by_column), dtype=bool)
+        n_maps = cfg.random_maps if self.random_maps else 1
+        self.maps = _MapTables(w, h, d.sensor_window, n_maps)
+        self._filled = np.zeros(n_maps, dtype=bool)
         if not self.random_maps:
             self._fill_map(0, template.sand)
         template.close()
 
         self._rotations = np.array((0.0, d.turn_degrees, -d.turn_degrees))
-        self._sensor_offsets = np.array([math.radians(a) for a in d.sensor_angles])[:, None]
-        self._term_rewards32 = np.array(
+        self._offsets = np.array([math.radians(a) for a in d.sensor_angles])
+        self._world = np.array([getattr(d, key) for key in _WORLD] + [w, h])
+        self._grid = np.array([d.sensor_window, self.maps.count_stride, self.maps.count_size,
+                               w * h, h], dtype=np.int64)
+        self._trig_heading = np.full(_TRIG_ROWS, np.nan)  # NaN equals no heading: all empty
+        self._trig = np.zeros((_TRIG_ROWS, 8))
+        self._heading_trig = np.zeros((n, 2))  # scratch: cos and sin of each car's heading
+        self._cells = np.zeros((n, 4), dtype=np.int64)  # scratch: the cells each car reads
+        self._term_rewards = np.array(
             [getattr(d, f"reward_{term}") for term in REWARD_TERMS], dtype=np.float32
         )
-        window = d.sensor_window
-        self._half, self._far = window // 2, window - window // 2
-        # highest sensor position that reads the map (lookups of off-map sensors are clipped)
-        self._sensor_high = (max(w - self._far, self._half), max(h - self._far, self._half))
-        # Trig of the heading, cached per car in one slot per turn_degrees of heading: the
-        # heading moves in steps of turn_degrees, so a car soon finds every heading it meets
-        # cached, and float64 cos/sin (50 times slower than float32 here) runs only on misses.
-        # A slot holds one heading; any other heading is a miss, so the cache is exact.
-        angles = [math.radians(a) for a in d.sensor_angles]
-        self._velocity_column = 0 if angles[0] == 0.0 else 3
-        self._angle_offsets = np.array(angles + ([0.0] if self._velocity_column else []))
-        self._slots = math.ceil(360.0 / d.turn_degrees) if d.turn_degrees > 0 else 1
-        self._slot_scale = self._slots / 360.0
-        self._cached_heading = np.full(n * self._slots, np.nan)
-        self._cached_trig = np.zeros((n * self._slots, 2 * len(self._angle_offsets)))
-        self._car_slot0 = np.arange(n, dtype=np.intp) * self._slots
 
         # Car state, one entry per car (float64 as in Sand-v0).
         self.x, self.y, self.heading = np.zeros(n), np.zeros(n), np.zeros(n)
@@ -169,17 +304,17 @@ class SandBatch:
         self.last_distance = np.zeros(n)
         self.goals_reached = np.zeros(n, dtype=np.int64)
         self.tick = np.zeros(n, dtype=np.int64)
-        self.map_index = np.zeros(n, dtype=np.intp)
+        self.map_index = np.zeros(n, dtype=np.int64)
         self.rngs: list[np.random.Generator | None] = [None] * n
-        # What the last reset or step returned, per car (reset(mask) returns every car's).
+        # What the last reset or step said of each car (reset(mask) returns every car's).
         self._obs = np.zeros((n, 5), dtype=np.float32)
         self._term = np.full(n, -1, dtype=np.int64)
-        self._facts = {key: np.zeros(n, dtype=_FACT_DTYPES.get(key, np.float64))
-                       for key in (*_FACT_KEYS, "collision")}
+        self._info_arrays = {key: np.zeros(n, dtype=dtype) for key, dtype in _INFO_DTYPES.items()}
 
     # --- maps --------------------------------------------------------------------------------
     def _fill_map(self, index: int, sand: np.ndarray) -> None:
-        self.maps.fill(index, (np.asarray(sand) != 0).astype(np.uint8), self._margin_cells)
+        sand = (np.asarray(sand) != 0).astype(np.uint8)
+        self.maps.fill(index, sand, int(self.driving.border_margin))
         self._filled[index] = True
 
     def _use_map(self, index: int) -> None:
@@ -222,25 +357,15 @@ class SandBatch:
         self.last_distance[cars] = 0.0
         self.goals_reached[cars] = 0
         self.tick[cars] = 0
-
-        x, y, heading = self.x[cars], self.y[cars], self.heading[cars]
-        signals, cos0, sin0 = self._sense(x, y, heading, cars)
-        speed = self.driving.road_speed
-        self.vx[cars], self.vy[cars] = speed * cos0, speed * sin0
-        goal = self.goal_a[cars]
-        distance = _distance(goal[:, 0] - x, goal[:, 1] - y)
-        self._write_obs(cars, signals, self.vx[cars], self.vy[cars], goal[:, 0] - x,
-                        goal[:, 1] - y)
+        arrays = self._info_arrays
+        _reset_cars(cars, self.x, self.y, self.heading, self.vx, self.vy, self.goal_a,
+                    self._offsets, self._world, self._grid, self._trig_heading, self._trig,
+                    self.maps.counts, self.maps.sand, self.map_index, self._cells, self._obs,
+                    arrays["distance"], arrays["on_obstacle"])
         self._term[cars] = -1
-        facts = self._facts
-        facts["distance"][cars] = distance
-        facts["on_obstacle"][cars] = self._on_obstacle(x, y, cars)
-        for key in ("at_border", "goal_reached", "collision"):
-            facts[key][cars] = False
-        facts["goals_reached"][cars] = 0
-        facts["goal_x"][cars], facts["goal_y"][cars] = goal[:, 0], goal[:, 1]
-        facts["x"][cars], facts["y"][cars], facts["heading"][cars] = x, y, heading
-        facts["tick"][cars] = 0
+        arrays["at_border"][cars] = False
+        arrays["goal_reached"][cars] = False
+        arrays["goal_x"][cars], arrays["goal_y"][cars] = self.goal_a[cars].T
         return self._obs.copy(), self._info()
 
     def _draw_start(self, i: int) -> None:
@@ -278,125 +403,32 @@ class SandBatch:
         if actions.min() < 0 or actions.max() > 2:
             raise ValueError("actions must be 0 (straight), 1 (left) or 2 (right), got "
                              f"values from {actions.min()} to {actions.max()}")
-        d = self.driving
-        self.tick += 1
-        x, y = self.x, self.y
-        x += self.vx
-        y += self.vy
-        heading = self.heading
-        _python_mod_360(heading + self._rotations[actions], out=heading)
-
-        cars = slice(None)
-        signals, cos0, sin0 = self._sense(x, y, heading, cars)
-        goal = np.where(self.goal_is_b[:, None], self.goal_b, self.goal_a)
-        distance = _distance(goal[:, 0] - x, goal[:, 1] - y)
-        on_obstacle = self._on_obstacle(x, y, cars)
-        speed = np.where(on_obstacle, d.obstacle_speed, d.road_speed)
-        np.multiply(speed, cos0, out=self.vx)
-        np.multiply(speed, sin0, out=self.vy)
-        # term indices follow REWARD_TERMS: obstacle, closer, away, border
-        term = np.where(on_obstacle, 0, np.where(distance < self.last_distance, 1, 2))
-
-        margin = d.border_margin
-        low_x, high_x = x < margin, x > self.width - margin
-        low_y, high_y = y < margin, y > self.height - margin
-        np.clip(x, margin, self.width - margin, out=x)
-        np.clip(y, margin, self.height - margin, out=y)
-        at_border = low_x | high_x | low_y | high_y
-        np.copyto(term, 3, where=at_border)
-
-        goal_reached = distance < d.flip_distance
-        self.goal_is_b ^= goal_reached
-        self.goals_reached += goal_reached
-        self.last_distance = distance.copy()  # reset(mask) zeroes it in place
-        goal = np.where(self.goal_is_b[:, None], self.goal_b, self.goal_a)
-
-        self._write_obs(slice(None), signals, self.vx, self.vy, goal[:, 0] - x, goal[:, 1] - y)
-        self._term = term
-        facts = self._facts
-        facts["distance"] = distance
-        facts["on_obstacle"] = on_obstacle
-        facts["at_border"] = at_border
-        facts["goal_reached"] = goal_reached
-        facts["goals_reached"] = self.goals_reached.copy()
-        facts["goal_x"], facts["goal_y"] = goal[:, 0], goal[:, 1]
-        facts["x"], facts["y"], facts["heading"] = x.copy(), y.copy(), heading.copy()
-        facts["tick"] = self.tick.copy()
-        reward = self._term_rewards32[term]
-        terminated = np.zeros(self.n_cars, dtype=bool)
-        truncated = (self.tick >= d.max_ticks) if d.max_ticks > 0 else terminated.copy()
-        return self._obs.copy(), reward, terminated, truncated, self._info()
-
-    # --- the world, read for many cars at once ------------------------------------------------
-    def _trig(self, heading: np.ndarray, cars) -> np.ndarray:
-        """cos and sin of radians(heading) + each angle offset, (n, 2 * angles), via the cache."""
-        slot = np.minimum((heading * self._slot_scale).astype(np.intp), self._slots - 1)
-        slot += self._car_slot0[cars]
-        missed = np.take(self._cached_heading, slot) != heading
-        if missed.any():
-            where = slot[missed]
-            rad = np.radians(heading[missed])[:, None] + self._angle_offsets
-            self._cached_trig[where] = np.concatenate((np.cos(rad), np.sin(rad)), axis=1)
-            self._cached_heading[where] = heading[missed]
-        return np.take(self._cached_trig, slot, axis=0)
-
-    def _sense(self, x, y, heading, cars):
-        """Three sensor readings per car, float32 (3, n), and cos/sin of the heading."""
-        trig = self._trig(heading, cars).T  # (2 * angles, n)
-        cos, sin = trig[:3], trig[len(self._angle_offsets) : len(self._angle_offsets) + 3]
-        dist = self.driving.sensor_distance
-        px = dist * cos
-        px += x
-        py = dist * sin
-        py += y
-        half, far = self._half, self._far
-        off_map = (px < half) | (py < half) | (px > self.width - far) | (py > self.height - far)
-        # Off-map sensors are clipped only to keep the lookups in the table; they read 1.0.
-        high_x, high_y = self._sensor_high
-        ix = np.clip(px, half, high_x).astype(np.intp)
-        iy = np.clip(py, half, high_y).astype(np.intp)
-        low = ix * self.maps.count_stride
-        low += iy
-        low -= half * (self.maps.count_stride + 1)
-        if self.random_maps:
-            low += self.map_index[cars] * self.maps.count_size
-        count = np.take(self.maps.counts, low)
-        window = self.driving.sensor_window
-        signals = count.astype(np.float32)
-        signals /= np.float32(window * window)
-        np.copyto(signals, np.float32(1.0), where=off_map)
-        k = self._velocity_column
-        n_angles = len(self._angle_offsets)
-        return signals, trig[k], trig[n_angles + k]
-
-    def _on_obstacle(self, x, y, cars) -> np.ndarray:
-        """Sand-v0's ``_obstacle_at``: int() truncates towards 0; off the map is an obstacle."""
-        ix, iy = x.astype(np.intp), y.astype(np.intp)
-        inside = (ix >= 0) & (ix < self.width) & (iy >= 0) & (iy < self.height)
-        cell = np.clip(ix, 0, self.width - 1) * self.height + np.clip(iy, 0, self.height - 1)
-        if self.random_maps:
-            cell += self.map_index[cars] * (self.width * self.height)
-        return ~inside | (np.take(self.maps.sand, cell) != 0)
-
-    def _write_obs(self, cars, signals, vx, vy, dx, dy) -> None:
-        """Observation rows ``[front, left, right, o, -o]`` of ``cars`` (driving.heading_error)."""
-        o = -np.arctan2(vx * dy - vy * dx, vx * dx + vy * dy) / math.pi
-        np.copyto(o, 1.0, where=o <= -1.0)
-        obs = self._obs
-        obs[cars, :3] = signals.T
-        obs[cars, 3] = o
-        obs[cars, 4] = -o
+        arrays = self._info_arrays
+        _step_cars(actions, self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
+                   self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
+                   self.goals_reached, self.tick, self._offsets, self._world, self._grid,
+                   self._trig_heading, self._trig, self._heading_trig, self.maps.counts,
+                   self.maps.sand, self.map_index, self._cells, self._obs, self._term,
+                   arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
+                   arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
+        max_ticks = self.driving.max_ticks
+        truncated = self.tick >= max_ticks if max_ticks > 0 else np.zeros(self.n_cars, bool)
+        info = self._info()
+        reward = self._term_rewards[self._term]
+        return self._obs.copy(), reward, np.zeros(self.n_cars, bool), truncated, info
 
     def _info(self) -> dict[str, Any]:
         term = self._term
         info: dict[str, Any] = {"reward_term": term.copy()}
-        info["rewards"] = {
-            name: np.where(term == k, self._term_rewards32[k], np.float32(0.0))
-            for k, name in enumerate(REWARD_TERMS)
-        }
-        for key, values in self._facts.items():
-            info[key] = values.copy()
-        return info
+        fired = term == np.arange(len(REWARD_TERMS))[:, None]  # (terms, cars)
+        by_term = np.where(fired, self._term_rewards[:, None], np.float32(0.0))
+        info["rewards"] = dict(zip(REWARD_TERMS, by_term, strict=True))
+        info.update((key, values.copy()) for key, values in self._info_arrays.items())
+        info["goals_reached"] = self.goals_reached.copy()
+        info["x"], info["y"] = self.x.copy(), self.y.copy()
+        info["heading"], info["tick"] = self.heading.copy(), self.tick.copy()
+        info["collision"] = np.zeros(self.n_cars, dtype=bool)
+        return {key: info[key] for key in (*INFO_KEYS, "collision")}
 
     def close(self) -> None:
         """Nothing to release (no renderer, no files); here for the batch-world contract."""
