@@ -97,17 +97,17 @@ class BareNumpyCars:
 
 
 def best_rates(contenders: dict[str, tuple[Callable[[int], None], int]], ticks: int,
-               rounds: int) -> dict[str, float]:
+               rounds: int, clock: Callable[[], float] = time.perf_counter) -> dict[str, float]:
     """Steps/s of each ``name -> (run(ticks), cars per tick)``: best burst of ``rounds``,
-    the contenders interleaved round by round."""
+    the contenders interleaved round by round, timed by ``clock``."""
     best = dict.fromkeys(contenders, math.inf)
     for run, _ in contenders.values():
         run(2)  # warm up: compiles, fills caches
     for _ in range(rounds):
         for name, (run, _) in contenders.items():
-            start = time.perf_counter()
+            start = clock()
             run(ticks)
-            best[name] = min(best[name], time.perf_counter() - start)
+            best[name] = min(best[name], clock() - start)
     return {name: ticks * cars / best[name] for name, (_, cars) in contenders.items()}
 
 

@@ -128,35 +128,26 @@ def _trig(heading, offsets, trig_heading, trig):
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _find_cells(i, x, y, trig, row, world, grid, map_index, cells):
-    """Where Sand-v0's ``_read_sensors`` and ``_obstacle_at`` look for car i at (x, y): the flat
-    index of each sensor window's count (-1: the window leaves the map, reads 1.0) and of the
-    car's cell (-1: off the map, an obstacle), into ``cells[i]``."""
+def _read_car(i, x, y, trig, r, world, grid, counts, sand, map_index, obs):
+    """Sand-v0's ``_read_sensors`` (into obs[i, :3]) and ``_obstacle_at`` at (x, y), the
+    heading's trig in ``trig[r]``."""
     dist, width, height = world[0], world[5], world[6]
-    window, stride, count_size, map_cells, map_height = grid[0], grid[1], grid[2], grid[3], grid[4]
+    window, stride, count_size, cells, map_height = grid[0], grid[1], grid[2], grid[3], grid[4]
     half = window // 2
     far = window - half
+    base = map_index[i] * count_size
     for k in range(3):
-        px = x + dist * trig[row, 2 * k]
-        py = y + dist * trig[row, 2 * k + 1]
+        px = x + dist * trig[r, 2 * k]
+        py = y + dist * trig[r, 2 * k + 1]
         if px < half or py < half or px > width - far or py > height - far:
-            cells[i, k] = -1
+            obs[i, k] = 1.0
         else:
-            cells[i, k] = map_index[i] * count_size + (int(px) - half) * stride + int(py) - half
+            count = counts[base + (int(px) - half) * stride + (int(py) - half)]
+            obs[i, k] = count / (window * window)
     ix, iy = int(x), int(y)
-    if 0 <= ix < width and 0 <= iy < height:
-        cells[i, 3] = map_index[i] * map_cells + ix * map_height + iy
-    else:
-        cells[i, 3] = -1
-
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _read_cells(i, cells, counts, sand, window, obs, on_obstacle):
-    """The sensor signals (obs[i, :3]) and the sand test at the cells _find_cells found."""
-    for k in range(3):
-        cell = cells[i, k]
-        obs[i, k] = 1.0 if cell < 0 else counts[cell] / (window * window)
-    on_obstacle[i] = cells[i, 3] < 0 or sand[cells[i, 3]] != 0
+    if not (0 <= ix < width and 0 <= iy < height):
+        return True
+    return sand[map_index[i] * cells + ix * map_height + iy] != 0
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -168,14 +159,14 @@ def _heading_error(vx, vy, dx, dy):
 
 @numba.njit(cache=True, nogil=True)
 def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_heading, trig,
-                counts, sand, map_index, cells, obs, distance, on_obstacle):
+                counts, sand, map_index, obs, distance, on_obstacle):
     """DrivingEnv.reset after the start pose: velocity, sensors, distance, observation."""
     for i in cars:
-        row = _trig(heading[i], offsets, trig_heading, trig)
-        vx[i] = world[2] * trig[row, 6]
-        vy[i] = world[2] * trig[row, 7]
-        _find_cells(i, x[i], y[i], trig, row, world, grid, map_index, cells)
-        _read_cells(i, cells, counts, sand, grid[0], obs, on_obstacle)
+        r = _trig(heading[i], offsets, trig_heading, trig)
+        vx[i] = world[2] * trig[r, 6]
+        vy[i] = world[2] * trig[r, 7]
+        on_obstacle[i] = _read_car(i, x[i], y[i], trig, r, world, grid, counts, sand, map_index,
+                                   obs)
         dx, dy = goal_a[i, 0] - x[i], goal_a[i, 1] - y[i]
         distance[i] = math.hypot(dx, dy)
         o = _heading_error(vx[i], vy[i], dx, dy)
@@ -186,34 +177,22 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_
 @numba.njit(cache=True, nogil=True)
 def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_is_b,
                last_distance, goals_reached, tick, offsets, world, grid, trig_heading, trig,
-               heading_trig, counts, sand, map_index, cells, obs, term, distance, on_obstacle,
-               at_border, goal_reached, goal_x, goal_y):
-    """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py).
-
-    In three passes over the cars, so that the table reads of the middle one (most of them miss
-    the cache) wait for memory all at once rather than one car after another.
-    """
-    n = x.shape[0]
-    for i in range(n):  # move, turn, find the cells the sensors and the sand test read
-        tick[i] += 1
-        x[i] += vx[i]
-        y[i] += vy[i]
-        heading[i] = (heading[i] + rotations[actions[i]]) % 360.0
-        row = _trig(heading[i], offsets, trig_heading, trig)
-        _find_cells(i, x[i], y[i], trig, row, world, grid, map_index, cells)
-        # (a later car may take this cache row over before the third pass)
-        heading_trig[i, 0], heading_trig[i, 1] = trig[row, 6], trig[row, 7]
-    for i in range(n):
-        _read_cells(i, cells, counts, sand, grid[0], obs, on_obstacle)
-
+               counts, sand, map_index, obs, term, distance, on_obstacle, at_border,
+               goal_reached, goal_x, goal_y):
+    """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py)."""
     obstacle_speed, road_speed, margin, flip = world[1], world[2], world[3], world[4]
     width, height = world[5], world[6]
-    for i in range(n):
-        xi, yi, on = x[i], y[i], on_obstacle[i]
+    for i in range(x.shape[0]):
+        tick[i] += 1
+        xi, yi = x[i] + vx[i], y[i] + vy[i]
+        heading[i] = (heading[i] + rotations[actions[i]]) % 360.0
+        r = _trig(heading[i], offsets, trig_heading, trig)
+        on = _read_car(i, xi, yi, trig, r, world, grid, counts, sand, map_index, obs)
+
         gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
         d = math.hypot(gx - xi, gy - yi)
         speed = obstacle_speed if on else road_speed
-        vxi, vyi = speed * heading_trig[i, 0], speed * heading_trig[i, 1]
+        vxi, vyi = speed * trig[r, 6], speed * trig[r, 7]
         if on:
             t = 0  # indices into REWARD_TERMS: obstacle, closer, away, border
         elif d < last_distance[i]:
@@ -246,6 +225,7 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
         x[i], y[i], vx[i], vy[i] = xi, yi, vxi, vyi
         term[i] = t
         distance[i] = d
+        on_obstacle[i] = on
         at_border[i] = border
         goal_reached[i] = flipped
         goal_x[i], goal_y[i] = gx, gy
@@ -290,8 +270,6 @@ class SandBatch:
                                w * h, h], dtype=np.int64)
         self._trig_heading = np.full(_TRIG_ROWS, np.nan)  # NaN equals no heading: all empty
         self._trig = np.zeros((_TRIG_ROWS, 8))
-        self._heading_trig = np.zeros((n, 2))  # scratch: cos and sin of each car's heading
-        self._cells = np.zeros((n, 4), dtype=np.int64)  # scratch: the cells each car reads
         self._term_rewards = np.array(
             [getattr(d, f"reward_{term}") for term in REWARD_TERMS], dtype=np.float32
         )
@@ -360,7 +338,7 @@ class SandBatch:
         arrays = self._info_arrays
         _reset_cars(cars, self.x, self.y, self.heading, self.vx, self.vy, self.goal_a,
                     self._offsets, self._world, self._grid, self._trig_heading, self._trig,
-                    self.maps.counts, self.maps.sand, self.map_index, self._cells, self._obs,
+                    self.maps.counts, self.maps.sand, self.map_index, self._obs,
                     arrays["distance"], arrays["on_obstacle"])
         self._term[cars] = -1
         arrays["at_border"][cars] = False
@@ -407,8 +385,8 @@ class SandBatch:
         _step_cars(actions, self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
                    self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
                    self.goals_reached, self.tick, self._offsets, self._world, self._grid,
-                   self._trig_heading, self._trig, self._heading_trig, self.maps.counts,
-                   self.maps.sand, self.map_index, self._cells, self._obs, self._term,
+                   self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
+                   self.map_index, self._obs, self._term,
                    arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
                    arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
         max_ticks = self.driving.max_ticks
