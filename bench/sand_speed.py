@@ -97,18 +97,23 @@ class BareNumpyCars:
 
 
 def best_rates(contenders: dict[str, tuple[Callable[[int], None], int]], ticks: int,
-               rounds: int, clock: Callable[[], float] = time.perf_counter) -> dict[str, float]:
-    """Steps/s of each ``name -> (run(ticks), cars per tick)``: best burst of ``rounds``,
-    the contenders interleaved round by round, timed by ``clock``."""
-    best = dict.fromkeys(contenders, math.inf)
+               rounds: int) -> tuple[dict[str, float], dict[str, float]]:
+    """Steps/s of each ``name -> (run(ticks), cars per tick)``, by the wall clock and by this
+    process's CPU time: best burst of ``rounds``, the contenders interleaved round by round."""
+    wall = dict.fromkeys(contenders, math.inf)
+    cpu = dict.fromkeys(contenders, math.inf)
     for run, _ in contenders.values():
         run(2)  # warm up: compiles, fills caches
     for _ in range(rounds):
         for name, (run, _) in contenders.items():
-            start = clock()
+            start, start_cpu = time.perf_counter(), time.process_time()
             run(ticks)
-            best[name] = min(best[name], clock() - start)
-    return {name: ticks * cars / best[name] for name, (_, cars) in contenders.items()}
+            wall[name] = min(wall[name], time.perf_counter() - start)
+            cpu[name] = min(cpu[name], time.process_time() - start_cpu)
+    return tuple(  # type: ignore[return-value]
+        {name: ticks * cars / best[name] for name, (_, cars) in contenders.items()}
+        for best in (wall, cpu)
+    )
 
 
 def scalar_runner(env, seed_actions: np.ndarray):
@@ -168,20 +173,24 @@ def main(argv: list[str] | None = None) -> int:
         bare = BareNumpyCars(n, load_map(args.map))
         contenders[f"bare numpy N={n:,}"] = (batch_runner(bare, car_actions(n)), n)
 
-    rates = best_rates(contenders, args.ticks, args.rounds)
+    wall, cpu = best_rates(contenders, args.ticks, args.rounds)
     print(f"map {args.map}, max_ticks=0, best of {args.rounds} interleaved bursts of "
-          f"{args.ticks} ticks ({scalar_ticks:,} steps for the scalar envs)")
-    print(f"{'contender':34} {'steps/s':>14} {'/ bare numpy':>13}")
-    for name, rate in rates.items():
+          f"{args.ticks} ticks ({scalar_ticks:,} steps for the scalar envs); wall clock, and "
+          "this process's CPU time (what other processes' load takes out of the wall figure)")
+    print(f"{'contender':34} {'steps/s wall':>14} {'/ bare':>7} {'steps/s CPU':>14} {'/ bare':>7}")
+    for name in contenders:
         n = int(name.split("N=")[1].split()[0].replace(",", "")) if "N=" in name else None
-        bare = rates.get(f"bare numpy N={n:,}") if n in (1024, 4096) else None
-        ratio = f"{rate / bare:12.2f}x" if bare and not name.startswith("bare") else ""
-        print(f"{name:34} {rate:>14,.0f} {ratio:>13}")
-    scalar, batch = rates["SandEnv (scalar)"], rates["SandBatch N=4,096"]
-    for label, rate, target in (("scalar SandEnv", scalar, SCALAR_TARGET),
-                                ("SandBatch at 4,096 cars", batch, BATCH_TARGET)):
-        verdict = "meets" if rate >= target else "is BELOW"
-        print(f"{label} {verdict} the target of {target:,} steps/s ({rate:,.0f}/s)")
+        bare = f"bare numpy N={n:,}" if n else ""
+        row = f"{name:34}"
+        for rates in (wall, cpu):
+            ratio = rates[name] / rates[bare] if bare in rates and bare != name else None
+            row += f" {rates[name]:>14,.0f} " + (f"{ratio:6.2f}x" if ratio else " " * 7)
+        print(row)
+    for label, key, target in (("scalar SandEnv", "SandEnv (scalar)", SCALAR_TARGET),
+                               ("SandBatch at 4,096 cars", "SandBatch N=4,096", BATCH_TARGET)):
+        verdict = "meets" if wall[key] >= target else "is BELOW"
+        print(f"{label} {verdict} the target of {target:,} steps/s by the wall clock "
+              f"({wall[key]:,.0f}/s; by CPU time {cpu[key]:,.0f}/s)")
     return 0
 
 

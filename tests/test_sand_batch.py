@@ -4,7 +4,7 @@ Both are driven with the same seeds (car i: seed + i) and the same random action
 (``reset(mask=...)`` on the batch, ``reset()`` on the scalar env), goal flips, borders, sand and
 truncation. Compared bit for bit: observations, positions, headings, rewards, reward terms and
 every discrete fact; ``distance`` to 1e-15 (CPython's ``math.hypot`` has its own algorithm, the
-batch calls the C library's ``hypot``: they differ in the last bit about once in 160 calls).
+batch takes sqrt(dx**2 + dy**2): they differ in the last bit about once in 6 calls).
 """
 
 from __future__ import annotations

@@ -28,7 +28,7 @@ def both(mode: AutoresetMode, **config):
 def assert_same(ours, sync, where):
     assert len(ours) == len(sync)
     for got, want in zip(ours, sync, strict=True):
-        # exact=False: info["distance"] may differ in the last bit (math.hypot vs C hypot)
+        # exact=False: info["distance"] may differ in the last bit (math.hypot vs sqrt)
         assert data_equivalence(got, want, exact=False), (where, got, want)
     for got, want in zip(ours[:-1], sync[:-1], strict=True):  # obs, rewards, flags exactly
         assert data_equivalence(got, want, exact=True), where

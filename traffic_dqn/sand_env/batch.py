@@ -151,6 +151,13 @@ def _read_car(i, x, y, trig, r, world, grid, counts, sand, map_index, obs):
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
+def _distance(dx, dy):
+    """Sand-v0's ``math.hypot``, to the last bit or so: CPython has its own algorithm, and the C
+    library's hypot (no closer to it for our purposes) costs 10 % of a tick."""
+    return math.sqrt(dx * dx + dy * dy)
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
 def _heading_error(vx, vy, dx, dy):
     """driving.heading_error."""
     o = -math.atan2(vx * dy - vy * dx, vx * dx + vy * dy) / math.pi
@@ -168,7 +175,7 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_
         on_obstacle[i] = _read_car(i, x[i], y[i], trig, r, world, grid, counts, sand, map_index,
                                    obs)
         dx, dy = goal_a[i, 0] - x[i], goal_a[i, 1] - y[i]
-        distance[i] = math.hypot(dx, dy)
+        distance[i] = _distance(dx, dy)
         o = _heading_error(vx[i], vy[i], dx, dy)
         obs[i, 3] = o
         obs[i, 4] = -o
@@ -190,7 +197,7 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
         on = _read_car(i, xi, yi, trig, r, world, grid, counts, sand, map_index, obs)
 
         gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
-        d = math.hypot(gx - xi, gy - yi)
+        d = _distance(gx - xi, gy - yi)
         speed = obstacle_speed if on else road_speed
         vxi, vyi = speed * trig[r, 6], speed * trig[r, 7]
         if on:
@@ -335,7 +342,9 @@ class SandBatch:
         self.last_distance[cars] = 0.0
         self.goals_reached[cars] = 0
         self.tick[cars] = 0
-        arrays = self._info_arrays
+        # Arrays already returned are never written again: the reset cars' rows go into copies.
+        self._obs, self._term = self._obs.copy(), self._term.copy()
+        self._info_arrays = arrays = {key: a.copy() for key, a in self._info_arrays.items()}
         _reset_cars(cars, self.x, self.y, self.heading, self.vx, self.vy, self.goal_a,
                     self._offsets, self._world, self._grid, self._trig_heading, self._trig,
                     self.maps.counts, self.maps.sand, self.map_index, self._obs,
@@ -344,7 +353,7 @@ class SandBatch:
         arrays["at_border"][cars] = False
         arrays["goal_reached"][cars] = False
         arrays["goal_x"][cars], arrays["goal_y"][cars] = self.goal_a[cars].T
-        return self._obs.copy(), self._info()
+        return self._obs, self._info()
 
     def _draw_start(self, i: int) -> None:
         """Car i's map, goals and start pose from its own RNG, in Sand-v0's order of draws."""
@@ -381,7 +390,11 @@ class SandBatch:
         if actions.min() < 0 or actions.max() > 2:
             raise ValueError("actions must be 0 (straight), 1 (left) or 2 (right), got "
                              f"values from {actions.min()} to {actions.max()}")
-        arrays = self._info_arrays
+        n = self.n_cars
+        # fresh arrays each tick (the kernel fills every row), returned without copies
+        self._obs, self._term = np.empty((n, 5), dtype=np.float32), np.empty(n, dtype=np.int64)
+        self._info_arrays = arrays = {key: np.empty(n, dtype=dtype)
+                                      for key, dtype in _INFO_DTYPES.items()}
         _step_cars(actions, self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
                    self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
                    self.goals_reached, self.tick, self._offsets, self._world, self._grid,
@@ -390,18 +403,17 @@ class SandBatch:
                    arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
                    arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
         max_ticks = self.driving.max_ticks
-        truncated = self.tick >= max_ticks if max_ticks > 0 else np.zeros(self.n_cars, bool)
-        info = self._info()
+        truncated = self.tick >= max_ticks if max_ticks > 0 else np.zeros(n, dtype=bool)
         reward = self._term_rewards[self._term]
-        return self._obs.copy(), reward, np.zeros(self.n_cars, bool), truncated, info
+        return self._obs, reward, np.zeros(n, dtype=bool), truncated, self._info()
 
     def _info(self) -> dict[str, Any]:
         term = self._term
-        info: dict[str, Any] = {"reward_term": term.copy()}
+        info: dict[str, Any] = {"reward_term": term}
         fired = term == np.arange(len(REWARD_TERMS))[:, None]  # (terms, cars)
         by_term = np.where(fired, self._term_rewards[:, None], np.float32(0.0))
         info["rewards"] = dict(zip(REWARD_TERMS, by_term, strict=True))
-        info.update((key, values.copy()) for key, values in self._info_arrays.items())
+        info.update(self._info_arrays)
         info["goals_reached"] = self.goals_reached.copy()
         info["x"], info["y"] = self.x.copy(), self.y.copy()
         info["heading"], info["tick"] = self.heading.copy(), self.tick.copy()
