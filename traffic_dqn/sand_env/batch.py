@@ -17,11 +17,13 @@ a finished car keeps its state until ``reset(mask=...)``.
 ``rewards`` (term -> float32 ``(N,)``), plus ``collision`` (always False on sand).
 
 Why numba, and why it stays exact: the same rules as numpy array operations (the first version of
-this module) ran at 0.45 of a bare float32 numpy loop, because exactness needs float64 cos/sin,
-which numpy runs 50 times slower than float32 here; compiled, the kernel calls the C library's
-``cos``, ``sin`` and ``atan2`` as CPython's ``math`` does, in the same order on the same float64
-values, so positions, sensors, rewards and observations agree bit for bit. Only ``distance``
-may differ in the last bit (``math.hypot`` has its own algorithm in CPython 3.11).
+this module) ran at 0.45 of a bare float32 numpy loop at 4,096 cars, because exactness needs
+float64 cos/sin, which numpy runs 50 times slower than float32 here; compiled, the kernel calls
+the C library's ``cos``, ``sin`` and ``atan2`` as CPython's ``math`` does, in the same order on
+the same float64 values, so positions, sensors, rewards and observations agree bit for bit. Only
+``distance`` may differ in the last bit (CPython's ``math.hypot`` has its own algorithm; here it
+is sqrt(dx**2 + dy**2)). The first call compiles the kernels (seconds); numba caches them in
+``__pycache__`` for the next process.
 
 Memory: each map's sensor table (sand count of the window at every low corner, ``uint16``) and
 its cells (``uint8``), about 1.4 MB for 800 x 600; with ``map = "random"`` each car draws one of
@@ -266,8 +268,7 @@ class SandBatch:
         n_maps = cfg.random_maps if self.random_maps else 1
         self.maps = _MapTables(w, h, d.sensor_window, n_maps)
         self._filled = np.zeros(n_maps, dtype=bool)
-        if not self.random_maps:
-            self._fill_map(0, template.sand)
+        self._fill_map(0, template.sand)  # with "random", Sand-v0 starts on map random:0
         template.close()
 
         self._rotations = np.array((0.0, d.turn_degrees, -d.turn_degrees))
