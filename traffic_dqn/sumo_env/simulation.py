@@ -14,10 +14,20 @@ Traffic
     built at warm-up from the seed, origin and destination edges weighted by length.
 
 Reset
-    The warmed-up traffic is saved once per traffic seed (``saveState`` with the random number
-    generators). An episode starts with ``load`` (a fresh simulation of the same network, about
-    10 ms) and ``loadState`` (about 5 ms): measured, ``loadState`` into a running simulation is
-    not exactly repeatable (what the last episode left in the junctions leaks in), the pair is.
+    The warmed-up traffic is saved once per traffic seed (``saveState``). An episode starts with
+    ``load`` (a fresh simulation of the same network, about 10 ms) and ``loadState`` (about
+    5 ms): measured, ``loadState`` into a running simulation is not exactly repeatable (what the
+    last episode left in the junctions leaks in), the pair is.
+
+Reproducibility
+    SUMO's random number generators are seeded by ``load``'s ``--seed`` (the traffic seed) and
+    are *not* saved in the state (no ``--save-state.rng``): SUMO 1.28 restores a saved generator
+    by reseeding it and replaying the count of numbers drawn, and that count is never reset by
+    ``load`` nor by ``close`` + ``start`` in one process (measured: 0 at the first start, 128
+    after some draws, still 128 after either). A state saved by the second simulation of a
+    process thus restored its generators further along than the same state saved in a fresh
+    process, and the same seed drove differently. Unsaved, the generators after ``loadState``
+    are the seed's fresh ones, whatever ran before in the process.
 
 Ego
     The vehicle ``ego`` is placed every tick with ``moveToXY(keepRoute=2)``: exactly where the
@@ -125,7 +135,6 @@ class Simulation:
             "--step-length", repr(self.step_length),
             "--seed", str(seed),
             "--collision.action", "none",
-            "--save-state.rng",
             "--no-step-log", "--no-warnings", "--duration-log.disable",
             "--error-log", str(self._scratch / "errors.log"),
         ] + (["--start", "--quit-on-end"] if self.gui else [])

@@ -1,0 +1,102 @@
+"""Same seed, same SUMO trajectory: in fresh processes, after another env was closed in the same
+process, for another seed run first, and for a whole training run (real SUMO, no mocks)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from traffic_dqn.sumo_env.env import SumoEnv
+
+TRAFFIC = {"vehicles": 40, "warmup_s": 8.0}
+TICKS = 120
+
+# run in a fresh interpreter: its first (and only) libsumo simulation
+ROLLOUT_SCRIPT = """
+import json, sys
+import numpy as np
+from traffic_dqn.sumo_env.env import SumoEnv
+env = SumoEnv("grid", **json.loads(sys.argv[1]))
+obs, info = env.reset(seed=int(sys.argv[2]))
+rows = [obs.tolist()]
+for action in np.random.default_rng(1).integers(3, size=int(sys.argv[3])):
+    obs, reward, _, _, info = env.step(int(action))
+    rows.append(obs.tolist() + [reward, info["x"], info["y"]])
+rows.append(sorted(map(list, env.vehicle_footprints(everywhere=True)[0])))
+env.close()
+print(json.dumps(rows))
+"""
+
+
+def rollout(env: SumoEnv, seed: int, ticks: int = TICKS) -> list:
+    """What the car saw and did, and at the end where every other vehicle is (as JSON lists)."""
+    obs, info = env.reset(seed=seed)
+    rows = [obs.tolist()]
+    for action in np.random.default_rng(1).integers(3, size=ticks):
+        obs, reward, _, _, info = env.step(int(action))
+        rows.append(obs.tolist() + [reward, info["x"], info["y"]])
+    rows.append(sorted(map(list, env.vehicle_footprints(everywhere=True)[0])))
+    return json.loads(json.dumps(rows))  # floats exactly as the subprocess prints them
+
+
+def rollout_in_fresh_process(seed: int) -> list:
+    proc = subprocess.run(
+        [sys.executable, "-c", ROLLOUT_SCRIPT, json.dumps(TRAFFIC), str(seed), str(TICKS)],
+        capture_output=True, text=True, timeout=120, check=False,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return json.loads(proc.stdout)
+
+
+def fresh_rollout(seed: int) -> list:
+    env = SumoEnv("grid", **TRAFFIC)
+    try:
+        return rollout(env, seed)
+    finally:
+        env.close()
+
+
+def test_fresh_processes_and_a_second_env_in_one_process_drive_alike():
+    first, second = fresh_rollout(5), fresh_rollout(5)  # the second after the first was closed
+    assert second == first
+    assert rollout_in_fresh_process(5) == first
+    assert fresh_rollout(6) != first
+
+
+def test_a_seed_drives_alike_whatever_ran_before_it():
+    env = SumoEnv("grid", **TRAFFIC)
+    try:
+        rollout(env, seed=3)
+        after_another = rollout(env, seed=9)  # seed 9's warm-up after seed 3's draws
+    finally:
+        env.close()
+    assert after_another == fresh_rollout(9)
+
+
+def _train(runs_dir, name: str) -> list[dict[str, str]]:
+    proc = subprocess.run(
+        [sys.executable, "-m", "traffic_dqn.cli", "train", "sumo_grid_default", "--name", name,
+         "--seed", "3", "--set", "total_ticks=600", "--set", "logger.progress=false",
+         "--set", "env.vehicles=40", "--set", "env.warmup_s=10", "--runs-dir", str(runs_dir)],
+        capture_output=True, text=True, timeout=600, check=False,
+        env={**os.environ, "SDL_VIDEODRIVER": "dummy"},
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    with open(runs_dir / name / "metrics.csv", newline="") as file:
+        return list(csv.DictReader(file))
+
+
+@pytest.mark.slow
+def test_a_seeded_sumo_training_run_reproduces_its_metrics(tmp_path):
+    first, second = _train(tmp_path, "a"), _train(tmp_path, "b")
+    clock = {"time/wall_seconds", "time/ticks_per_second"}
+    assert len(first) == len(second) == 6
+    for row_a, row_b in zip(first, second, strict=True):
+        assert {k: v for k, v in row_a.items() if k not in clock} == \
+            {k: v for k, v in row_b.items() if k not in clock}
