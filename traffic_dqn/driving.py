@@ -192,7 +192,14 @@ class DrivingEnv(gym.Env):
         """Hook: add backend-specific facts to ``info``."""
 
     # --- the task ----------------------------------------------------------------------------
+    # reset and step each run in two halves around :meth:`_after_move`, so that a world of many
+    # cars (the SUMO batch) can move all of them, step itself once, then let each one sense
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        self._start_episode(seed, options)
+        self._after_move()
+        return self._finish_reset()
+
+    def _start_episode(self, seed: int | None, options: dict[str, Any] | None) -> None:
         super().reset(seed=seed)
         options = dict(options or {})
         x, y, heading = self._start_pose(options)
@@ -200,7 +207,10 @@ class DrivingEnv(gym.Env):
         rad = math.radians(heading)
         car.vx = self.driving.road_speed * math.cos(rad)
         car.vy = self.driving.road_speed * math.sin(rad)
-        self._after_move()
+
+    def _finish_reset(self):
+        car = self.car
+        x, y = car.x, car.y
         self._read_sensors()
         distance = math.hypot(car.goal[0] - x, car.goal[1] - y)
         on_obstacle = self._obstacle_at(x, y)
@@ -236,14 +246,21 @@ class DrivingEnv(gym.Env):
         return np.array((front, left, right, o, -o), dtype=np.float32)
 
     def step(self, action):
-        car, d = self.car, self.driving
+        self._move(action)
+        self._after_move()
+        return self._finish_step()
+
+    def _move(self, action) -> None:
+        car = self.car
         if action not in (0, 1, 2):  # also refuses -1, which would index from the end
             raise ValueError(f"action must be 0 (straight), 1 (left) or 2 (right), got {action!r}")
         car.tick += 1
         car.x += car.vx
         car.y += car.vy
         car.heading = (car.heading + self._rotations[int(action)]) % 360.0
-        self._after_move()
+
+    def _finish_step(self):
+        car, d = self.car, self.driving
         self._read_sensors()
 
         gx, gy = car.goal

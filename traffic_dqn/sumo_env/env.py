@@ -121,13 +121,15 @@ from traffic_dqn.sumo_env.scenario import (
     load_scenario,
     networks_dir,
 )
-from traffic_dqn.sumo_env.simulation import Simulation
+from traffic_dqn.sumo_env.simulation import EGO, Simulation
 
 RESET_OPTIONS = ("random_start",)
 
 
 class SumoEnv(DrivingEnv):
     """The driving task on a SUMO network; see the module docstring for spaces and rewards."""
+
+    ego = EGO  # the car's vehicle id in SUMO
 
     def __init__(
         self,
@@ -169,14 +171,9 @@ class SumoEnv(DrivingEnv):
         self.seconds_per_tick = cfg.step_length
         self.metadata = {**DrivingEnv.metadata, "render_fps": round(1 / cfg.step_length)}
         self._car_half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
-        self.sim = Simulation(
-            net_path, self.roadmap, source.name,
-            step_length=cfg.step_length, vehicles=cfg.vehicles, warmup_s=cfg.warmup_s,
-            ego_size_m=(CAR_LENGTH * cfg.cell_size, CAR_WIDTH * cfg.cell_size),
-            gui=cfg.sumo_gui,
-        )
+        self.sim = self._simulation(net_path, source.name)
         self.guide = RouteGuide(self.roadmap, self.sim, cfg.route_lookahead,
-                                self.driving.flip_distance)
+                                self.driving.flip_distance, self.ego)
         super().__init__()
         self._traffic_seed: int | None = None
         self._seeded = False
@@ -185,10 +182,21 @@ class SumoEnv(DrivingEnv):
         # tuples, since a tick sees a few of them and numpy's per-call cost would dominate
         self._vehicles: list[tuple[float, float, float]] = []
         self._vehicle_half = (0.0, 0.0)
+        self._egos: list[tuple[float, float, float]] = []  # other egos near the car (a batch's)
         self._touching = False
         self._collisions = 0
         self._speed = 0.0
         self._renderer = None
+
+    def _simulation(self, net_path: Path, scenario: str, **options: Any) -> Simulation:
+        """The SUMO simulation this car drives in: its own (a batch's egos share one)."""
+        cfg = self.config
+        return Simulation(
+            net_path, self.roadmap, scenario,
+            step_length=cfg.step_length, vehicles=cfg.vehicles, warmup_s=cfg.warmup_s,
+            ego_size_m=(CAR_LENGTH * cfg.cell_size, CAR_WIDTH * cfg.cell_size),
+            gui=cfg.sumo_gui, **options,
+        )
 
     def _goal_cells(self, name: str, metres: tuple[float, float]) -> tuple[float, float]:
         x, y = self.roadmap.to_cells(*metres)
@@ -204,14 +212,22 @@ class SumoEnv(DrivingEnv):
         return x, y
 
     # --- reset ---------------------------------------------------------------------------------
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+    def _start_episode(self, seed: int | None, options: dict[str, Any] | None) -> None:
         self._seeded = seed is not None
-        return super().reset(seed=seed, options=options)
+        super()._start_episode(seed, options)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
+        self._check_reset_options(options)
+        self._restore_traffic()
+        return self._car_start(options)
+
+    def _check_reset_options(self, options: dict[str, Any]) -> None:
         unknown = set(options) - set(RESET_OPTIONS)
         if unknown:
             raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; valid: {RESET_OPTIONS}")
+
+    def _restore_traffic(self) -> None:
+        """A new episode of the simulation: the warm traffic of this episode's traffic seed."""
         cfg, rng = self.config, self.np_random
         if self._seeded or self._traffic_seed is None:
             self._traffic_seed = int(rng.integers(2**31 - 1))
@@ -221,9 +237,13 @@ class SumoEnv(DrivingEnv):
         # SUMO measures between front bumpers, the reach between centres: add both lengths
         context_m = (reach + CAR_LENGTH) * cfg.cell_size + self.sim.background_size_m[0]
         self.sim.begin_episode(self._traffic_seed, jitter, int(rng.integers(2**31 - 1)), context_m)
+
+    def _car_start(self, options: dict[str, Any]) -> tuple[float, float, float]:
+        """The car's own part of a reset: its state cleared, its start pose drawn."""
+        cfg, rng = self.config, self.np_random
         length, width = self.sim.background_size_m
         self._vehicle_half = (length / 2 / cfg.cell_size, width / 2 / cfg.cell_size)
-        self._vehicles = []
+        self._vehicles, self._egos = [], []
         self._touching, self._collisions, self._speed = False, 0, 0.0
         self.guide.reset()
         if options.get("random_start", cfg.random_start):
@@ -234,14 +254,26 @@ class SumoEnv(DrivingEnv):
 
     # --- what DrivingEnv asks of a backend -----------------------------------------------------
     def _after_move(self) -> None:
-        car, cfg = self.car, self.config
+        self._place()
+        self.sim.step(self.car.tick)
+        self._see(self._vehicle_footprints(self.sim.nearby(self.ego)))
+
+    def _place(self) -> None:
+        """Hand the car's pose to SUMO (it moves the vehicle there on its next step)."""
+        car = self.car
         rad = math.radians(car.heading)
         # SUMO places a vehicle by its front bumper; the car's reference point is its centre.
         half = self._car_half[0]
         front = car.x + half * math.cos(rad), car.y + half * math.sin(rad)
         x_m, y_m = self.roadmap.to_metres(*front)
-        nearby = self.sim.advance(x_m, y_m, (90.0 - car.heading) % 360.0, car.tick)
-        self._vehicles = self._vehicle_footprints(nearby)
+        self.sim.place(self.ego, x_m, y_m, (90.0 - car.heading) % 360.0, car.tick)
+
+    def _see(self, vehicles: list[tuple[float, float, float]],
+             egos: list[tuple[float, float, float]] = ()) -> None:
+        """After SUMO's step: the background ``vehicles`` and other ``egos`` near the car
+        (centre x, y in cells, heading in radians), then contact and speed."""
+        car, cfg = self.car, self.config
+        self._vehicles, self._egos = vehicles, egos
         touching = self._touches_vehicle(car.x, car.y, car.heading)
         if touching and not self._touching:
             self._collisions += 1
@@ -263,12 +295,13 @@ class SumoEnv(DrivingEnv):
         return [v for v in self._vehicles if math.hypot(v[0] - x, v[1] - y) <= reach]
 
     def _touches_vehicle(self, x: float, y: float, heading_degrees: float) -> bool:
-        if not self._vehicles:
+        if not self._vehicles and not self._egos:
             return False
         (cl, cw), (vl, vw) = self._car_half, self._vehicle_half
-        close = self._vehicles_within(x, y, math.hypot(cl, cw) + math.hypot(vl, vw))
         car = (x, y, math.radians(heading_degrees), cl, cw)
-        return any(rectangles_touch(car, (vx, vy, vh, vl, vw)) for vx, vy, vh in close)
+        close = self._vehicles_within(x, y, math.hypot(cl, cw) + math.hypot(vl, vw))
+        return (any(rectangles_touch(car, (vx, vy, vh, vl, vw)) for vx, vy, vh in close)
+                or any(rectangles_touch(car, (ex, ey, eh, cl, cw)) for ex, ey, eh in self._egos))
 
     def _obstacle_at(self, x: float, y: float) -> bool:
         return self.roadmap.off_road(x, y) or self._touches_vehicle(x, y, self.car.heading)
@@ -278,12 +311,17 @@ class SumoEnv(DrivingEnv):
         half = window // 2
         x0, y0 = int(x) - half, int(y) - half
         count = self.roadmap.off_road_count(x0, y0, window)
-        if self._vehicles:
-            vl, vw = self._vehicle_half
+        if self._vehicles or self._egos:
+            (vl, vw), (cl, cw) = self._vehicle_half, self._car_half
             close = self._vehicles_within(x, y, window / math.sqrt(2) + math.hypot(vl, vw))
-            if close:
+            reach = window / math.sqrt(2) + math.hypot(cl, cw)
+            egos = [e for e in self._egos if math.hypot(e[0] - x, e[1] - y) <= reach]
+            if close or egos:
                 cells = np.arange(window) + 0.5
-                covered = footprint_mask(x0 + cells, y0 + cells, close, vl, vw)
+                xs, ys = x0 + cells, y0 + cells
+                covered = footprint_mask(xs, ys, close, vl, vw)
+                if egos:
+                    covered |= footprint_mask(xs, ys, egos, cl, cw)
                 # cells already off the road are counted once
                 count += int((covered & self.roadmap.road[x0:x0 + window, y0:y0 + window]).sum())
         return count / (window * window)
@@ -303,8 +341,8 @@ class SumoEnv(DrivingEnv):
         info["collisions"] = self._collisions
         info["speed"] = self._speed
 
-    def step(self, action):
-        observation, reward, terminated, truncated, info = super().step(action)
+    def _finish_step(self):
+        observation, reward, terminated, truncated, info = super()._finish_step()
         terminated = terminated or (self.config.end_on_collision and info["collision"])
         return observation, reward, terminated, truncated, info
 

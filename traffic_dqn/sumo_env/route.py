@@ -26,9 +26,10 @@ class RouteGuide:
     """Plans road routes to a goal and hands out the waypoint ahead of the car."""
 
     def __init__(self, roadmap: RoadMap, sim: Simulation, lookahead: float,
-                 goal_radius: float) -> None:
+                 goal_radius: float, ego: str) -> None:
         self.roadmap = roadmap
         self.sim = sim
+        self.ego = ego  # the vehicle whose road position the route follows
         self.lookahead = lookahead
         self.goal_radius = goal_radius
         self._goal_edges: dict[tuple[float, float], list[tuple[float, str, float]]] = {}
@@ -72,7 +73,7 @@ class RouteGuide:
         return sum(a == b[::-1] for a, b in zip(ends[:-1], ends[1:], strict=True))
 
     def waypoint(self, x: float, y: float, goal: tuple[float, float]) -> tuple[float, float]:
-        edge = self.sim.ego_edge()
+        edge = self.sim.ego_edge(self.ego)
         ahead = self._edges[self._edge_index:]
         if goal != self._goal:
             self._plan(x, y, goal, edge or self._nearest_edge(x, y))

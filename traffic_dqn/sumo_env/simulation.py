@@ -29,13 +29,15 @@ Reproducibility
     process, and the same seed drove differently. Unsaved, the generators after ``loadState``
     are the seed's fresh ones, whatever ran before in the process.
 
-Ego
-    The vehicle ``ego`` is placed every tick with ``moveToXY(keepRoute=2)``: exactly where the
-    agent drove it, off the road too. On a lane it is an ordinary vehicle to the others (they
+Egos
+    Each ego vehicle (``ego`` for the one car of ``SumoEnv``; ``ego0``, ``ego1``, ... for the K
+    cars of a ``SumoBatch``) is placed every tick with ``moveToXY(keepRoute=2)``: exactly where
+    its agent drove it, off the road too. On a lane it is an ordinary vehicle to the others (they
     follow, brake for and overtake it); off the road they do not see it. SUMO's own collision
     handling is off (``--collision.action none``): the env detects contact itself, and SUMO must
-    not teleport or remove the ego for it. Should SUMO still drop the ego (it reached the end of
-    the road), it is added again on the next tick.
+    not teleport or remove an ego for it. Should SUMO still drop or move an ego (it reached the
+    end of the road, it was teleported), the next tick puts it back where its agent drove it:
+    the agent's pose is the truth and SUMO follows it, so the cars never fall out of step.
 """
 
 from __future__ import annotations
@@ -94,6 +96,8 @@ class Simulation:
         warmup_s: float,
         ego_size_m: tuple[float, float],
         gui: bool = False,
+        ego_ids: tuple[str, ...] = (EGO,),
+        watch_everything: bool = False,
     ) -> None:
         global _owner
         holder = _owner() if _owner is not None else None
@@ -117,7 +121,13 @@ class Simulation:
         self.gui = gui
         self.closed = False
         self.running = False
-        self.ego_present = False
+        self.ego_ids = ego_ids
+        self._ego_set = frozenset(ego_ids)
+        self._present: set[str] = set()  # egos SUMO has now
+        # True: one subscription reports every vehicle each tick (K egos read it once) instead
+        # of one context subscription per ego
+        self.watch_everything = watch_everything
+        self._watcher = ""  # the junction whose context subscription reports every vehicle
         self.background_size_m = (5.0, 1.8)  # SUMO's default car; read from SUMO at warm-up
         self._scratch = Path(tempfile.mkdtemp(prefix="traffic_dqn_sumo_"))
         self._cleanup = weakref.finalize(self, _release, self.sumo, self._scratch)
@@ -150,12 +160,14 @@ class Simulation:
                 binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
                 self.sumo.start([binary, *self._options(seed)])
                 self.running = True
-        self.ego_present = False
+        self._present.clear()
 
     def begin_episode(self, traffic_seed: int, jitter_steps: int, rng_seed: int,
                       context_range_m: float) -> None:
         """Restore the warm traffic of ``traffic_seed`` (warming it up the first time), run it
-        ``jitter_steps`` further and add the ego. ``rng_seed`` seeds this episode's new trips."""
+        ``jitter_steps`` further and add the egos. ``rng_seed`` seeds this episode's new trips.
+        ``context_range_m``: how far from an ego (front bumper to front bumper) it must see
+        other vehicles."""
         state = self._states.get(traffic_seed)
         if state is None:
             state = self._warm_up(traffic_seed)
@@ -168,7 +180,10 @@ class Simulation:
             state.path.unlink(missing_ok=True)
             raise
         self._context_range = context_range_m
-        self._add_ego()
+        for ego in self.ego_ids:
+            self._add_ego(ego)
+        if self.watch_everything:
+            self._watch_everything()
 
     def _restore(self, state: WarmState, jitter_steps: int, rng_seed: int) -> None:
         with self._failing("restoring the warm traffic"):
@@ -244,63 +259,99 @@ class Simulation:
         """One SUMO step; every background car that arrived is replaced by a new trip."""
         self.sumo.simulationStep()
         for vehicle in self.sumo.simulation.getArrivedIDList():
-            if vehicle == EGO:
-                self.ego_present = False
+            if vehicle in self._ego_set:
+                self._present.discard(vehicle)
             else:
                 self._add_background(self._entry_routes, depart_pos="base")
 
-    def _add_ego(self) -> None:
+    def _add_ego(self, ego: str) -> None:
         sumo, tc = self.sumo, self.sumo.constants
-        with self._failing("adding the ego vehicle"):
-            if EGO in sumo.vehicle.getIDList():  # lost its place but not yet gone
-                # a removed vehicle's subscription would fail the next step: drop it first
-                sumo.vehicle.unsubscribeContext(EGO, tc.CMD_GET_VEHICLE_VARIABLE,
-                                                self._context_range)
-                sumo.vehicle.remove(EGO)
-            sumo.vehicle.add(EGO, EGO, typeID=EGO, depart="now")
-            sumo.vehicle.subscribeContext(EGO, tc.CMD_GET_VEHICLE_VARIABLE, self._context_range,
-                                          [tc.VAR_POSITION, tc.VAR_ANGLE])
-        self.ego_present = True
+        with self._failing(f"adding the ego vehicle {ego!r}"):
+            if ego in sumo.vehicle.getIDList():  # lost its place but not yet gone
+                if not self.watch_everything:
+                    # a removed vehicle's subscription would fail the next step: drop it first
+                    sumo.vehicle.unsubscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE,
+                                                    self._context_range)
+                sumo.vehicle.remove(ego)
+            sumo.vehicle.add(ego, EGO, typeID=EGO, depart="now")
+            if not self.watch_everything:
+                sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE,
+                                              self._context_range, [tc.VAR_POSITION, tc.VAR_ANGLE])
+        self._present.add(ego)
+
+    def _watch_everything(self) -> None:
+        """One context subscription around a junction, wide enough to hold the whole network."""
+        sumo, tc = self.sumo, self.sumo.constants
+        with self._failing("watching the traffic"):
+            self._watcher = sumo.junction.getIDList()[0]
+            reach = self.roadmap.cell_size * float(np.hypot(self.roadmap.width,
+                                                            self.roadmap.height))
+            sumo.junction.subscribeContext(self._watcher, tc.CMD_GET_VEHICLE_VARIABLE, reach,
+                                           [tc.VAR_POSITION, tc.VAR_ANGLE])
 
     # --- one tick --------------------------------------------------------------------------------
-    def advance(self, x: float, y: float, angle: float, tick: int) -> dict:
-        """Place the ego's front bumper at ``(x, y)`` facing ``angle``, step SUMO once and return
-        the vehicles near the ego: ``{id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}``."""
+    def place(self, ego: str, x: float, y: float, angle: float, tick: int) -> None:
+        """Put ``ego``'s front bumper at ``(x, y)`` facing ``angle``: SUMO moves it there on
+        its next step (adding it again first if SUMO dropped it)."""
         sumo = self.sumo
-        if not self.ego_present:
-            self._add_ego()
+        if ego not in self._present:
+            self._add_ego(ego)
         with self._failing(f"at tick {tick} of the episode"):
             # SUMO searches lanes within matchThreshold (default 100 m: 20 times slower); one
             # lane width is enough, the ego is on a lane only when its front is on it
             match = self.roadmap.widest_lane_m
             try:
-                sumo.vehicle.moveToXY(EGO, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
+                sumo.vehicle.moveToXY(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
             except self.errors:  # SUMO dropped the ego since the last tick: add it again
-                self._add_ego()
-                sumo.vehicle.moveToXY(EGO, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
+                self._add_ego(ego)
+                sumo.vehicle.moveToXY(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
+
+    def step(self, tick: int) -> None:
+        """:meth:`step_traffic`, a failure named by the episode's ``tick``."""
+        with self._failing(f"at tick {tick} of the episode"):
             self.step_traffic()
-            if not self.ego_present:
-                return {}
-            nearby = sumo.vehicle.getContextSubscriptionResults(EGO)
-        nearby.pop(EGO, None)
+
+    def nearby(self, ego: str) -> dict:
+        """The vehicles near ``ego`` after the step, egos included (not ``ego`` itself):
+        ``{id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}`` (per-ego subscriptions only)."""
+        if ego not in self._present:
+            return {}
+        with self._failing(f"reading the vehicles near {ego!r}"):
+            nearby = self.sumo.vehicle.getContextSubscriptionResults(ego)
+        nearby.pop(ego, None)
         return nearby
 
+    def advance(self, ego: str, x: float, y: float, angle: float, tick: int) -> dict:
+        """:meth:`place`, :meth:`step` and :meth:`nearby`: one tick of a single ego."""
+        self.place(ego, x, y, angle, tick)
+        self.step(tick)
+        return self.nearby(ego)
+
+    def background(self) -> dict:
+        """Every background vehicle after the step, in :meth:`nearby`'s format (through the
+        whole-network subscription; ``watch_everything`` only)."""
+        with self._failing("reading the traffic"):
+            found = self.sumo.junction.getContextSubscriptionResults(self._watcher)
+        for ego in self.ego_ids:
+            found.pop(ego, None)
+        return found
+
     def all_vehicles(self) -> dict:
-        """Every background vehicle, in :meth:`advance`'s format (for pictures: slower)."""
+        """Every background vehicle, in :meth:`nearby`'s format (for pictures: slower)."""
         vehicle, tc = self.sumo.vehicle, self.sumo.constants
         return {
             v: {tc.VAR_POSITION: vehicle.getPosition(v), tc.VAR_ANGLE: vehicle.getAngle(v)}
-            for v in vehicle.getIDList() if v != EGO
+            for v in vehicle.getIDList() if v not in self._ego_set
         }
 
-    def ego_edge(self) -> str:
-        """The normal edge SUMO maps the ego to (the one it enters when on a junction), or ''
+    def ego_edge(self, ego: str) -> str:
+        """The normal edge SUMO maps ``ego`` to (the one it enters when on a junction), or ''
         when it is off the road."""
         # getLaneID, not getRoadID: the latter crashes SUMO 1.28 for a vehicle that was placed
         # off the road before it ever drove on a lane
-        lane = self.sumo.vehicle.getLaneID(EGO) if self.ego_present else ""
+        lane = self.sumo.vehicle.getLaneID(ego) if ego in self._present else ""
         if lane.startswith(":"):
-            return self.sumo.vehicle.getRoute(EGO)[-1]
+            return self.sumo.vehicle.getRoute(ego)[-1]
         return lane.rsplit("_", 1)[0]
 
     def find_route(self, origin: str, destination: str) -> tuple[list[str], float]:
@@ -331,7 +382,7 @@ class Simulation:
             except self.errors:
                 pass  # a simulation that failed may not close cleanly; it is gone either way
         self.running = False
-        self.ego_present = False
+        self._present.clear()
 
     def close(self) -> None:
         if self.closed:

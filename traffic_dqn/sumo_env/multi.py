@@ -1,0 +1,295 @@
+"""K ego cars in one SUMO simulation, stepped as one batch: :class:`SumoBatch`, a batch world.
+
+One ``simulationStep`` yields K car-ticks. Every ego is a :class:`SumoEgo`: the scalar env's car
+(:class:`~traffic_dqn.sumo_env.env.SumoEnv`, so the sand rules of :mod:`traffic_dqn.driving`
+and the SUMO sensing are the same code) sharing the batch's simulation. A tick: every ego
+moves and turns and is handed to SUMO, SUMO steps once, one subscription reports every vehicle,
+then every ego senses and is rewarded. An ego sees off-road area, the background traffic and
+the other egos (from their own poses, at their own size) as obstacles; SUMO's drivers react to
+every ego on a lane as they do to the one car of ``Sumo-v0``.
+
+    batch = SumoBatch(32, scenario="grid", vehicles=60, random_start=True)
+    obs, info = batch.reset(seed=0)              # obs float32 (32, 5)
+    obs, reward, terminated, truncated, info = batch.step(actions)   # actions int (32,)
+
+Keyword arguments: ``n_cars`` (1 to :data:`MAX_EGOS`), ``scenario`` and every ``Sumo-v0`` key
+(:class:`~traffic_dqn.sumo_env.scenario.SumoConfig` and
+:class:`~traffic_dqn.driving.DrivingConfig`), validated by the same code with the same errors.
+
+Spaces, reward terms, ``info`` and termination are ``Sumo-v0``'s, one row per ego: observation
+float32 ``(N, 5)``, reward float32 ``(N,)``, ``terminated`` / ``truncated`` bool ``(N,)``;
+``info`` holds every key of ``traffic_dqn.driving.INFO_KEYS`` as an ``(N,)`` array
+(``reward_term`` as the int64 index into ``REWARD_TERMS``, -1 at reset; ``rewards`` as a dict of
+term -> float32 ``(N,)``) plus ``collision`` (bool), ``collisions`` (int64) and ``speed`` (m/s).
+No auto-reset: a finished ego keeps its state (and keeps driving, as SUMO's traffic does)
+until ``reset(mask=...)``.
+
+Starts and goals, per ego
+    Every ego shuttles between the scenario's goals A and B, first to A. With one ego it starts
+    where ``Sumo-v0`` starts (near B) unless ``random_start``; with more, ``random_start=True``
+    is required: each ego's start is drawn over the network's roads from its own random number
+    generator, again until its footprint overlaps no other ego's (a network too small for K
+    cars is a :class:`SumoError` naming how many fit).
+
+Resets
+    ``reset(seed=s)`` resets ego i with seed ``s + i``, as K ``Sumo-v0`` envs with
+    ``reset(seed=s + i)``; ego 0's generator picks the traffic (SUMO's ``--seed``, the warm
+    state, the jitter) exactly as the scalar env's does, so a batch of one drives exactly as
+    ``Sumo-v0`` with the same seed. A reset of every ego (``mask`` None or all true) is a new
+    episode of the whole simulation: the warm traffic is restored and SUMO steps once, as in
+    ``Sumo-v0``'s reset. A reset of some egos re-places only those, in the running traffic
+    (SUMO moves them on its next step); the others keep their state and the returned arrays
+    hold their current values. ``seed`` None: each ego's generator continues.
+
+Egos removed or moved by SUMO
+    SUMO's collision handling is off and each ego is put where its agent drove it every tick;
+    should SUMO still drop an ego (the end of a road, a teleport), it is added again at the
+    agent's pose on the next tick (see :mod:`traffic_dqn.sumo_env.simulation`): the agent's
+    state is the truth, so the batch never falls out of step with SUMO.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from traffic_dqn.config import ConfigError
+from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH, REWARD_TERMS
+from traffic_dqn.sumo_env.env import SumoEnv
+from traffic_dqn.sumo_env.geometry import rectangles_touch
+from traffic_dqn.sumo_env.scenario import SumoError
+from traffic_dqn.sumo_env.simulation import Simulation
+
+MAX_EGOS = 64
+#: draws of a random start before an ego is declared unplaceable among the others
+START_DRAWS = 200
+#: info keys beyond INFO_KEYS, as SumoEnv reports them, and their array types
+SUMO_INFO = {"collision": bool, "collisions": np.int64, "speed": np.float64}
+INFO_DTYPES = {
+    "distance": np.float64, "on_obstacle": bool, "at_border": bool, "goal_reached": bool,
+    "goals_reached": np.int64, "goal_x": np.float64, "goal_y": np.float64, "x": np.float64,
+    "y": np.float64, "heading": np.float64, "tick": np.int64, **SUMO_INFO,
+}
+
+
+class SumoEgo(SumoEnv):
+    """One car of a :class:`SumoBatch`: a ``SumoEnv`` in the batch's simulation, which the batch
+    steps once for all its cars. The first ego makes the simulation, the others share it."""
+
+    def __init__(self, ego: str, ego_ids: tuple[str, ...], shared: Simulation | None,
+                 scenario: str, **config: Any) -> None:
+        self.ego = ego
+        self._ego_ids = ego_ids
+        self._shared = shared
+        #: set by the batch for the reset of ego 0 that starts a new episode of the simulation
+        self.restores_traffic = False
+        #: set by the batch before a reset: (x, y, heading) of the egos a start must not overlap
+        self.avoid: list[tuple[float, float, float]] = []
+        super().__init__(scenario, **config)
+
+    def _simulation(self, net_path: Path, scenario: str, **options: Any) -> Simulation:
+        if self._shared is not None:
+            return self._shared
+        return super()._simulation(net_path, scenario, ego_ids=self._ego_ids,
+                                   watch_everything=True)
+
+    def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
+        self._check_reset_options(options)
+        if self.restores_traffic:
+            self._restore_traffic()
+        for _ in range(START_DRAWS):
+            pose = self._car_start(options)
+            if not any(footprints_touch(pose, other) for other in self.avoid):
+                return pose
+        raise SumoError(
+            f"scenario {self.scenario!r}: no start for {self.ego!r} overlaps none of the other "
+            f"{len(self.avoid)} egos after {START_DRAWS} random draws: the network is too "
+            "crowded for this many egos; use fewer cars (n_cars)"
+        )
+
+    def _after_move(self) -> None:
+        self._place()  # the batch steps SUMO once for every ego, then lets each one see
+
+
+def footprints_touch(a: tuple[float, float, float], b: tuple[float, float, float]) -> bool:
+    """Whether two egos' rectangles at poses ``(x, y, heading in degrees)`` overlap."""
+    half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
+    return rectangles_touch((a[0], a[1], math.radians(a[2]), *half),
+                            (b[0], b[1], math.radians(b[2]), *half))
+
+
+class SumoBatch:
+    """K egos in one SUMO simulation, as a batch world (see the module docstring)."""
+
+    def __init__(self, n_cars: int, scenario: str = "grid", **config: Any) -> None:
+        if isinstance(n_cars, bool) or not isinstance(n_cars, int | np.integer) \
+                or not 1 <= n_cars <= MAX_EGOS:
+            raise ConfigError(f"n_cars must be a whole number from 1 to {MAX_EGOS}, "
+                              f"got {n_cars!r}")
+        if "render_mode" in config:
+            raise ConfigError("SumoBatch draws no frames; render one car with "
+                              "gymnasium.make('traffic_dqn/Sumo-v0', render_mode=...)")
+        self.n_cars = n_cars = int(n_cars)
+        ids = tuple(f"ego{i}" for i in range(n_cars))
+        first = SumoEgo(ids[0], ids, None, scenario, **config)
+        self.egos = [first]
+        try:
+            self._check_room(first)
+            for ego in ids[1:]:
+                self.egos.append(SumoEgo(ego, ids, first.sim, scenario, **config))
+        except BaseException:
+            first.close()
+            raise
+        self.sim = first.sim
+        self.scenario = first.scenario
+        self.seconds_per_tick = first.seconds_per_tick
+        self.observation_space = first.observation_space
+        self.action_space = first.action_space
+        d = first.driving
+        # how far from an ego's centre a sensor window reaches (SumoEnv's own filters then
+        # pick, among the vehicles handed over, exactly those they need)
+        self._window_reach = d.sensor_distance + d.sensor_window / math.sqrt(2)
+        self._started = False
+        self._obs = np.zeros((n_cars, 5), dtype=np.float32)
+        self._reward = np.zeros(n_cars, dtype=np.float32)
+        self._terminated = np.zeros(n_cars, dtype=bool)
+        self._truncated = np.zeros(n_cars, dtype=bool)
+        self._info = {key: np.zeros(n_cars, dtype=dtype) for key, dtype in INFO_DTYPES.items()}
+        self._info["reward_term"] = np.full(n_cars, -1, dtype=np.int64)
+        self._rewards = {term: np.zeros(n_cars, dtype=np.float32) for term in REWARD_TERMS}
+        self._term_index = {term: i for i, term in enumerate(REWARD_TERMS)} | {"": -1}
+
+    def _check_room(self, first: SumoEgo) -> None:
+        if self.n_cars > 1 and not first.config.random_start:
+            raise ConfigError(
+                f"{self.n_cars} egos cannot all start at the scenario's start (they would "
+                "overlap): set random_start=True (starts drawn over the roads, never "
+                "overlapping), or use n_cars=1"
+            )
+        road = sum(path.along[-1] for path in first.roadmap.edges.values())
+        fit = int(road // (2 * CAR_LENGTH))  # a car's length and as much room again
+        if self.n_cars > fit:
+            raise SumoError(
+                f"scenario {first.scenario!r}: {self.n_cars} egos do not fit on its roads "
+                f"({road * first.config.cell_size:.0f} m of lane centre line hold about {fit} "
+                "egos with room between them); use fewer cars (n_cars) or a larger network"
+            )
+
+    # --- the batch-world contract ------------------------------------------------------------
+    def reset(self, seed: int | None = None, mask: np.ndarray | None = None
+              ) -> tuple[np.ndarray, dict[str, Any]]:
+        chosen = self._chosen(mask)
+        every = len(chosen) == self.n_cars
+        if not every and not (self._started and self.sim.running):
+            raise ValueError(
+                "reset(mask=...) of some egos needs a running simulation: reset every ego "
+                "first (mask=None), also after a SumoError"
+            )
+        staying = set(range(self.n_cars)) - set(chosen)
+        placed = [(e.car.x, e.car.y, e.car.heading) for i, e in enumerate(self.egos)
+                  if i in staying]
+        for i in chosen:
+            ego = self.egos[i]
+            ego.restores_traffic = every and i == 0
+            ego.avoid = placed
+            ego._start_episode(None if seed is None else seed + i, None)
+            ego._after_move()
+            placed = placed + [(ego.car.x, ego.car.y, ego.car.heading)]
+        if every:
+            self.sim.step(0)  # Sumo-v0's reset steps SUMO once with the car in place
+            self._started = True
+        self._see(chosen)
+        self._record(chosen, [(obs, 0.0, False, False, info) for obs, info in
+                              (self.egos[i]._finish_reset() for i in chosen)])
+        return self._obs.copy(), self._info_copy()
+
+    def step(self, actions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                     dict[str, Any]]:
+        if not self._started:
+            raise ValueError("step() before reset(): reset every ego first")
+        actions = self._actions(actions)
+        for ego, action in zip(self.egos, actions, strict=True):
+            ego._move(action)
+            ego._after_move()
+        self.sim.step(self.egos[0].car.tick)
+        everyone = list(range(self.n_cars))
+        self._see(everyone)
+        self._record(everyone, [ego._finish_step() for ego in self.egos])
+        return (self._obs.copy(), self._reward.copy(), self._terminated.copy(),
+                self._truncated.copy(), self._info_copy())
+
+    def close(self) -> None:
+        for ego in getattr(self, "egos", ()):
+            ego.close()
+
+    # --- the pieces ----------------------------------------------------------------------------
+    def _chosen(self, mask) -> list[int]:
+        if mask is None:
+            return list(range(self.n_cars))
+        mask = np.asarray(mask)
+        if mask.shape != (self.n_cars,) or mask.dtype != bool:
+            raise ValueError(f"mask must be a bool array of shape ({self.n_cars},), "
+                             f"got {mask.dtype} {mask.shape}")
+        return np.flatnonzero(mask).tolist()
+
+    def _actions(self, actions) -> list[int]:
+        actions = np.asarray(actions)
+        if actions.shape != (self.n_cars,) or not np.issubdtype(actions.dtype, np.integer):
+            raise ValueError(f"actions must be an int array of shape ({self.n_cars},), "
+                             f"got {actions.dtype} {actions.shape}")
+        if ((actions < 0) | (actions > 2)).any():
+            raise ValueError("actions must be 0 (straight), 1 (left) or 2 (right), got "
+                             f"{sorted(set(actions.tolist()) - {0, 1, 2})}")
+        return actions.tolist()
+
+    def _see(self, chosen: list[int]) -> None:
+        """Hand each chosen ego the background vehicles and the other egos near it."""
+        first = self.egos[0]
+        traffic = first._vehicle_footprints(self.sim.background())
+        car_size, vehicle_size = math.hypot(*first._car_half), math.hypot(*first._vehicle_half)
+        # a vehicle is sensed within a window's reach of the car, touched within both sizes
+        reach = max(self._window_reach, car_size) + 1.0
+        poses = [(e.car.x, e.car.y, math.radians(e.car.heading)) for e in self.egos]
+        centres = np.array(poses)[:, :2]
+        here = centres[chosen]
+        seen: list[list] = [[] for _ in chosen]
+        if traffic:
+            found = _within(here, np.array(traffic)[:, :2], reach + vehicle_size)
+            for k, j in found:
+                seen[k].append(traffic[j])
+        near: list[list] = [[] for _ in chosen]
+        for k, j in _within(here, centres, reach + car_size):
+            if j != chosen[k]:
+                near[k].append(poses[j])
+        for k, i in enumerate(chosen):
+            self.egos[i]._see(seen[k], near[k])
+
+    def _record(self, chosen: list[int], results: list[tuple]) -> None:
+        """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays."""
+        obs, reward, terminated, truncated, infos = zip(*results, strict=True)
+        self._obs[chosen] = obs
+        self._reward[chosen] = reward
+        self._terminated[chosen] = terminated
+        self._truncated[chosen] = truncated
+        for key in INFO_DTYPES:
+            self._info[key][chosen] = [info[key] for info in infos]
+        self._info["reward_term"][chosen] = [self._term_index[info["reward_term"]]
+                                             for info in infos]
+        for term in REWARD_TERMS:
+            self._rewards[term][chosen] = [info["rewards"][term] for info in infos]
+
+    def _info_copy(self) -> dict[str, Any]:
+        info = {key: value.copy() for key, value in self._info.items()}
+        info["rewards"] = {term: value.copy() for term, value in self._rewards.items()}
+        return info
+
+
+def _within(points: np.ndarray, others: np.ndarray, reach: float) -> list[tuple[int, int]]:
+    """Pairs (k, j): ``others[j]`` lies within ``reach`` of ``points[k]``, in order of k, j."""
+    distance = np.hypot(others[None, :, 0] - points[:, None, 0],
+                        others[None, :, 1] - points[:, None, 1])
+    rows, cols = np.nonzero(distance <= reach)
+    return list(zip(rows.tolist(), cols.tolist(), strict=True))
