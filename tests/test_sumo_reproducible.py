@@ -80,10 +80,15 @@ def test_a_seed_drives_alike_whatever_ran_before_it():
 
 
 def _train(runs_dir, name: str) -> list[dict[str, str]]:
+    # One car in the training process. With collector.workers > 1 a run does not reproduce,
+    # and not because of SUMO: TorchRL's MultiSyncCollector lets the workers collect the next
+    # batch while the trainer learns, so which weights chose an action depends on timing.
+    one_car = ["collector.workers=1", "collector.frames_per_batch=1", "optim.updates_per_batch=1"]
     proc = subprocess.run(
         [sys.executable, "-m", "traffic_dqn.cli", "train", "sumo_grid_default", "--name", name,
          "--seed", "3", "--set", "total_ticks=600", "--set", "logger.progress=false",
-         "--set", "env.vehicles=40", "--set", "env.warmup_s=10", "--runs-dir", str(runs_dir)],
+         "--set", "env.vehicles=40", "--set", "env.warmup_s=10", "--runs-dir", str(runs_dir),
+         *(arg for key in one_car for arg in ("--set", key))],
         capture_output=True, text=True, timeout=600, check=False,
         env={**os.environ, "SDL_VIDEODRIVER": "dummy"},
     )
@@ -97,6 +102,7 @@ def test_a_seeded_sumo_training_run_reproduces_its_metrics(tmp_path):
     first, second = _train(tmp_path, "a"), _train(tmp_path, "b")
     clock = {"time/wall_seconds", "time/ticks_per_second"}
     assert len(first) == len(second) == 6
+    assert int(first[-1]["task/ticks_on_obstacle"]) > 0  # it drove, and not only straight
     for row_a, row_b in zip(first, second, strict=True):
         assert {k: v for k, v in row_a.items() if k not in clock} == \
             {k: v for k, v in row_b.items() if k not in clock}
