@@ -40,7 +40,7 @@ def time_env(env: SumoEnv, steps: int) -> tuple[float, int]:
     for action in actions:
         env.step(action)
     elapsed = time.perf_counter() - start
-    return steps / elapsed, env.sim.sumo.vehicle.getIDCount() - 1  # less the ego
+    return steps / elapsed, background_count(env.sim)
 
 
 def time_batch(batch: SumoBatch, steps: int) -> tuple[float, int]:
@@ -50,17 +50,22 @@ def time_batch(batch: SumoBatch, steps: int) -> tuple[float, int]:
     for row in actions:
         batch.step(row)
     elapsed = time.perf_counter() - start
-    return steps * batch.n_cars / elapsed, batch.sim.sumo.vehicle.getIDCount() - batch.n_cars
+    return steps * batch.n_cars / elapsed, background_count(batch.sim)
 
 
-def time_bare(env, steps: int, egos: int = 1) -> tuple[float, int]:
+def time_bare(env, steps: int) -> tuple[float, int]:
     env.reset(seed=0)
     step = env.sim.step_traffic
     start = time.perf_counter()
     for _ in range(steps):
         step()
     elapsed = time.perf_counter() - start
-    return steps / elapsed, env.sim.sumo.vehicle.getIDCount() - egos
+    return steps / elapsed, background_count(env.sim)
+
+
+def background_count(sim) -> int:
+    """Background vehicles in the simulation (the egos left to SUMO may have driven off)."""
+    return sum(v not in sim.ego_ids for v in sim.sumo.vehicle.getIDList())
 
 
 def time_resets(env: SumoEnv, count: int) -> tuple[float, float]:
@@ -97,7 +102,7 @@ def batch_row(options, vehicles: int, cars: int) -> tuple:
         batch_runs, bare_runs = [], []
         for _ in range(options.repeats):
             batch_runs.append(time_batch(batch, steps))
-            bare_runs.append(time_bare(batch, options.steps, egos=cars))
+            bare_runs.append(time_bare(batch, options.steps))
     finally:
         batch.close()
     return max(batch_runs), max(bare_runs)
