@@ -272,3 +272,27 @@ def test_after_a_sumo_failure_a_full_reset_recovers(make_batch):
     with pytest.raises(ValueError, match="reset every ego first"):
         batch.reset(mask=np.array([True, False]))
     assert np.array_equal(drive(batch, seed=0, ticks=10), first)
+
+
+def test_traffic_reacts_to_an_ego_of_the_batch(make_batch):
+    """SUMO's drivers brake for and overtake an ego on their lane, as for Sumo-v0's one car."""
+    batch = make_batch(2, random_start=True, vehicles=0, warmup_s=0.0, road_speed=2.0)
+    batch.reset(seed=0)
+    ego = batch.egos[1]
+    x, y, heading = ego.roadmap.pose_on_edge("D0C0", 40.0)  # the grid's bottom street, west
+    put(batch, 1, x, y, heading)
+    for _ in range(60):  # 30 m down the street at 5 m/s
+        obs, reward, _, _, info = batch.step(np.array([0, 0]))
+    sumo = batch.sim.sumo
+    assert sumo.vehicle.getLaneID("ego1") == "D0C0_0"
+    sumo.route.add("follower_route", ["D0C0", "C0B0"])
+    sumo.vehicle.add("follower", "follower_route", typeID="background", depart="now",
+                     departLane="0", departPos="0", departSpeed="max")
+    lanes, slowest = set(), math.inf
+    for _ in range(50):
+        info = batch.step(np.array([0, 0]))[4]
+        lanes.add(sumo.vehicle.getLaneID("follower"))
+        slowest = min(slowest, sumo.vehicle.getSpeed("follower"))
+    assert info["collisions"][1] == 0
+    assert slowest < 0.8 * sumo.lane.getMaxSpeed("D0C0_0")
+    assert "D0C0_1" in lanes
