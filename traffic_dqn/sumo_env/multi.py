@@ -267,9 +267,11 @@ class SumoBatch:
         for k, i in enumerate(chosen):
             self.egos[i]._see(seen[k], near[k])
 
-    def _record(self, chosen: list[int], results: list[tuple]) -> None:
+    def _record(self, chosen: list[int] | slice, results: list[tuple]) -> None:
         """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays."""
         obs, reward, terminated, truncated, infos = zip(*results, strict=True)
+        if len(chosen) == self.n_cars:
+            chosen = slice(None)  # a slice writes faster than an index list
         self._obs[chosen] = obs
         self._reward[chosen] = reward
         self._terminated[chosen] = terminated

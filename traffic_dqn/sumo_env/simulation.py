@@ -132,6 +132,7 @@ class Simulation:
         self._scratch = Path(tempfile.mkdtemp(prefix="traffic_dqn_sumo_"))
         self._cleanup = weakref.finalize(self, _release, self.sumo, self._scratch)
         self._states: OrderedDict[int, WarmState] = OrderedDict()
+        self._routes: dict[tuple[str, str], tuple[list[str], float]] = {}  # see find_route
         self._rng = np.random.default_rng(0)
         self._next_vehicle = 0
         self._entry_routes: list[str] = []
@@ -355,12 +356,21 @@ class Simulation:
         return lane.rsplit("_", 1)[0]
 
     def find_route(self, origin: str, destination: str) -> tuple[list[str], float]:
-        """Edges of the fastest road route and its length in metres; ``([], inf)`` if none."""
-        try:
-            found = self.sumo.simulation.findRoute(origin, destination, vType=EGO)
-        except self.errors:
-            return [], float("inf")
-        return (list(found.edges), found.length) if found.edges else ([], float("inf"))
+        """Edges of the fastest road route and its length in metres; ``([], inf)`` if none.
+
+        Remembered per pair of edges: SUMO routes by the edges' free-flow travel times here
+        (no rerouting device), so the answer never changes, and a car leaving its route
+        plans again often (several routes a time, 0.1-1 ms each)."""
+        key = (origin, destination)
+        if key not in self._routes:
+            try:
+                found = self.sumo.simulation.findRoute(origin, destination, vType=EGO)
+            except self.errors:
+                found = None
+            self._routes[key] = ((list(found.edges), found.length) if found and found.edges
+                                 else ([], float("inf")))
+        edges, metres = self._routes[key]
+        return list(edges), metres
 
     def time(self) -> float:
         return self.sumo.simulation.getTime()
