@@ -19,6 +19,12 @@ Reset
     5 ms): measured, ``loadState`` into a running simulation is not exactly repeatable (what the
     last episode left in the junctions leaks in), the pair is.
 
+Reading the traffic
+    ``SumoEnv``'s one ego has a context subscription: SUMO reports the vehicles near it each
+    step. A batch of K egos (``watch_everything``) instead subscribes once around a junction
+    with a range that holds the whole network, and picks each ego's neighbours itself: one
+    read a tick instead of K.
+
 Reproducibility
     SUMO's random number generators are seeded by ``load``'s ``--seed`` (the traffic seed) and
     are *not* saved in the state (no ``--save-state.rng``): SUMO 1.28 restores a saved generator
@@ -105,7 +111,8 @@ class Simulation:
             raise SumoError(
                 f"scenario {scenario!r}: libsumo runs one simulation per process, and a SumoEnv "
                 f"of scenario {holder.scenario!r} is still open in this process. close() it "
-                "first, or give each env its own worker process (TorchRL's MultiSyncCollector "
+                "first, drive K cars in one simulation (traffic_dqn.sumo_env.multi.SumoBatch), "
+                "or give each env its own worker process (TorchRL's MultiSyncCollector "
                 "or ParallelEnv, Gymnasium's AsyncVectorEnv; in a recipe collector.envs = 1 "
                 "and collector.workers = N)"
             )
