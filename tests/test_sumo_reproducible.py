@@ -1,5 +1,6 @@
 """Same seed, same SUMO trajectory: in fresh processes, after another env was closed in the same
-process, for another seed run first, and for a whole training run (real SUMO, no mocks)."""
+process, for another seed run first, for a batch of egos, and for a whole training run (real
+SUMO, no mocks)."""
 
 from __future__ import annotations
 
@@ -8,30 +9,16 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from traffic_dqn.sumo_env.env import SumoEnv
+from traffic_dqn.sumo_env.multi import SumoBatch
 
 TRAFFIC = {"vehicles": 40, "warmup_s": 8.0}
 TICKS = 120
-
-# run in a fresh interpreter: its first (and only) libsumo simulation
-ROLLOUT_SCRIPT = """
-import json, sys
-import numpy as np
-from traffic_dqn.sumo_env.env import SumoEnv
-env = SumoEnv("grid", **json.loads(sys.argv[1]))
-obs, info = env.reset(seed=int(sys.argv[2]))
-rows = [obs.tolist()]
-for action in np.random.default_rng(1).integers(3, size=int(sys.argv[3])):
-    obs, reward, _, _, info = env.step(int(action))
-    rows.append(obs.tolist() + [reward, info["x"], info["y"]])
-rows.append(sorted(map(list, env.vehicle_footprints(everywhere=True)[0])))
-env.close()
-print(json.dumps(rows))
-"""
 
 
 def rollout(env: SumoEnv, seed: int, ticks: int = TICKS) -> list:
@@ -42,16 +29,7 @@ def rollout(env: SumoEnv, seed: int, ticks: int = TICKS) -> list:
         obs, reward, _, _, info = env.step(int(action))
         rows.append(obs.tolist() + [reward, info["x"], info["y"]])
     rows.append(sorted(map(list, env.vehicle_footprints(everywhere=True)[0])))
-    return json.loads(json.dumps(rows))  # floats exactly as the subprocess prints them
-
-
-def rollout_in_fresh_process(seed: int) -> list:
-    proc = subprocess.run(
-        [sys.executable, "-c", ROLLOUT_SCRIPT, json.dumps(TRAFFIC), str(seed), str(TICKS)],
-        capture_output=True, text=True, timeout=120, check=False,
-    )
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return json.loads(proc.stdout)
+    return json.loads(json.dumps(rows))  # floats exactly as a subprocess prints them
 
 
 def fresh_rollout(seed: int) -> list:
@@ -62,10 +40,33 @@ def fresh_rollout(seed: int) -> list:
         env.close()
 
 
+def batch_rollout(seed: int) -> list:
+    batch = SumoBatch(6, random_start=True, **TRAFFIC)
+    try:
+        obs, info = batch.reset(seed=seed)
+        rows = [obs.tolist()]
+        for actions in np.random.default_rng(1).integers(3, size=(TICKS, 6)):
+            obs, reward, _, _, info = batch.step(actions)
+            rows.append(obs.tolist() + [reward.tolist(), info["x"].tolist(), info["y"].tolist()])
+    finally:
+        batch.close()
+    return json.loads(json.dumps(rows))
+
+
+def in_fresh_process(function: str, seed: int) -> list:
+    """``function(seed)`` of this module in a fresh interpreter (its only libsumo simulation)."""
+    script = (f"import json, sys; sys.path.insert(0, {str(Path(__file__).parent)!r}); "
+              f"import {Path(__file__).stem} as t; print(json.dumps(t.{function}({seed})))")
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return json.loads(proc.stdout)
+
+
 def test_fresh_processes_and_a_second_env_in_one_process_drive_alike():
     first, second = fresh_rollout(5), fresh_rollout(5)  # the second after the first was closed
     assert second == first
-    assert rollout_in_fresh_process(5) == first
+    assert in_fresh_process("fresh_rollout", 5) == first
     assert fresh_rollout(6) != first
 
 
@@ -77,6 +78,14 @@ def test_a_seed_drives_alike_whatever_ran_before_it():
     finally:
         env.close()
     assert after_another == fresh_rollout(9)
+
+
+def test_a_batch_of_egos_drives_alike_in_fresh_processes_and_after_sumo_v0():
+    first = in_fresh_process("batch_rollout", 2)
+    assert in_fresh_process("batch_rollout", 2) == first
+    fresh_rollout(5)  # a Sumo-v0 env opened and closed in this process first
+    assert batch_rollout(2) == first
+    assert batch_rollout(3) != first
 
 
 def _train(runs_dir, name: str) -> list[dict[str, str]]:
