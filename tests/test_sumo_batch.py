@@ -143,6 +143,10 @@ def test_egos_sense_and_touch_each_other(make_batch):
     obs, reward, _, _, info = batch.step(np.array([0, 0]))
     assert info["collision"].all() and (info["collisions"] == 1).all()
     assert (np.array(REWARD_TERMS)[info["reward_term"]] == "obstacle").all()
+    for _ in range(3):  # they stay in contact: SUMO removes neither (collision action none)
+        info = batch.step(np.array([0, 0]))[4]
+    assert info["collision"].all() and (info["collisions"] == 1).all()
+    assert {"ego0", "ego1"} <= set(batch.sim.sumo.vehicle.getIDList())
 
 
 def test_sumo_has_every_ego_where_its_agent_drove_it(make_batch):

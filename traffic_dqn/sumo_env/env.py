@@ -82,8 +82,9 @@ drivers; they see the car as a vehicle on its lane when it is on the road, not w
 
 Reset: ``reset(seed=s)`` uses SUMO's ``--seed`` derived from ``s`` and the traffic warmed up
 for it (``warmup_s`` simulated seconds, once per seed, then restored by ``loadState``); the same
-seed gives the same trajectory. ``reset()`` without a seed keeps the current warm traffic and
-runs it on for a random 0 to ``reset_jitter_s`` seconds. Nothing carries over between episodes:
+seed gives the same trajectory, in any process and whatever SUMO ran before in it. ``reset()``
+without a seed keeps the current warm traffic and runs it on for a random 0 to
+``reset_jitter_s`` seconds. Nothing carries over between episodes:
 every episode starts from a fresh SUMO load of the saved state.
 
 libsumo runs one simulation per process: a second SumoEnv in one process raises
