@@ -154,7 +154,9 @@ def test_sumo_has_every_ego_where_its_agent_drove_it(make_batch):
     batch = make_batch(4, random_start=True, **TRAFFIC)
     batch.reset(seed=1)
     batch.step(np.zeros(4, dtype=np.int64))
-    sumo = batch.sim.sumo
+    sumo, tc = batch.sim.sumo, batch.sim.sumo.constants
+    # gone, as a vehicle that arrived is (SUMO drops its subscription with it)
+    sumo.vehicle.unsubscribeContext("ego2", tc.CMD_GET_VEHICLE_VARIABLE, 0.0)
     sumo.vehicle.remove("ego2")
     sumo.vehicle.moveToXY("ego1", "", -1, *batch.egos[1].roadmap.to_metres(100, 100), 0,
                           keepRoute=2)

@@ -3,10 +3,11 @@
 One ``simulationStep`` yields K car-ticks. Every ego is a :class:`SumoEgo`: the scalar env's car
 (:class:`~traffic_dqn.sumo_env.env.SumoEnv`, so the sand rules of :mod:`traffic_dqn.driving`
 and the SUMO sensing are the same code) sharing the batch's simulation. A tick: every ego
-moves and turns and is handed to SUMO, SUMO steps once, one subscription reports every vehicle,
-then every ego senses and is rewarded. An ego sees off-road area, the background traffic and
-the other egos (from their own poses, at their own size) as obstacles; SUMO's drivers react to
-every ego on a lane as they do to the one car of ``Sumo-v0``.
+moves and turns and is handed to SUMO, SUMO steps once, then every ego reads the vehicles near
+it (its own context subscription, as in ``Sumo-v0``), senses and is rewarded. An ego sees
+off-road area, the background traffic and the other egos (from their own poses, at their own
+size) as obstacles; SUMO's drivers react to every ego on a lane as they do to the one car of
+``Sumo-v0``.
 
     batch = SumoBatch(32, scenario="grid", vehicles=60, random_start=True)
     obs, info = batch.reset(seed=0)              # obs float32 (32, 5)
@@ -93,8 +94,7 @@ class SumoEgo(SumoEnv):
     def _simulation(self, net_path: Path, scenario: str, **options: Any) -> Simulation:
         if self._shared is not None:
             return self._shared
-        return super()._simulation(net_path, scenario, ego_ids=self._ego_ids,
-                                   watch_everything=True)
+        return super()._simulation(net_path, scenario, ego_ids=self._ego_ids)
 
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
         self._check_reset_options(options)
@@ -150,7 +150,7 @@ class SumoBatch:
         self.action_space = first.action_space
         d = first.driving
         # how far from an ego's centre a sensor window reaches (SumoEnv's own filters then
-        # pick, among the vehicles handed over, exactly those they need)
+        # pick, among the egos handed over, exactly those they need)
         self._window_reach = d.sensor_distance + d.sensor_window / math.sqrt(2)
         self._started = False
         self._obs = np.zeros((n_cars, 5), dtype=np.float32)
@@ -246,26 +246,21 @@ class SumoBatch:
         return actions.tolist()
 
     def _see(self, chosen: list[int]) -> None:
-        """Hand each chosen ego the background vehicles and the other egos near it."""
-        first = self.egos[0]
-        traffic = first._vehicle_footprints(self.sim.background())
-        car_size, vehicle_size = math.hypot(*first._car_half), math.hypot(*first._vehicle_half)
-        # a vehicle is sensed within a window's reach of the car, touched within both sizes
-        reach = max(self._window_reach, car_size) + 1.0
+        """Hand each chosen ego the background vehicles SUMO sees near it and the other egos
+        near it (from their own poses)."""
+        car_size = math.hypot(*self.egos[0]._car_half)
+        # an ego is sensed within a window's reach of the car, touched within both sizes
+        reach = max(self._window_reach, car_size) + car_size + 1.0
         poses = [(e.car.x, e.car.y, math.radians(e.car.heading)) for e in self.egos]
-        centres = np.array(poses)[:, :2]
-        here = centres[chosen]
-        seen: list[list] = [[] for _ in chosen]
-        if traffic:
-            found = _within(here, np.array(traffic)[:, :2], reach + vehicle_size)
-            for k, j in found:
-                seen[k].append(traffic[j])
         near: list[list] = [[] for _ in chosen]
-        for k, j in _within(here, centres, reach + car_size):
-            if j != chosen[k]:
-                near[k].append(poses[j])
+        if self.n_cars > 1:
+            centres = np.array(poses)[:, :2]
+            for k, j in _within(centres[chosen], centres, reach):
+                if j != chosen[k]:
+                    near[k].append(poses[j])
         for k, i in enumerate(chosen):
-            self.egos[i]._see(seen[k], near[k])
+            ego = self.egos[i]
+            ego._see(ego._vehicle_footprints(self.sim.nearby(ego.ego)), near[k])
 
     def _record(self, chosen: list[int] | slice, results: list[tuple]) -> None:
         """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays."""

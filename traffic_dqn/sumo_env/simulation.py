@@ -20,10 +20,10 @@ Reset
     last episode left in the junctions leaks in), the pair is.
 
 Reading the traffic
-    ``SumoEnv``'s one ego has a context subscription: SUMO reports the vehicles near it each
-    step. A batch of K egos (``watch_everything``) instead subscribes once around a junction
-    with a range that holds the whole network, and picks each ego's neighbours itself: one
-    read a tick instead of K.
+    Each ego has a context subscription: SUMO reports the background vehicles near it each
+    step (measured: as fast as one subscription around a junction reporting every vehicle
+    for K = 8 to 64 egos, and 1.7 times faster for one). Egos see each other from their
+    agents' poses, not from SUMO (SUMO's context search may miss an ego placed off the road).
 
 Reproducibility
     SUMO's random number generators are seeded by ``load``'s ``--seed`` (the traffic seed) and
@@ -103,7 +103,6 @@ class Simulation:
         ego_size_m: tuple[float, float],
         gui: bool = False,
         ego_ids: tuple[str, ...] = (EGO,),
-        watch_everything: bool = False,
     ) -> None:
         global _owner
         holder = _owner() if _owner is not None else None
@@ -131,10 +130,6 @@ class Simulation:
         self.ego_ids = ego_ids
         self._ego_set = frozenset(ego_ids)
         self._present: set[str] = set()  # egos SUMO has now
-        # True: one subscription reports every vehicle each tick (K egos read it once) instead
-        # of one context subscription per ego
-        self.watch_everything = watch_everything
-        self._watcher = ""  # the junction whose context subscription reports every vehicle
         self.background_size_m = (5.0, 1.8)  # SUMO's default car; read from SUMO at warm-up
         self._scratch = Path(tempfile.mkdtemp(prefix="traffic_dqn_sumo_"))
         self._cleanup = weakref.finalize(self, _release, self.sumo, self._scratch)
@@ -190,8 +185,6 @@ class Simulation:
         self._context_range = context_range_m
         for ego in self.ego_ids:
             self._add_ego(ego)
-        if self.watch_everything:
-            self._watch_everything()
 
     def _restore(self, state: WarmState, jitter_steps: int, rng_seed: int) -> None:
         with self._failing("restoring the warm traffic"):
@@ -276,26 +269,14 @@ class Simulation:
         sumo, tc = self.sumo, self.sumo.constants
         with self._failing(f"adding the ego vehicle {ego!r}"):
             if ego in sumo.vehicle.getIDList():  # lost its place but not yet gone
-                if not self.watch_everything:
-                    # a removed vehicle's subscription would fail the next step: drop it first
-                    sumo.vehicle.unsubscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE,
-                                                    self._context_range)
+                # a removed vehicle's subscription would fail the next step: drop it first
+                sumo.vehicle.unsubscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE,
+                                                self._context_range)
                 sumo.vehicle.remove(ego)
             sumo.vehicle.add(ego, EGO, typeID=EGO, depart="now")
-            if not self.watch_everything:
-                sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE,
-                                              self._context_range, [tc.VAR_POSITION, tc.VAR_ANGLE])
+            sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, self._context_range,
+                                          [tc.VAR_POSITION, tc.VAR_ANGLE])
         self._present.add(ego)
-
-    def _watch_everything(self) -> None:
-        """One context subscription around a junction, wide enough to hold the whole network."""
-        sumo, tc = self.sumo, self.sumo.constants
-        with self._failing("watching the traffic"):
-            self._watcher = sumo.junction.getIDList()[0]
-            reach = self.roadmap.cell_size * float(np.hypot(self.roadmap.width,
-                                                            self.roadmap.height))
-            sumo.junction.subscribeContext(self._watcher, tc.CMD_GET_VEHICLE_VARIABLE, reach,
-                                           [tc.VAR_POSITION, tc.VAR_ANGLE])
 
     # --- one tick --------------------------------------------------------------------------------
     def place(self, ego: str, x: float, y: float, angle: float, tick: int) -> None:
@@ -320,29 +301,20 @@ class Simulation:
             self.step_traffic()
 
     def nearby(self, ego: str) -> dict:
-        """The vehicles near ``ego`` after the step, egos included (not ``ego`` itself):
-        ``{id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}`` (per-ego subscriptions only)."""
+        """The background vehicles near ``ego`` after the step (no egos):
+        ``{id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}``."""
         if ego not in self._present:
             return {}
         with self._failing(f"reading the vehicles near {ego!r}"):
             nearby = self.sumo.vehicle.getContextSubscriptionResults(ego)
-        nearby.pop(ego, None)
-        return nearby
+        egos = self._ego_set
+        return {vehicle: values for vehicle, values in nearby.items() if vehicle not in egos}
 
     def advance(self, ego: str, x: float, y: float, angle: float, tick: int) -> dict:
         """:meth:`place`, :meth:`step` and :meth:`nearby`: one tick of a single ego."""
         self.place(ego, x, y, angle, tick)
         self.step(tick)
         return self.nearby(ego)
-
-    def background(self) -> dict:
-        """Every background vehicle after the step, in :meth:`nearby`'s format (through the
-        whole-network subscription; ``watch_everything`` only)."""
-        with self._failing("reading the traffic"):
-            found = self.sumo.junction.getContextSubscriptionResults(self._watcher)
-        for ego in self.ego_ids:
-            found.pop(ego, None)
-        return found
 
     def all_vehicles(self) -> dict:
         """Every background vehicle, in :meth:`nearby`'s format (for pictures: slower)."""
