@@ -13,7 +13,9 @@ For each background traffic size, in one process and on the same warm traffic:
   first ``reset(seed=...)`` of a new seed (the warm-up).
 
 Each figure is the best of ``--repeats`` runs, env and bare interleaved: these machines are
-shared and noisy, so compare a row's env figure with its own bare figure.
+shared and noisy, so compare a row's env figure with its own bare figure. Rates are per wall
+second and, in brackets, per CPU second of this process (``time.process_time``: the same on an
+idle machine, and less hit by other jobs' load on a busy one).
 
     PYTHONPATH=. python bench/sumo_speed.py [--scenario grid] [--vehicles 60 200]
         [--cars 1 8 32 64] [--steps 2000]
@@ -33,34 +35,41 @@ from traffic_dqn.sumo_env.multi import SumoBatch
 BATCH_GOAL = (32, 60, 20_000)
 
 
-def time_env(env: SumoEnv, steps: int) -> tuple[float, int]:
+def clocks() -> tuple[float, float]:
+    return time.perf_counter(), time.process_time()
+
+
+def rates(count: int, start: tuple[float, float]) -> tuple[float, float]:
+    """``count`` per wall second and per CPU second since ``start``."""
+    wall, cpu = clocks()
+    return count / (wall - start[0]), count / max(cpu - start[1], 1e-9)
+
+
+def time_env(env: SumoEnv, steps: int) -> tuple[tuple[float, float], int]:
     env.reset(seed=0)
     actions = np.random.default_rng(0).integers(3, size=steps).tolist()
-    start = time.perf_counter()
+    start = clocks()
     for action in actions:
         env.step(action)
-    elapsed = time.perf_counter() - start
-    return steps / elapsed, background_count(env.sim)
+    return rates(steps, start), background_count(env.sim)
 
 
-def time_batch(batch: SumoBatch, steps: int) -> tuple[float, int]:
+def time_batch(batch: SumoBatch, steps: int) -> tuple[tuple[float, float], int]:
     batch.reset(seed=0)
     actions = np.random.default_rng(0).integers(3, size=(steps, batch.n_cars))
-    start = time.perf_counter()
+    start = clocks()
     for row in actions:
         batch.step(row)
-    elapsed = time.perf_counter() - start
-    return steps * batch.n_cars / elapsed, background_count(batch.sim)
+    return rates(steps * batch.n_cars, start), background_count(batch.sim)
 
 
-def time_bare(env, steps: int) -> tuple[float, int]:
+def time_bare(env, steps: int) -> tuple[tuple[float, float], int]:
     env.reset(seed=0)
     step = env.sim.step_traffic
-    start = time.perf_counter()
+    start = clocks()
     for _ in range(steps):
         step()
-    elapsed = time.perf_counter() - start
-    return steps / elapsed, background_count(env.sim)
+    return rates(steps, start), background_count(env.sim)
 
 
 def background_count(sim) -> int:
@@ -122,29 +131,35 @@ def main() -> None:
           "to 2x run-to-run noise, compare each row with its own bare loop")
     header = ("vehicles", "env", "car-steps/s", "(running)", "bare steps/s", "(running)",
               "env/bare", "reset() ms", "new seed ms")
-    print(" | ".join(f"{h:>12}" for h in header))
+    print(" | ".join(f"{h:>16}" for h in header))
     scalar_ratios, goal_rate = [], None
+
+    def show(vehicles, name, env_run, bare_run, resets=("", "")):
+        ((rate, rate_cpu), left), ((bare, bare_cpu), bare_left) = env_run, bare_run
+        # for a batch, env/bare is car-steps of the batch per step of the bare loop
+        cells = (vehicles, name, f"{rate:,.0f} ({rate_cpu:,.0f})", left,
+                 f"{bare:,.0f} ({bare_cpu:,.0f})", bare_left,
+                 f"{rate / bare:.2f} ({rate_cpu / bare_cpu:.2f})", *resets)
+        print(" | ".join(f"{c:>16}" for c in cells), flush=True)
+        return rate / bare
+
     for vehicles in options.vehicles:
-        (rate, left), (bare, bare_left), known, fresh = scalar_row(options, vehicles)
-        scalar_ratios.append(rate / bare)
-        cells = (vehicles, "Sumo-v0", f"{rate:,.0f}", left, f"{bare:,.0f}", bare_left,
-                 f"{rate / bare:.2f}", f"{known:.1f}", f"{fresh:.0f}")
-        print(" | ".join(f"{c:>12}" for c in cells), flush=True)
+        env_run, bare_run, known, fresh = scalar_row(options, vehicles)
+        scalar_ratios.append(show(vehicles, "Sumo-v0", env_run, bare_run,
+                                  (f"{known:.1f}", f"{fresh:.0f}")))
         for cars in options.cars:
-            (rate, left), (bare, bare_left) = batch_row(options, vehicles, cars)
+            env_run, bare_run = batch_row(options, vehicles, cars)
             if (cars, vehicles) == BATCH_GOAL[:2]:
-                goal_rate = rate
-            # env/bare here: car-steps of the batch per step of the bare loop
-            cells = (vehicles, f"batch K={cars}", f"{rate:,.0f}", left, f"{bare:,.0f}",
-                     bare_left, f"{rate / bare:.2f}", "", "")
-            print(" | ".join(f"{c:>12}" for c in cells), flush=True)
+                goal_rate = env_run[0]
+            show(vehicles, f"batch K={cars}", env_run, bare_run)
     worst = min(scalar_ratios)
     print(f"target Sumo-v0 >= 0.5 x bare: {'met' if worst >= 0.5 else 'NOT met'} "
           f"(worst ratio {worst:.2f})")
     if goal_rate is not None:
         cars, vehicles, goal = BATCH_GOAL
         print(f"goal >= {goal:,} car-steps/s at K = {cars}, {vehicles} vehicles: "
-              f"{'met' if goal_rate >= goal else 'NOT met'} ({goal_rate:,.0f})")
+              f"{'met' if goal_rate[0] >= goal else 'NOT met'} ({goal_rate[0]:,.0f} per wall "
+              f"second, {goal_rate[1]:,.0f} per CPU second)")
 
 
 if __name__ == "__main__":
