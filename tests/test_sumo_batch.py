@@ -247,6 +247,11 @@ def test_a_start_that_cannot_avoid_the_other_egos_is_a_clear_error(make_batch, m
     with pytest.raises(SumoError, match="no start for 'ego.*' overlaps none of the other"):
         for seed in range(20):
             batch.reset(seed=seed)
+    # some egos were re-placed, others not: only a full reset may follow
+    with pytest.raises(ValueError, match="after a SumoError: reset every ego first"):
+        batch.step(np.zeros(64, dtype=np.int64))
+    with pytest.raises(ValueError, match="in step with a running simulation"):
+        batch.reset(mask=np.eye(64, dtype=bool)[0])
 
 
 def test_bad_actions_and_masks_move_nothing(make_batch):

@@ -51,6 +51,7 @@ Egos removed or moved by SUMO
 
 from __future__ import annotations
 
+import contextlib
 import math
 from pathlib import Path
 from typing import Any
@@ -185,39 +186,42 @@ class SumoBatch:
         every = len(chosen) == self.n_cars
         if not every and not (self._started and self.sim.running):
             raise ValueError(
-                "reset(mask=...) of some egos needs a running simulation: reset every ego "
-                "first (mask=None), also after a SumoError"
+                "reset(mask=...) of some egos needs the egos in step with a running "
+                "simulation: reset every ego first (mask=None), also after a SumoError"
             )
-        staying = set(range(self.n_cars)) - set(chosen)
-        placed = [(e.car.x, e.car.y, e.car.heading) for i, e in enumerate(self.egos)
-                  if i in staying]
-        for i in chosen:
-            ego = self.egos[i]
-            ego.restores_traffic = every and i == 0
-            ego.avoid = placed
-            ego._start_episode(None if seed is None else seed + i, None)
-            ego._after_move()
-            placed = placed + [(ego.car.x, ego.car.y, ego.car.heading)]
-        if every:
-            self.sim.step(0)  # Sumo-v0's reset steps SUMO once with the car in place
-            self._started = True
-        self._see(chosen)
-        self._record(chosen, [(obs, 0.0, False, False, info) for obs, info in
-                              (self.egos[i]._finish_reset() for i in chosen)])
+        with self._failing():
+            staying = set(range(self.n_cars)) - set(chosen)
+            placed = [(e.car.x, e.car.y, e.car.heading) for i, e in enumerate(self.egos)
+                      if i in staying]
+            for i in chosen:
+                ego = self.egos[i]
+                ego.restores_traffic = every and i == 0
+                ego.avoid = placed
+                ego._start_episode(None if seed is None else seed + i, None)
+                ego._after_move()
+                placed = placed + [(ego.car.x, ego.car.y, ego.car.heading)]
+            if every:
+                self.sim.step(0)  # Sumo-v0's reset steps SUMO once with the car in place
+                self._started = True
+            self._see(chosen)
+            self._record(chosen, [(obs, 0.0, False, False, info) for obs, info in
+                                  (self.egos[i]._finish_reset() for i in chosen)])
         return self._obs.copy(), self._info_copy()
 
     def step(self, actions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
                                      dict[str, Any]]:
         if not self._started:
-            raise ValueError("step() before reset(): reset every ego first")
+            raise ValueError("step() before reset(), or after a SumoError: reset every ego "
+                             "first (mask=None)")
         actions = self._actions(actions)
-        for ego, action in zip(self.egos, actions, strict=True):
-            ego._move(action)
-            ego._after_move()
-        self.sim.step(self.egos[0].car.tick)
-        everyone = list(range(self.n_cars))
-        self._see(everyone)
-        self._record(everyone, [ego._finish_step() for ego in self.egos])
+        with self._failing():
+            for ego, action in zip(self.egos, actions, strict=True):
+                ego._move(action)
+                ego._after_move()
+            self.sim.step(self.egos[0].car.tick)
+            everyone = list(range(self.n_cars))
+            self._see(everyone)
+            self._record(everyone, [ego._finish_step() for ego in self.egos])
         return (self._obs.copy(), self._reward.copy(), self._terminated.copy(),
                 self._truncated.copy(), self._info_copy())
 
@@ -226,6 +230,16 @@ class SumoBatch:
             ego.close()
 
     # --- the pieces ----------------------------------------------------------------------------
+    @contextlib.contextmanager
+    def _failing(self):
+        """A SumoError halfway through the egos leaves them out of step: the next reset must
+        be a full one."""
+        try:
+            yield
+        except SumoError:
+            self._started = False
+            raise
+
     def _chosen(self, mask) -> list[int]:
         if mask is None:
             return list(range(self.n_cars))
