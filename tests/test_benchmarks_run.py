@@ -19,9 +19,9 @@ def _run(*args: str) -> str:
     return proc.stdout
 
 
-def test_learning_benchmark_prints_its_table():
+def test_learning_benchmark_prints_its_table(tmp_path):
     out = _run("bench/learning.py", "--tasks", "task1", "--presets", "faithful", "--seeds", "1",
-               "--budget", "1500", "--jobs", "1")
+               "--budget", "1500", "--jobs", "1", "--out", str(tmp_path))
     assert "pass@ (3 in a row)" in out
     assert "task1    faithful" in out
 

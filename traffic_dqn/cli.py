@@ -6,6 +6,7 @@
     traffic-dqn app [--map NAME|FILE] [--brain FILE] [--recipe NAME] [--save-dir DIR]
     traffic-dqn transfer BRAIN --to SCENARIO [--finetune TICKS] [--recipe R] [--seed N]
     traffic-dqn sand-map SCENARIO -o FILE.png [--recipe-out FILE.toml]
+    traffic-dqn sweep STUDY [--jobs N] [--ray [ADDRESS]] [--resume] [--set key=value ...]
     traffic-dqn recipes
 
 Every user mistake (a typo in a recipe, a missing map, a corrupt brain) ends with one line saying
@@ -167,6 +168,33 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from traffic_dqn.training.sweep import format_table, load_study, sweep
+
+    study = load_study(args.study, list(args.set or []))
+    out = args.runs_dir / study.name
+    where = f"Ray at {args.ray}" if args.ray else "a local Ray" if args.ray == "" else (
+        f"{args.jobs} local worker processes")
+    print(f"study {study.name}: runs in {out}, on {where}")
+
+    def report(row: dict) -> None:
+        figures = (f"pass@ {row['passed_at']}  score@ {row['score_mark_at']}  "
+                   f"final {row['final_score']:+.3f}" if row["status"] != "failed"
+                   else row["error"])
+        print(f"  {row['run']}: {row['status']}  {figures}", flush=True)
+
+    done = sweep(study, out, jobs=args.jobs, use_ray=args.ray is not None,
+                 ray_address=args.ray or None, resume=args.resume, report=report)
+    print("\n" + format_table(done["rows"], study))
+    print(f"\nsummary: {done['summary']}\nfigures: "
+          + ", ".join(str(f) for f in done["figures"]))
+    if done["interrupted"]:
+        print(f"interrupted: {done['missing']} run(s) not finished; run the rest with "
+              f"traffic-dqn sweep {args.study} --resume", file=sys.stderr)
+        return 130
+    return 0
+
+
 def cmd_recipes(args: argparse.Namespace) -> int:
     from traffic_dqn.training.recipe import RECIPE_DIR
 
@@ -251,6 +279,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--recipe", default="sumo_grid_default",
                    help="the recipe whose training --recipe-out uses (default: %(default)s)")
     p.set_defaults(func=cmd_sand_map)
+
+    p = sub.add_parser("sweep", help="run a study: recipes x seeds x override grid, locally "
+                       "or on Ray, with a summary table and figures")
+    p.add_argument("study", help="a study .toml file, or a name from train/studies/")
+    p.add_argument("--jobs", type=int, default=2, help="runs at once (default: %(default)s)")
+    p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
+                   help="run each run as a Ray task: on the cluster at ADDRESS, or (no "
+                   "address) on a local Ray started for the sweep (needs the extra 'ray')")
+    p.add_argument("--resume", action="store_true", help="run only the missing or failed runs")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a study key, e.g. --set seeds=[0,1] (repeatable)")
+    p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
+    p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("recipes", help="list the recipes in train/")
     p.set_defaults(func=cmd_recipes)
