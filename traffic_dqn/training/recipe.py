@@ -53,11 +53,16 @@ class AgentConfig:
 @dataclass(frozen=True)
 class CollectorConfig:
     """``envs`` cars step together in each of ``workers`` processes; a batch is
-    ``frames_per_batch`` ticks summed over all cars (a multiple of ``envs * workers``)."""
+    ``frames_per_batch`` ticks summed over all cars (a multiple of ``envs * workers``).
+    ``backend``: ``local`` runs the workers as processes here (TorchRL's ``MultiSyncCollector``;
+    one worker: in this process); ``ray`` runs each as a Ray actor (TorchRL's ``RayCollector``)
+    on the cluster at ``RAY_ADDRESS``, or on a local Ray started for the run, with the
+    network's weights pushed to them after every batch's learning (needs the extra ``ray``)."""
 
     envs: int = 1
     workers: int = 1
     frames_per_batch: int = 1
+    backend: Literal["local", "ray"] = "local"
 
     def __post_init__(self) -> None:
         cars = self.envs * self.workers

@@ -9,7 +9,7 @@ A study file (TOML, checked like a recipe: an unknown key is an error listing th
     stop_when_known = true                  # stop a run once pass@ and score@ are both known
 
     [grid]                                  # optional: every combination is one more group
-    "optim.lr" = [1e-3, 3e-4]
+    optim.lr = [1e-3, 3e-4]
 
     [criterion]                             # what "learnt" means (these are the defaults)
     passes_in_a_row = 3                     # greedy evaluations passed in a row
@@ -142,7 +142,19 @@ def load_study(spec: str | Path, overrides: list[str] = ()) -> Study:
 
     path = resolve_study_path(spec)
     data = apply_overrides(read_toml(path, "study"), list(overrides))
+    if isinstance(data.get("grid"), dict):  # optim.lr = [...] unquoted is a nested table
+        data["grid"] = _dotted(data["grid"])
     return from_dict(Study, data, path.name)
+
+
+def _dotted(table: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    flat: dict[str, Any] = {}
+    for key, value in table.items():
+        if isinstance(value, dict):
+            flat |= _dotted(value, f"{prefix}{key}.")
+        else:
+            flat[f"{prefix}{key}"] = value
+    return flat
 
 
 def _value_text(value: Any) -> str:
@@ -393,6 +405,10 @@ def sweep(study: Study, out: Path, jobs: int = 2, ray_address: str | None = None
     """
     if jobs < 1:
         raise ConfigError(f"--jobs must be at least 1, not {jobs}")
+    if use_ray:
+        from traffic_dqn.training.distributed import import_ray
+
+        import_ray()  # before any run: a missing extra is one clear error
     tasks = plan(study)
     out.mkdir(parents=True, exist_ok=True)
     rows: dict[str, dict[str, Any]] = {}

@@ -103,6 +103,10 @@ def make_buffer(cfg: BufferConfig) -> TensorDictReplayBuffer:
 
 def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatchEnv | None):
     cfg = recipe.collector
+    if cfg.backend == "ray":
+        from traffic_dqn.training.distributed import make_ray_collector
+
+        return make_ray_collector(recipe, spec, policy)
     if cfg.workers == 1:
         # No trajectory ids: nothing here reads them, and they cost up to 0.2 ms a call.
         return Collector(first_env, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
@@ -159,7 +163,7 @@ class Learner:
         # --- env, network, policy, loss: all sized from the env's specs ----------------------
         self.env = (
             DrivingBatchEnv(spec, recipe.collector.envs, recipe.seed)
-            if recipe.collector.workers == 1
+            if recipe.collector.workers == 1 and recipe.collector.backend == "local"
             else None
         )
         probe = self.env or DrivingBatchEnv(spec, 1, recipe.seed)
@@ -256,7 +260,7 @@ class Learner:
                     self.target_updater.step()
                 progress.updates += 1
                 self._losses.append(loss.detach())
-            if recipe.collector.workers > 1:
+            if self.env is None:  # the cars drive in other processes: send them the weights
                 self.collector.update_policy_weights_()
         progress.wall_seconds += time.perf_counter() - started
 
