@@ -23,36 +23,13 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import statistics
 import sys
 from pathlib import Path
 
 from traffic_dqn.config import ConfigError
-from traffic_dqn.training.sweep import load_study, sweep
+from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def _fmt_ticks(values: list) -> str:
-    done = [v for v in values if v is not None]
-    if not done:
-        return "-"
-    return f"{statistics.median(done):,.0f} ({len(done)}/{len(values)})"
-
-
-def _fmt_last_eval(r: dict) -> str:
-    if r.get("last_eval_goals") is None:
-        return "none"
-    return f"{r['last_eval_goals']} goals, {r['last_eval_off_road']:.1%} off the road"
-
-
-def _print_run(r: dict) -> None:
-    if r["status"] == "failed":
-        print(f"  {r['run']}: failed: {r['error']}", flush=True)
-        return
-    print(f"  {r['run']:22s}: pass@ {r['passed_at']}  0.08@ {r['score_mark_at']}  "
-          f"final {r['final_score']:+.3f}  {r['ticks'] / max(r['train_seconds'], 1e-9):,.0f} "
-          f"ticks/s  last evaluation: {_fmt_last_eval(r)}", flush=True)
 
 
 def main() -> int:
@@ -78,7 +55,8 @@ def main() -> int:
             set=(*study.set, f"total_ticks={args.budget}", *args.set))
         done = sweep(study, args.out or ROOT / "runs" / study.name, jobs=args.jobs,
                      use_ray=args.ray is not None, ray_address=args.ray or None,
-                     resume=args.resume, report=_print_run)
+                     resume=args.resume,
+                     report=lambda row: print(run_line(row), flush=True))
     except ConfigError as err:
         print(f"learning: error: {err}", file=sys.stderr)
         return 2
@@ -86,21 +64,8 @@ def main() -> int:
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
 
-    print(f"\nmedian over seeds (runs that got there / runs); budget {args.budget:,} ticks; "
-          f"{args.seeds} seeds")
-    print(f"{'task':8s} {'preset':9s} {'pass@ (3 in a row)':>20s} {'score 0.08@':>16s} "
-          f"{'final score':>12s} {'ticks/s':>9s} {'s to pass':>10s}")
-    for task in args.tasks:
-        for preset in args.presets:
-            rs = [r for r in results if r["recipe"] == f"{task}_{preset}"
-                  and r["status"] != "failed"]
-            if not rs:
-                continue
-            print(f"{task:8s} {preset:9s} {_fmt_ticks([r['passed_at'] for r in rs]):>20s} "
-                  f"{_fmt_ticks([r['score_mark_at'] for r in rs]):>16s} "
-                  f"{statistics.mean(r['final_score'] for r in rs):>+12.3f} "
-                  f"{statistics.mean(r['ticks'] / r['train_seconds'] for r in rs):>9,.0f} "
-                  f"{_fmt_ticks([r['train_seconds_to_pass'] for r in rs]):>10s}")
+    print(f"\nbudget {args.budget:,} ticks, {args.seeds} seeds\n")
+    print(format_table(results, study))
     print(f"\nsummary: {done['summary']}")
     return 130 if done["interrupted"] else 0
 

@@ -22,8 +22,8 @@ def _run(*args: str) -> str:
 def test_learning_benchmark_prints_its_table(tmp_path):
     out = _run("bench/learning.py", "--tasks", "task1", "--presets", "faithful", "--seeds", "1",
                "--budget", "1500", "--jobs", "1", "--out", str(tmp_path))
-    assert "pass@ (3 in a row)" in out
-    assert "task1    faithful" in out
+    assert "| passes 3 evaluations in a row at (runs) |" in out
+    assert "| task1_faithful |" in out
 
 
 def test_overhead_benchmark_prints_the_ratio():

@@ -169,7 +169,7 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from traffic_dqn.training.sweep import format_table, load_study, sweep
+    from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
 
     study = load_study(args.study, list(args.set or []))
     out = args.runs_dir / study.name
@@ -177,14 +177,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         f"{args.jobs} local worker processes")
     print(f"study {study.name}: runs in {out}, on {where}")
 
-    def report(row: dict) -> None:
-        figures = (f"pass@ {row['passed_at']}  score@ {row['score_mark_at']}  "
-                   f"final {row['final_score']:+.3f}" if row["status"] != "failed"
-                   else row["error"])
-        print(f"  {row['run']}: {row['status']}  {figures}", flush=True)
-
     done = sweep(study, out, jobs=args.jobs, use_ray=args.ray is not None,
-                 ray_address=args.ray or None, resume=args.resume, report=report)
+                 ray_address=args.ray or None, resume=args.resume,
+                 report=lambda row: print(run_line(row), flush=True))
     print("\n" + format_table(done["rows"], study))
     print(f"\nsummary: {done['summary']}\nfigures: "
           + ", ".join(str(f) for f in done["figures"]))

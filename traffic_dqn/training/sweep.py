@@ -454,9 +454,9 @@ def _median_of(values: list, runs: int, fmt: str) -> str:
     return f"{format(statistics.median(done), fmt)} ({len(done)}/{runs})"
 
 
-def table_rows(rows: list[dict[str, Any]]) -> list[dict[str, str]]:
-    """One line per group: medians over its seeds with how many got there (the README's
-    learning table)."""
+def table_rows(rows: list[dict[str, Any]], criterion: Criterion) -> list[dict[str, str]]:
+    """One line per group, the README's learning table: medians over its seeds with how many
+    runs got there, means of the final score and of the training speed."""
     groups: dict[str, list[dict[str, Any]]] = {}
     for row in rows:
         groups.setdefault(row["group"], []).append(row)
@@ -464,37 +464,49 @@ def table_rows(rows: list[dict[str, Any]]) -> list[dict[str, str]]:
     for group, members in groups.items():
         ok = [r for r in members if r["status"] != "failed"]
         n = len(members)
+        speed = [r["ticks"] / max(r["train_seconds"], 1e-9) for r in ok]
         lines.append({
             "group": group,
-            "pass@": _median_of([r.get("passed_at") for r in ok], n, ",.0f"),
-            "seconds to pass": _median_of([r.get("train_seconds_to_pass") for r in ok], n,
-                                          ",.1f"),
-            "score@": _median_of([r.get("score_mark_at") for r in ok], n, ",.0f"),
-            "final score": (f"{statistics.mean(r['final_score'] for r in ok):+.3f}"
-                            if ok else "-"),
-            "ticks/s": (f"{statistics.mean(r['ticks'] / max(r['train_seconds'], 1e-9) for r in ok):,.0f}"  # noqa: E501
-                        if ok else "-"),
-            "total s": f"{sum(r.get('total_seconds') or 0 for r in members):,.0f}",
+            f"passes {criterion.passes_in_a_row} evaluations in a row at (runs)":
+                _median_of([r.get("passed_at") for r in ok], n, ",.0f"),
+            "training seconds to pass (runs)":
+                _median_of([r.get("train_seconds_to_pass") for r in ok], n, ",.1f"),
+            f"score first {criterion.score_mark} at (runs)":
+                _median_of([r.get("score_mark_at") for r in ok], n, ",.0f"),
+            "final score (mean)":
+                f"{statistics.mean(r['final_score'] for r in ok):+.3f}" if ok else "-",
+            "training ticks/s": f"{statistics.mean(speed):,.0f}" if ok else "-",
+            "total seconds": f"{sum(r.get('total_seconds') or 0 for r in members):,.0f}",
             "failed": str(n - len(ok)),
         })
     return lines
 
 
 def format_table(rows: list[dict[str, Any]], study: Study) -> str:
-    lines = table_rows(rows)
+    """The table as Markdown, with what its columns mean and the failed runs' errors."""
+    lines = table_rows(rows, study.criterion)
     head = list(lines[0]) if lines else ["group"]
     text = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 1)]
     text += ["| " + " | ".join(line.values()) + " |" for line in lines]
-    crit = study.criterion
     text.append(
-        f"\npass@: training ticks (all cars) to pass {crit.passes_in_a_row} greedy evaluations "
-        f"in a row; seconds to pass: training wall seconds to then (evaluations excluded); "
-        f"score@: ticks to a score of {crit.score_mark} (window full); medians over seeds "
-        f"(runs that got there / runs). final score: mean; ticks/s: training ticks per second, "
-        f"mean; total s: wall seconds of all its runs, evaluations included.")
-    failed = [r for r in rows if r["status"] == "failed"]
-    text += [f"\nfailed: {r['run']}: {r['error']}" for r in failed]
+        "\nTicks are summed over all cars; medians over seeds (runs that got there / runs). "
+        "Training seconds and ticks/s exclude evaluations; total seconds: the wall time of all "
+        "the group's runs, evaluations included. A score: the mean of the last 1,000 rewards, "
+        "counted once the window is full.")
+    text += [f"\nfailed: {r['run']}: {r['error']}" for r in rows if r["status"] == "failed"]
     return "\n".join(text)
+
+
+def run_line(row: dict[str, Any]) -> str:
+    """One finished run in a line, as the sweep reports it when it comes in."""
+    if row["status"] == "failed":
+        return f"  {row['run']}: failed: {row['error']}"
+    last = ("no evaluation" if row.get("last_eval_goals") is None else
+            f"{row['last_eval_goals']} goals, {row['last_eval_off_road']:.1%} off the road")
+    return (f"  {row['run']}: {row['status']}  pass@ {row['passed_at']}  score@ "
+            f"{row['score_mark_at']}  final {row['final_score']:+.3f}  "
+            f"{row['ticks'] / max(row['train_seconds'], 1e-9):,.0f} ticks/s  "
+            f"last evaluation: {last}")
 
 
 def write_summary(rows: list[dict[str, Any]], out: Path, study: Study) -> Path:
