@@ -122,6 +122,7 @@ class RunTask:
     run_name: str
     stop_when_known: bool
     criterion: Criterion
+    cpus: int = 1  # the processes it keeps busy: its local collector workers
 
 
 def resolve_study_path(spec: str | Path) -> Path:
@@ -178,12 +179,14 @@ def plan(study: Study) -> list[RunTask]:
                              for key, value in point.items())
             # the recipe's name tells grid points apart in compare's figure
             overrides = (*study.set, *grid_sets, f"name={stem}{suffix}")
-            load_recipe(recipe, list(overrides))  # a bad key fails now, not in a worker
+            checked = load_recipe(recipe, list(overrides))  # a bad key fails here, not later
+            collector = checked.collector
+            cpus = collector.workers if collector.backend == "local" else 1
             label = " ".join([stem, *grid_sets])
             for seed in study.seeds:
                 tasks.append(RunTask(study.name, label, recipe, seed, (*overrides, f"seed={seed}"),
                                      f"{stem}{suffix}_s{seed}", study.stop_when_known,
-                                     study.criterion))
+                                     study.criterion, cpus))
     names = [t.run_name for t in tasks]
     if len(set(names)) != len(names):
         raise ConfigError(f"study {study.name!r}: two runs would share a folder name: list each "
@@ -338,7 +341,8 @@ def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
             retries: int = 2) -> Iterator[Finished]:
     """Each run a Ray task in a fresh worker process (``max_calls=1``: libsumo allows one
     simulation per process); Ray retries a task whose worker dies. With no ``address`` a local
-    Ray with ``jobs`` CPUs is started (and stopped at the end); else the cluster there is used."""
+    Ray with ``jobs`` CPUs is started (and stopped at the end); else the cluster there is used
+    (its nodes need traffic_dqn installed, no shared disk)."""
     from traffic_dqn.training.distributed import import_ray
 
     ray = import_ray()
@@ -349,8 +353,11 @@ def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
         else:
             ray.init(address="local", num_cpus=jobs, include_dashboard=False,
                      log_to_driver=False)
-    remote = ray.remote(num_cpus=1, max_calls=1, max_retries=retries)(run_task)
-    pending = {remote.remote(task): task for task in tasks}
+    remote = ray.remote(max_calls=1, max_retries=retries)(run_task)
+    # a run reserves the CPUs of its collector workers, never more than the cluster has
+    most = max(1, int(ray.cluster_resources().get("CPU", 1)))
+    pending = {remote.options(num_cpus=min(task.cpus, most)).remote(task): task
+               for task in tasks}
     try:
         while pending:
             done, _ = ray.wait(list(pending), num_returns=1)
