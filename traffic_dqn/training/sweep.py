@@ -68,8 +68,9 @@ from typing import Any
 
 from traffic_dqn.config import ConfigError, from_dict, read_toml
 from traffic_dqn.io import atomic_path, atomic_write_text
+from traffic_dqn.training.recipe import RECIPE_DIR
 
-STUDY_DIR = Path(__file__).resolve().parents[2] / "train" / "studies"
+STUDY_DIR = RECIPE_DIR / "studies"  # wherever the recipes are, their studies are beside
 RESULT_FILE = "result.json"
 
 
