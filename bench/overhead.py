@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from traffic_dqn.backends import parse_env_table
 from traffic_dqn.training.agent import make_qnet
-from traffic_dqn.training.envs import parse_env_table
 from traffic_dqn.training.recipe import Recipe, load_recipe
 from traffic_dqn.training.trainer import MEMORY_KEYS, Learner
 

@@ -93,7 +93,7 @@ class Outcome:
 
 def outcome(result, curve: dict[int, float]) -> Outcome:
     per_1k = 1000 / max(result.ticks, 1)
-    return Outcome(result.mean_reward, result.goals_reached * per_1k, result.contacts * per_1k,
+    return Outcome(result.mean_reward, result.goals_reached * per_1k, result.collisions * per_1k,
                    curve)
 
 
@@ -156,10 +156,10 @@ def train_once(recipe, run_dir: Path, reused: list[Path], **kwargs) -> Path:
 
 
 def run_study(study: Study, out: Path) -> dict:
+    from traffic_dqn.backends import parse_env_table
     from traffic_dqn.sumo_env.sand_map import scenario_sand_map
     from traffic_dqn.training.brain import load_brain
     from traffic_dqn.training.compare import compare_runs
-    from traffic_dqn.training.envs import parse_env_table
     from traffic_dqn.training.recipe import load_recipe
     from traffic_dqn.training.transfer import (
         ZeroShot,

@@ -9,12 +9,13 @@ import numpy as np
 import pytest
 import torch
 
+from traffic_dqn.backends import EnvSpec, parse_env_table
 from traffic_dqn.config import ConfigError
 from traffic_dqn.training import metrics as metrics_module
 from traffic_dqn.training import recipe as recipe_module
 from traffic_dqn.training.agent import make_actor, make_exploring_policy
 from traffic_dqn.training.brain import BrainError, load_brain, save_brain
-from traffic_dqn.training.envs import DrivingBatchEnv, EnvSpec, parse_env_table
+from traffic_dqn.training.envs import DrivingBatchEnv
 from traffic_dqn.training.evaluate import greedy_rollout
 from traffic_dqn.training.metrics import read_csv
 from traffic_dqn.training.recipe import RECIPE_DIR, load_recipe
@@ -105,10 +106,14 @@ def test_unknown_recipe_keys_are_rejected_with_the_valid_ones(tmp_path):
         load_recipe("no_such_recipe")
 
 
-def test_env_keys_of_a_recipe_are_checked_by_the_env(tmp_path):
-    recipe = load_recipe("task1_faithful", [*QUIET, "env.max_tick=3", "total_ticks=10"])
-    with pytest.raises(ConfigError, match="unknown key 'max_tick'.*max_ticks"):
-        train(recipe, tmp_path / "run")
+def test_env_keys_of_a_recipe_are_checked_when_it_is_read():
+    """Against the backend's declared config classes, before any env is built."""
+    with pytest.raises(ConfigError, match=r"unknown key 'max_tick' in \[env\].*max_ticks"):
+        load_recipe("task1_faithful", ["env.max_tick=3"])
+    with pytest.raises(ConfigError, match=r"unknown key 'max_tick' in \[env.eval\]"):
+        load_recipe("task1_default", ["env.eval.max_tick=3"])
+    with pytest.raises(ConfigError, match=r"env.road_speed = 0.0 is out of range: it must be > 0"):
+        load_recipe("task1_faithful", ["env.road_speed=0"])
 
 
 def test_docs_tables_match_the_code():

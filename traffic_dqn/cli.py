@@ -18,19 +18,41 @@ import argparse
 import sys
 from pathlib import Path
 
-from traffic_dqn.config import ConfigError
+from traffic_dqn.config import MAX_SEED
+from traffic_dqn.errors import TrafficDqnError
 
 RUNS_DIR = Path("runs")
 
 
-def _user_errors() -> tuple[type[Exception], ...]:
-    from traffic_dqn.sand_env.maps import MapError
-    from traffic_dqn.training.brain import BrainError
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a bad command line is one line on stderr (exit 2), as every user error."""
 
-    errors: list[type[Exception]] = [ConfigError, MapError, BrainError]
-    if "traffic_dqn.sumo_env" in sys.modules:
-        errors += getattr(sys.modules["traffic_dqn.sumo_env"], "USER_ERRORS", ())
-    return tuple(errors)
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _at_least(low: int):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if value < low:
+            raise argparse.ArgumentTypeError(f"{value} is below {low}: give {low} or more")
+        return value
+
+    parse.__name__ = f"integer >= {low}"
+    return parse
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if not 0 <= value <= MAX_SEED:
+        raise argparse.ArgumentTypeError(f"{value} is not a seed: give 0 to {MAX_SEED}")
+    return value
 
 
 def _free_run_dir(runs_dir: Path, name: str) -> Path:
@@ -72,9 +94,11 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from traffic_dqn.training.evaluate import greedy_rollout, write_video
+    from traffic_dqn.training.evaluate import check_video_path, greedy_rollout, write_video
     from traffic_dqn.training.pictures import qnet_from_brain
 
+    if args.video:
+        check_video_path(args.video)  # before the rollout, not after it
     qnet, brain, spec = qnet_from_brain(args.brain, args.env)
     result = greedy_rollout(qnet, spec, ticks=args.ticks, episodes=args.episodes, seed=args.seed,
                             record_every=args.frame_every if args.video else 0)
@@ -104,17 +128,16 @@ def cmd_app(args: argparse.Namespace) -> int:
 
 
 def cmd_transfer(args: argparse.Namespace) -> int:
-    from traffic_dqn.training.brain import load_brain
+    from traffic_dqn.training.brain import brain_file, load_brain
     from traffic_dqn.training.transfer import (
         evaluate_run,
         finetune,
-        resolve_brain,
         short_label,
         transfer_recipe,
         zero_shot,
     )
 
-    path = resolve_brain(args.brain)
+    path = brain_file(args.brain)
     brain = load_brain(path)
     recipe = transfer_recipe(brain, args.to, args.recipe, list(args.set or []), args.seed,
                              args.finetune or None)
@@ -176,14 +199,14 @@ def cmd_recipes(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="traffic-dqn", description=__doc__.split("\n")[0])
+    parser = _Parser(prog="traffic-dqn", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("train", help="train a recipe (a file, or a name from train/)")
     p.add_argument("recipe", help="recipe file or name; with --resume, the run folder")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a recipe key, e.g. --set optim.lr=0.0005 (repeatable)")
-    p.add_argument("--seed", type=int, help="shorthand for --set seed=N")
+    p.add_argument("--seed", type=_seed, help="shorthand for --set seed=N")
     p.add_argument("--name", help="run folder name under --runs-dir (default: the recipe's)")
     p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
     p.add_argument("--resume", action="store_true",
@@ -193,11 +216,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("evaluate", help="drive a brain greedily, learning off")
     p.add_argument("brain", help="a brain.pt file or a run folder")
     p.add_argument("--env", help="BACKEND:WORLD, e.g. sand:task2 (default: where it trained)")
-    p.add_argument("--episodes", type=int, default=1)
-    p.add_argument("--ticks", type=int, default=5000, help="ticks per episode at most")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--episodes", type=_at_least(1), default=1)
+    p.add_argument("--ticks", type=_at_least(1), default=5000, help="ticks per episode at most")
+    p.add_argument("--seed", type=_seed, default=0)
     p.add_argument("--video", help="write the drive as .gif (or .mp4 with imageio-ffmpeg)")
-    p.add_argument("--frame-every", type=int, default=4, help="record every Nth tick")
+    p.add_argument("--frame-every", type=_at_least(1), default=4, help="record every Nth tick")
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("compare", help="overlay the score curves of several runs")
@@ -218,7 +241,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs-dir", type=Path, default=RUNS_DIR,
                    help="each session's run goes to RUNS_DIR/app, app-2, ...")
     p.add_argument("--fast", action="store_true", help="start as fast as it goes, not 60 ticks/s")
-    p.add_argument("--ticks", type=int, help="stop after N ticks, trained as fast as it goes")
+    p.add_argument("--ticks", type=_at_least(1),
+                   help="stop after N ticks, trained as fast as it goes")
     p.add_argument("--screenshot", help="write the window as a PNG when the app stops")
     p.set_defaults(func=cmd_app)
 
@@ -228,15 +252,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--to", required=True, metavar="SCENARIO",
                    help="BACKEND:WORLD (sumo:grid, highway:highway, sand:task2) or a bare SUMO "
                    "scenario: a name, a scenario .toml or a .net.xml")
-    p.add_argument("--finetune", type=int, default=0, metavar="TICKS",
+    p.add_argument("--finetune", type=_at_least(0), default=0, metavar="TICKS",
                    help="then train this many ticks there, in a new run folder (default: 0)")
     p.add_argument("--recipe", help="the recipe to drive and train with (default by backend: "
                    "sumo_grid_default, highway_default, task1_default)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a recipe key, e.g. --set env.heading_to=route (repeatable)")
-    p.add_argument("--seed", type=int, help="the training seed and the first episode's seed")
-    p.add_argument("--episodes", type=int, default=1)
-    p.add_argument("--ticks", type=int, default=5000, help="ticks per episode at most")
+    p.add_argument("--seed", type=_seed, help="the training seed and the first episode's seed")
+    p.add_argument("--episodes", type=_at_least(1), default=1)
+    p.add_argument("--ticks", type=_at_least(1), default=5000, help="ticks per episode at most")
     p.add_argument("--name", help="run folder name under --runs-dir (default: the recipe's "
                    "name with _from_<source>)")
     p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
@@ -261,7 +285,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except _user_errors() as err:
+    except TrafficDqnError as err:
         print(f"traffic-dqn {args.command}: error: {err}", file=sys.stderr)
         return 2
 

@@ -3,12 +3,16 @@
 Every component's settings are a frozen dataclass. :func:`from_dict` builds one from a plain mapping
 (a TOML table, ``--set`` overrides, keyword arguments) and refuses what it does not know: an unknown
 key is an error that lists the valid ones, so a typo never silently falls back to a default.
+A field declared with :func:`ranged` states its valid range beside the key, and
+:func:`check_ranges` (called by the dataclass's ``__post_init__``) refuses a value outside it;
+no float is NaN or infinite.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import difflib
+import math
 import tomllib
 import types
 import typing
@@ -16,10 +20,15 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
+from traffic_dqn.errors import TrafficDqnError
+
 T = TypeVar("T")
 
+#: the largest seed (numpy's legacy seeding, which every seeded library accepts, takes 32 bits)
+MAX_SEED = 2**32 - 1
 
-class ConfigError(ValueError):
+
+class ConfigError(TrafficDqnError, ValueError):
     """A configuration value or key is wrong; the message names it and says what is valid."""
 
 
@@ -134,7 +143,53 @@ def to_dict(obj: Any) -> dict[str, Any]:
     return out
 
 
-def replace(obj: T, **changes: Any) -> T:
-    """``dataclasses.replace`` with the same checks as :func:`from_dict`."""
-    merged = {**{f.name: getattr(obj, f.name) for f in dataclasses.fields(obj)}, **changes}
-    return from_dict(type(obj), merged, type(obj).__name__)
+@dataclasses.dataclass(frozen=True)
+class Range:
+    """Bounds of a number: ``ge`` / ``gt`` below, ``le`` / ``lt`` above (None: unbounded)."""
+
+    ge: float | None = None
+    gt: float | None = None
+    le: float | None = None
+    lt: float | None = None
+
+    def __contains__(self, value: float) -> bool:
+        return ((self.ge is None or value >= self.ge) and (self.gt is None or value > self.gt)
+                and (self.le is None or value <= self.le) and (self.lt is None or value < self.lt))
+
+    def __str__(self) -> str:
+        low, high = _first(self.ge, self.gt), _first(self.le, self.lt)
+        if low is not None and high is not None:
+            return (f"in {'[' if self.ge is not None else '('}{_number(low)}, {_number(high)}"
+                    f"{']' if self.le is not None else ')'}")
+        if low is not None:
+            return f"{'>=' if self.ge is not None else '>'} {_number(low)}"
+        return f"{'<=' if self.le is not None else '<'} {_number(high)}"
+
+
+def _first(*values: float | None) -> float | None:
+    return next((v for v in values if v is not None), None)
+
+
+def _number(value: float) -> str:
+    return str(int(value)) if float(value).is_integer() else repr(value)
+
+
+def ranged(default: Any = dataclasses.MISSING, *, ge: float | None = None, gt: float | None = None,
+           le: float | None = None, lt: float | None = None) -> Any:
+    """A dataclass field whose value must lie in the range (see :func:`check_ranges`)."""
+    return dataclasses.field(default=default, metadata={"range": Range(ge, gt, le, lt)})
+
+
+def check_ranges(obj: Any, section: str | None) -> None:
+    """A ConfigError naming ``section.key`` for the first field of ``obj`` outside its
+    :func:`ranged` range, or a float field that is NaN or infinite."""
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            continue
+        key = f"{section}.{f.name}" if section else f.name
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ConfigError(f"{key} = {value} is not a finite number: give a finite value")
+        valid = f.metadata.get("range")
+        if valid is not None and value not in valid:
+            raise ConfigError(f"{key} = {value!r} is out of range: it must be {valid}")

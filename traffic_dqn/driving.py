@@ -35,15 +35,14 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 
-from traffic_dqn.config import ConfigError
+from traffic_dqn.config import ConfigError, check_ranges, ranged
 
 REWARD_TERMS = ("obstacle", "closer", "away", "border")
-ACTION_NAMES = ("straight", "left", "right")
 #: the car's rectangle in cells (the original's 20 x 10 widget); SUMO uses it as a footprint
 CAR_LENGTH, CAR_WIDTH = 20, 10
 
@@ -70,30 +69,29 @@ INFO_KEYS = {
 class DrivingConfig:
     """The car, its sensors and its reward: SPEC.md's numbers are the defaults.
 
-    ``max_ticks`` truncates an episode (the original task never ended); 0 means never.
+    ``max_ticks`` truncates an episode (the original task never ended); 0 means never. Every
+    number is finite; the ranges stand beside the keys.
     """
 
-    road_speed: float = 6.0
-    obstacle_speed: float = 1.0
+    road_speed: float = ranged(6.0, gt=0)
+    obstacle_speed: float = ranged(1.0, ge=0)
     turn_degrees: float = 20.0
-    sensor_distance: float = 30.0
+    sensor_distance: float = ranged(30.0, ge=0)
     sensor_angles: tuple[float, float, float] = (0.0, 30.0, -30.0)
-    sensor_window: int = 20
-    border_margin: float = 10.0
-    flip_distance: float = 100.0
+    sensor_window: int = ranged(20, ge=1)  # cells
+    border_margin: float = ranged(10.0, ge=0)
+    flip_distance: float = ranged(100.0, ge=0)
     reward_obstacle: float = -1.0
     reward_closer: float = 0.1
     reward_away: float = -0.2
     reward_border: float = -1.0
-    max_ticks: int = 10_000
+    max_ticks: int = ranged(10_000, ge=0)  # 0 = never truncate
 
     def __post_init__(self) -> None:
-        if self.sensor_window < 1:
-            raise ConfigError(f"sensor_window must be at least 1 cell, got {self.sensor_window}")
-        if self.max_ticks < 0:
-            raise ConfigError(f"max_ticks must be >= 0 (0 = never truncate), got {self.max_ticks}")
-        if self.road_speed <= 0 or self.obstacle_speed < 0:
-            raise ConfigError("road_speed must be > 0 and obstacle_speed >= 0")
+        check_ranges(self, "env")
+        if not all(math.isfinite(a) for a in self.sensor_angles):
+            raise ConfigError(f"env.sensor_angles = {list(self.sensor_angles)}: give finite "
+                              f"angles in degrees")
 
 
 def split_config(kwargs: dict[str, Any], own_cls: type, where: str):
@@ -145,14 +143,21 @@ class DrivingEnv(gym.Env):
     """Gymnasium env of the shared driving task; a backend fills in its world.
 
     Subclasses set ``self.driving`` (a :class:`DrivingConfig`), ``self.world_width`` /
-    ``self.world_height`` (cells) and ``self.goal_a`` / ``self.goal_b``, and implement
-    :meth:`_obstacle_at`, :meth:`_signal` and :meth:`_start_pose`.
+    ``self.world_height`` (cells) and ``self.goal_a`` / ``self.goal_b``, implement
+    :meth:`_obstacle_at`, :meth:`_signal` and :meth:`_start_pose`, and declare what the training
+    stack reads of them (the class attributes below; :mod:`traffic_dqn.backends` lists them).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 60}
 
-    observation_space = gym.spaces.Box(-1.0, 1.0, shape=(5,), dtype=np.float32)
-    action_space = gym.spaces.Discrete(3)
+    world_key: ClassVar[str]
+    config_class: ClassVar[type]
+    one_per_process: ClassVar[bool] = False
+    reports_collisions: ClassVar[bool] = False
+    reward_terms: ClassVar[tuple[str, ...]] = REWARD_TERMS
+    obstacle_term: ClassVar[str] = "obstacle"
+    heading_choice: ClassVar[str | None] = None
+    seconds_per_tick: float
 
     driving: DrivingConfig
     world_width: float
@@ -161,6 +166,9 @@ class DrivingEnv(gym.Env):
     goal_b: tuple[float, float]
 
     def __init__(self) -> None:
+        # per instance, as Gymnasium's envs: each space has its own RNG (``space.seed``)
+        self.observation_space = gym.spaces.Box(-1.0, 1.0, shape=(5,), dtype=np.float32)
+        self.action_space = gym.spaces.Discrete(3)
         self.car = CarState()
         d = self.driving
         self._rotations = (0.0, d.turn_degrees, -d.turn_degrees)

@@ -308,6 +308,10 @@ def _fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
 class HighwayEnv(DrivingEnv):
     """The driving task on a highway-env scenario; see the module docstring."""
 
+    world_key = "scenario"
+    config_class = HighwayConfig
+    reports_collisions = True
+
     def __init__(
         self, scenario: str = "highway", render_mode: str | None = None, **config: Any
     ) -> None:

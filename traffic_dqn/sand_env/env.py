@@ -103,6 +103,10 @@ RESET_OPTIONS = ("random_start", "random_goals")
 class SandEnv(DrivingEnv):
     """The original sand-map car; see the module docstring for spaces and rewards."""
 
+    world_key = "map"
+    config_class = SandConfig
+    seconds_per_tick = 1 / 60  # the original's clock
+
     def __init__(
         self,
         map: str | os.PathLike | np.ndarray = "task1",  # noqa: A002 - the issue's keyword

@@ -52,6 +52,7 @@ import numpy as np
 from PIL import Image
 
 from traffic_dqn.config import read_toml
+from traffic_dqn.errors import TrafficDqnError
 from traffic_dqn.io import atomic_path
 
 __all__ = [
@@ -66,7 +67,7 @@ __all__ = [
 ]
 
 
-class MapError(ValueError):
+class MapError(TrafficDqnError, ValueError):
     """A map source that cannot be used; the message names the file, the problem and the fix."""
 
 

@@ -129,6 +129,12 @@ RESET_OPTIONS = ("random_start",)
 class SumoEnv(DrivingEnv):
     """The driving task on a SUMO network; see the module docstring for spaces and rewards."""
 
+    world_key = "scenario"
+    config_class = SumoConfig
+    one_per_process = True  # libsumo: one simulation per process
+    reports_collisions = True
+    heading_choice = "heading_to"
+
     def __init__(
         self,
         scenario: str | os.PathLike = "grid",

@@ -21,9 +21,10 @@ from pathlib import Path
 from typing import Any, Literal
 
 from traffic_dqn.config import ConfigError, from_dict, read_toml
+from traffic_dqn.errors import TrafficDqnError
 
 
-class SumoError(RuntimeError):
+class SumoError(TrafficDqnError, RuntimeError):
     """SUMO or its network failed; the message names the scenario and, mid-episode, the tick."""
 
 

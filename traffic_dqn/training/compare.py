@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
+from traffic_dqn.backends import parse_env_table
 from traffic_dqn.config import ConfigError
 from traffic_dqn.io import atomic_path, atomic_write_text
-from traffic_dqn.training.envs import parse_env_table
 from traffic_dqn.training.metrics import read_csv
 from traffic_dqn.training.trainer import recipe_of_run
 from traffic_dqn.training.transfer import short_label

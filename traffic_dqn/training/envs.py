@@ -11,9 +11,10 @@ Besides ``observation``, each step writes the facts the logger needs (``next`` e
 ===============  =====  ====================================================================
 key              dtype  meaning
 ===============  =====  ====================================================================
-reward_term      int64  index into ``traffic_dqn.driving.REWARD_TERMS`` of the term that fired
+reward_term      int64  index into the backend's ``reward_terms`` of the term that fired
 goal_reached     bool   the goal flipped this tick
-collision        bool   the car touched another vehicle this tick (always False on sand)
+collision        bool   the car touched another vehicle this tick (always False where the
+                        backend does not report collisions: sand)
 sim_seconds      float  simulated seconds this tick lasted for this backend
 ===============  =====  ====================================================================
 """
@@ -21,100 +22,23 @@ sim_seconds      float  simulated seconds this tick lasted for this backend
 from __future__ import annotations
 
 import dataclasses
-import difflib
-from typing import Any
 
-import gymnasium as gym
 import numpy as np
 import torch
 from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-import traffic_dqn  # noqa: F401 - registers the envs
+from traffic_dqn.backends import EnvSpec
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import REWARD_TERMS
-
-#: backend name -> (Gymnasium id, the keyword that names its world)
-BACKENDS: dict[str, tuple[str, str]] = {
-    "sand": ("traffic_dqn/Sand-v0", "map"),
-    "sumo": ("traffic_dqn/Sumo-v0", "scenario"),
-    "highway": ("traffic_dqn/Highway-v0", "scenario"),
-}
-#: backends that allow only one env per process (libsumo: one simulation per process)
-ONE_PER_PROCESS = {"sumo"}
-SAND_SECONDS_PER_TICK = 1 / 60  # the original's clock
-
-
-@dataclasses.dataclass(frozen=True)
-class EnvSpec:
-    """Which backend and world, and the env's own keyword arguments (checked by the env).
-
-    ``eval_kwargs`` override ``kwargs`` for greedy evaluations (``[env.eval]`` in a recipe), so a
-    recipe can train with random starts and short episodes and still be judged on the task.
-    """
-
-    backend: str
-    world: str
-    kwargs: dict[str, Any]
-    eval_kwargs: dict[str, Any] = dataclasses.field(default_factory=dict)
-
-    def for_evaluation(self) -> EnvSpec:
-        return EnvSpec(self.backend, self.world, {**self.kwargs, **self.eval_kwargs})
-
-    @property
-    def gym_id(self) -> str:
-        return BACKENDS[self.backend][0]
-
-    @property
-    def label(self) -> str:
-        return f"{self.backend}:{self.world}"
-
-    def make_gym(self, render_mode: str | None = None) -> gym.Env:
-        world_key = BACKENDS[self.backend][1]
-        return gym.make(
-            self.gym_id, **{world_key: self.world}, render_mode=render_mode, **self.kwargs
-        )
-
-
-def parse_env_table(table: dict[str, Any]) -> EnvSpec:
-    """``[env]`` of a recipe: ``backend``, the world (``map`` or ``scenario``), env keys, and an
-    optional ``[env.eval]`` table of env keys that differ in evaluations."""
-    table = dict(table)
-    eval_kwargs = table.pop("eval", {})
-    if not isinstance(eval_kwargs, dict):
-        raise ConfigError("[env] eval must be a table of env keys, e.g. [env.eval] max_ticks = 0")
-    backend = table.pop("backend", "sand")
-    if backend not in BACKENDS:
-        close = difflib.get_close_matches(str(backend), BACKENDS, n=1)
-        hint = f" Did you mean {close[0]!r}?" if close else ""
-        raise ConfigError(
-            f"unknown backend {backend!r} in [env].{hint} Valid: {', '.join(BACKENDS)}"
-        )
-    world_key = BACKENDS[backend][1]
-    other = {key for _, key in BACKENDS.values()} - {world_key}
-    wrong = other & set(table)
-    if wrong:
-        raise ConfigError(
-            f"[env] uses {sorted(wrong)[0]!r}, but backend {backend!r} names its world "
-            f"with {world_key!r}"
-        )
-    if world_key not in table:
-        raise ConfigError(f"[env] needs {world_key!r} for backend {backend!r}")
-    world = table.pop(world_key)
-    table.pop("render_mode", None)
-    reserved = {"backend", world_key, "render_mode"} & set(eval_kwargs)
-    if reserved:
-        raise ConfigError(f"[env.eval] cannot change {sorted(reserved)[0]!r}: evaluations drive "
-                          f"in the training world")
-    return EnvSpec(backend, str(world), table, dict(eval_kwargs))
 
 
 class DrivingBatchEnv(EnvBase):
     """``n_envs`` cars of one backend in this process, as one TorchRL env of batch size [n_envs]."""
 
     def __init__(self, spec: EnvSpec, n_envs: int = 1, seed: int = 0) -> None:
-        if spec.backend in ONE_PER_PROCESS and n_envs > 1:
+        backend = spec.declared
+        if backend.one_per_process and n_envs > 1:
             raise ConfigError(
                 f"backend {spec.backend!r} runs one simulation per process: set "
                 f"collector.envs = 1 and collector.workers = {n_envs} instead"
@@ -126,9 +50,8 @@ class DrivingBatchEnv(EnvBase):
         self._seeded = False
         obs_space = self.envs[0].observation_space
         n_actions = int(self.envs[0].action_space.n)
-        self.sim_seconds_per_tick = float(
-            getattr(self.envs[0].unwrapped, "seconds_per_tick", SAND_SECONDS_PER_TICK)
-        )
+        self.sim_seconds_per_tick = float(self.envs[0].unwrapped.seconds_per_tick)
+        self._reports_collisions = backend.reports_collisions
         shape = (n_envs,)
         self.observation_spec = Composite(
             observation=Bounded(
@@ -137,7 +60,7 @@ class DrivingBatchEnv(EnvBase):
                 shape=(n_envs, *obs_space.shape),
                 dtype=torch.float32,
             ),
-            reward_term=Categorical(len(REWARD_TERMS), shape=shape, dtype=torch.int64),
+            reward_term=Categorical(len(backend.reward_terms), shape=shape, dtype=torch.int64),
             goal_reached=Categorical(2, shape=shape, dtype=torch.bool),
             collision=Categorical(2, shape=shape, dtype=torch.bool),
             sim_seconds=Unbounded(shape=shape, dtype=torch.float32),
@@ -149,7 +72,7 @@ class DrivingBatchEnv(EnvBase):
         self.done_spec = Composite(
             done=flag.clone(), terminated=flag.clone(), truncated=flag.clone(), shape=shape
         )
-        self._term_index = {name: i for i, name in enumerate(REWARD_TERMS)}
+        self._term_index = {name: i for i, name in enumerate(backend.reward_terms)}
         self._obs = np.zeros((n_envs, *obs_space.shape), dtype=np.float32)
 
     def _set_seed(self, seed: int | None) -> None:
@@ -187,14 +110,15 @@ class DrivingBatchEnv(EnvBase):
         rewards = np.empty(n, dtype=np.float32)
         terms = np.empty(n, dtype=np.int64)
         goals = np.empty(n, dtype=bool)
-        collisions = np.empty(n, dtype=bool)
+        collisions = np.zeros(n, dtype=bool)
         terminated = np.empty(n, dtype=bool)
         truncated = np.empty(n, dtype=bool)
         for i, env in enumerate(self.envs):
             self._obs[i], rewards[i], terminated[i], truncated[i], info = env.step(actions[i])
             terms[i] = self._term_index[info["reward_term"]]
             goals[i] = info["goal_reached"]
-            collisions[i] = info.get("collision", False)
+            if self._reports_collisions:
+                collisions[i] = info["collision"]
         done = terminated | truncated
         return TensorDict(
             {

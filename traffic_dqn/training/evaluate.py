@@ -7,6 +7,7 @@ evaluation of 5,000 ticks then costs a fraction of a second, where TorchRL's per
 
 from __future__ import annotations
 
+import importlib.util
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -14,27 +15,42 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from traffic_dqn.training.envs import EnvSpec
+from traffic_dqn.backends import EnvSpec
+from traffic_dqn.config import ConfigError
 
 PASS_MIN_GOALS = 10
 PASS_MAX_BAD_SHARE = 0.02
 
 
+#: the activations a Q-network may use, as numpy functions (in place on float64 arrays)
+NUMPY_ACTIVATIONS = {
+    torch.nn.ReLU: lambda h: np.maximum(h, 0.0, out=h),
+    torch.nn.Tanh: lambda h: np.tanh(h, out=h),
+}
+
+
 class GreedyPolicy:
-    """argmax Q of an MLP of Linear and ReLU layers, in numpy."""
+    """argmax Q of the Q-network, in numpy: its layers, read from the module in order (Linear,
+    and the activations of :data:`NUMPY_ACTIVATIONS`; anything else is refused)."""
 
     def __init__(self, qnet: torch.nn.Module) -> None:
-        layers = [m for m in qnet.modules() if isinstance(m, torch.nn.Linear)]
-        self.weights = [m.weight.detach().cpu().numpy().T.astype(np.float64) for m in layers]
-        self.biases = [m.bias.detach().cpu().numpy().astype(np.float64) for m in layers]
+        self.layers: list = []
+        for module in qnet.modules():
+            if isinstance(module, torch.nn.Linear):
+                w = module.weight.detach().cpu().numpy().T.astype(np.float64)
+                b = module.bias.detach().cpu().numpy().astype(np.float64)
+                self.layers.append(lambda h, w=w, b=b: h @ w + b)
+            elif type(module) in NUMPY_ACTIVATIONS:
+                self.layers.append(NUMPY_ACTIVATIONS[type(module)])
+            elif len(list(module.children())) == 0:
+                known = ", ".join(a.__name__ for a in NUMPY_ACTIVATIONS)
+                raise TypeError(f"GreedyPolicy cannot run a {type(module).__name__} layer; "
+                                f"it knows Linear and {known}")
 
     def __call__(self, obs: np.ndarray) -> int:
         h = obs.astype(np.float64)
-        last = len(self.weights) - 1
-        for i, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
-            h = h @ w + b
-            if i < last:
-                np.maximum(h, 0.0, out=h)
+        for layer in self.layers:
+            h = layer(h)
         return int(h.argmax())
 
 
@@ -44,8 +60,8 @@ class EvalResult:
     goals_reached: int = 0
     ticks_on_obstacle: int = 0
     ticks_at_border: int = 0
-    collisions: int = 0  # ticks touching another vehicle
-    contacts: int = 0  # distinct contacts (one lasting several ticks counts once)
+    ticks_touching: int = 0  # ticks touching another vehicle
+    collisions: int = 0  # distinct contacts (one lasting several ticks counts once), as info's
     total_reward: float = 0.0
     frames: list[np.ndarray] = field(default_factory=list, repr=False)
     trace: list[tuple[float, float]] = field(default_factory=list, repr=False)
@@ -76,9 +92,9 @@ class EvalResult:
             f"  on obstacle      {100 * self.share_obstacle:.2f} % of ticks",
             f"  at a border      {100 * self.share_border:.2f} % of ticks",
         ]
-        if with_collisions or self.collisions:
-            lines.append(f"  collisions       {self.contacts} ({self.collisions} ticks touching "
-                         f"a vehicle)")
+        if with_collisions or self.ticks_touching:
+            lines.append(f"  collisions       {self.collisions} ({self.ticks_touching} ticks "
+                         f"touching a vehicle)")
         lines.append(f"  mean reward      {self.mean_reward:+.4f}")
         return lines
 
@@ -109,6 +125,7 @@ def greedy_rollout(
     ``env``: reuse an open Gymnasium env (SUMO allows one per process); else one is made and closed.
     """
     policy = GreedyPolicy(qnet)
+    reports_collisions = spec.declared.reports_collisions
     own_env = env is None
     if own_env:
         env = spec.make_gym(render_mode="rgb_array" if record_every else None)
@@ -118,7 +135,7 @@ def greedy_rollout(
             obs, info = env.reset(seed=seed + episode)
             if trace:
                 result.trace.append((info["x"], info["y"]))
-            contacts = 0  # the env counts the episode's contacts in info["collisions"]
+            episode_collisions = 0  # the env counts them since reset in info["collisions"]
             for t in range(ticks):
                 obs, reward, terminated, truncated, info = env.step(policy(obs))
                 result.ticks += 1
@@ -126,26 +143,39 @@ def greedy_rollout(
                 result.goals_reached += bool(info["goal_reached"])
                 result.ticks_on_obstacle += bool(info["on_obstacle"])
                 result.ticks_at_border += bool(info["at_border"])
-                result.collisions += bool(info.get("collision", False))
-                contacts = int(info.get("collisions", 0))
+                if reports_collisions:
+                    result.ticks_touching += bool(info["collision"])
+                    episode_collisions = int(info["collisions"])
                 if trace:
                     result.trace.append((info["x"], info["y"]))
                 if record_every and t % record_every == 0:
                     result.frames.append(env.render())
                 if terminated or truncated:
                     break
-            result.contacts += contacts
+            result.collisions += episode_collisions
     finally:
         if own_env:
             env.close()
     return result
 
 
+def check_video_path(path: str | os.PathLike) -> Path:
+    """``path`` if :func:`write_video` can write it; a ConfigError naming the fix otherwise."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in (".gif", ".mp4"):
+        raise ConfigError(f"video {path}: use a .gif or .mp4 file name")
+    if suffix == ".mp4" and not all(map(importlib.util.find_spec, ("imageio", "imageio_ffmpeg"))):
+        raise ConfigError("writing .mp4 needs imageio and imageio-ffmpeg "
+                          "(pip install imageio imageio-ffmpeg); or write a .gif")
+    return path
+
+
 def write_video(frames: list[np.ndarray], path: str | os.PathLike, fps: int = 30) -> Path:
     """Frames as an animated GIF (``.gif``) or MP4 (``.mp4``, needs imageio-ffmpeg)."""
     from traffic_dqn.io import atomic_path
 
-    path = Path(path)
+    path = check_video_path(path)
     if not frames:
         raise ValueError("no frames to write")
     if path.suffix.lower() == ".gif":
@@ -156,13 +186,8 @@ def write_video(frames: list[np.ndarray], path: str | os.PathLike, fps: int = 30
             images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
                            duration=int(1000 / fps), loop=0)
         return path
-    if path.suffix.lower() == ".mp4":
-        try:
-            import imageio.v2 as imageio
-        except ImportError:
-            raise ValueError("writing .mp4 needs imageio and imageio-ffmpeg "
-                             "(pip install imageio imageio-ffmpeg); or write a .gif") from None
-        with atomic_path(path) as tmp:
-            imageio.mimwrite(tmp, frames, fps=fps, format="FFMPEG")
-        return path
-    raise ValueError(f"video {path}: use a .gif or .mp4 file name")
+    import imageio.v2 as imageio
+
+    with atomic_path(path) as tmp:
+        imageio.mimwrite(tmp, frames, fps=fps, format="FFMPEG")
+    return path

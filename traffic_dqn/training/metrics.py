@@ -16,7 +16,7 @@ reward/share_away           ... ``away``
 reward/share_border         ... ``border``
 task/goals_reached          goals reached so far, all cars
 task/ticks_on_obstacle      ticks on an obstacle (sand) so far, all cars
-task/collisions             ticks touching another vehicle so far, all cars
+task/ticks_touching         ticks touching another vehicle so far, all cars
 loss/td                     mean DQN loss over the updates since the previous row
 ==========================  ===========================================================
 
@@ -55,7 +55,7 @@ METRIC_COLUMNS = (
     *(f"reward/share_{term}" for term in REWARD_TERMS),
     "task/goals_reached",
     "task/ticks_on_obstacle",
-    "task/collisions",
+    "task/ticks_touching",
     "loss/td",
 )
 EVAL_COLUMNS = (
@@ -69,10 +69,12 @@ EVAL_COLUMNS = (
 
 
 class ScoreWindow:
-    """The last ``size`` rewards and reward terms of all cars, in tick order."""
+    """The last ``size`` rewards and reward terms of all cars, in tick order; a term is an index
+    into ``terms``, the backend's ``reward_terms``."""
 
-    def __init__(self, size: int) -> None:
+    def __init__(self, size: int, terms: tuple[str, ...] = REWARD_TERMS) -> None:
         self.size = size
+        self.term_names = terms
         self.rewards = np.zeros(size, dtype=np.float64)
         self.terms = np.zeros(size, dtype=np.int64)
         self.count = 0  # rewards seen so far, all time
@@ -93,9 +95,9 @@ class ScoreWindow:
 
     def shares(self) -> dict[str, float]:
         n = self.filled
-        counts = np.bincount(self.terms[:n], minlength=len(REWARD_TERMS)) if n else None
+        counts = np.bincount(self.terms[:n], minlength=len(self.term_names)) if n else None
         return {
-            term: (float(counts[i]) / n if n else 0.0) for i, term in enumerate(REWARD_TERMS)
+            term: (float(counts[i]) / n if n else 0.0) for i, term in enumerate(self.term_names)
         }
 
     def ordered(self) -> tuple[list[float], list[int]]:

@@ -5,48 +5,32 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from traffic_dqn.training.agent import make_qnet
-from traffic_dqn.training.brain import BrainError, check_brain_fits, load_brain, load_qnet_state
-from traffic_dqn.training.envs import BACKENDS, EnvSpec, parse_env_table
+from traffic_dqn.backends import EnvSpec, env_spec_from_label, parse_env_table
+from traffic_dqn.training.brain import BrainError, brain_file, load, load_brain
 from traffic_dqn.training.evaluate import greedy_rollout
-
-
-def resolve_brain_path(path: str | os.PathLike) -> Path:
-    path = Path(path)
-    return path / "brain.pt" if path.is_dir() else path
 
 
 def brain_env_spec(brain: dict, env: str | None) -> EnvSpec:
     """The env a brain trained in (as its recipe evaluates it), or ``BACKEND:WORLD`` instead."""
-    trained = parse_env_table(brain["recipe"]["env"]) if "recipe" in brain else None
-    if env is None:
-        if trained is None:
-            raise BrainError("the brain does not record the env it trained in: pass "
-                             "--env BACKEND:WORLD, e.g. --env sand:task1")
-        return trained.for_evaluation()
-    backend, _, world = env.partition(":")
-    if not world:
-        backend, world = "sand", backend
-    table = {"backend": backend}
-    if backend in BACKENDS:
-        table[BACKENDS[backend][1]] = world
-    return parse_env_table(table)
+    if env is not None:
+        return env_spec_from_label(env)
+    if "recipe" not in brain:
+        raise BrainError("the brain does not record the env it trained in: pass "
+                         "--env BACKEND:WORLD, e.g. --env sand:task1")
+    return parse_env_table(brain["recipe"]["env"]).for_evaluation()
 
 
 def qnet_from_brain(path: str | os.PathLike, env: str | None = None):
     """(qnet, brain, env spec) for evaluating a saved brain, checked against the env."""
-    path = resolve_brain_path(path)
-    brain = load_brain(path)
-    spec = brain_env_spec(brain, env)
+    path = brain_file(path)
+    spec = brain_env_spec(load_brain(path), env)
     probe = spec.make_gym()
     try:
         n_inputs = probe.observation_space.shape[0]
         n_actions = int(probe.action_space.n)
     finally:
         probe.close()
-    check_brain_fits(brain, path, n_inputs, n_actions, spec.label)
-    qnet = make_qnet(brain["n_inputs"], brain["n_actions"], tuple(brain["hidden"]))
-    load_qnet_state(qnet, brain, path)
+    qnet, brain = load(path, n_inputs, n_actions, spec.label)
     return qnet, brain, spec
 
 

@@ -27,7 +27,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from traffic_dqn.config import ConfigError, from_dict, read_toml, to_dict, unknown_key_message
+from traffic_dqn.config import (
+    MAX_SEED,
+    ConfigError,
+    check_ranges,
+    from_dict,
+    ranged,
+    read_toml,
+    to_dict,
+    unknown_key_message,
+)
 
 RECIPE_DIR = Path(__file__).resolve().parents[2] / "train"
 
@@ -38,14 +47,15 @@ class AgentConfig:
     (its "temperature" 100 is an inverse temperature); ``epsilon`` is epsilon-greedy, annealed
     linearly from ``epsilon_start`` to ``epsilon_end`` over ``epsilon_ticks``."""
 
-    hidden: tuple[int, ...] = (30,)
+    hidden: tuple[int, ...] = (30,)  # each >= 1
     exploration: Literal["softmax", "epsilon"] = "softmax"
-    softmax_beta: float = 100.0
-    epsilon_start: float = 1.0
-    epsilon_end: float = 0.05
-    epsilon_ticks: int = 10_000
+    softmax_beta: float = ranged(100.0, ge=0)  # 0: uniformly random actions
+    epsilon_start: float = ranged(1.0, ge=0, le=1)
+    epsilon_end: float = ranged(0.05, ge=0, le=1)
+    epsilon_ticks: int = ranged(10_000, ge=1)
 
     def __post_init__(self) -> None:
+        check_ranges(self, "agent")
         if not self.hidden or any(h < 1 for h in self.hidden):
             raise ConfigError(f"agent.hidden must list positive layer sizes, got {self.hidden}")
 
@@ -55,14 +65,13 @@ class CollectorConfig:
     """``envs`` cars step together in each of ``workers`` processes; a batch is
     ``frames_per_batch`` ticks summed over all cars (a multiple of ``envs * workers``)."""
 
-    envs: int = 1
-    workers: int = 1
-    frames_per_batch: int = 1
+    envs: int = ranged(1, ge=1)
+    workers: int = ranged(1, ge=1)
+    frames_per_batch: int = ranged(1, ge=1)
 
     def __post_init__(self) -> None:
+        check_ranges(self, "collector")
         cars = self.envs * self.workers
-        if self.envs < 1 or self.workers < 1:
-            raise ConfigError("collector.envs and collector.workers must be at least 1")
         if self.frames_per_batch % cars:
             raise ConfigError(
                 f"collector.frames_per_batch ({self.frames_per_batch}) must be a multiple of "
@@ -72,16 +81,29 @@ class CollectorConfig:
 
 @dataclass(frozen=True)
 class BufferConfig:
-    """Learning starts once the memory holds more than ``learning_starts`` transitions.
-    ``distinct`` draws each batch without replacement, as the original's ``random.sample``."""
+    """Learning starts once the memory holds more than ``learning_starts`` transitions (fewer
+    than ``size``, or it never would). ``distinct`` draws each batch without replacement, as the
+    original's ``random.sample`` (uniform sampling only: not with ``prioritized``)."""
 
-    size: int = 100_000
-    batch_size: int = 100
-    learning_starts: int = 100
+    size: int = ranged(100_000, ge=1)
+    batch_size: int = ranged(100, ge=1)  # and <= size
+    learning_starts: int = ranged(100, ge=0)  # and < size
     distinct: bool = True
     prioritized: bool = False
-    alpha: float = 0.6
-    beta: float = 0.4
+    alpha: float = ranged(0.6, ge=0, le=1)
+    beta: float = ranged(0.4, ge=0, le=1)
+
+    def __post_init__(self) -> None:
+        check_ranges(self, "buffer")
+        if self.batch_size > self.size:
+            raise ConfigError(f"buffer.batch_size ({self.batch_size}) must be at most "
+                              f"buffer.size ({self.size})")
+        if self.learning_starts >= self.size:
+            raise ConfigError(f"buffer.learning_starts ({self.learning_starts}) must be below "
+                              f"buffer.size ({self.size}): the memory never holds more")
+        if self.prioritized and self.distinct:
+            raise ConfigError("buffer.prioritized samples by priority, not without repeats: "
+                              "set buffer.distinct = false with it")
 
 
 @dataclass(frozen=True)
@@ -93,26 +115,27 @@ class LossConfig:
     original's one-step target)."""
 
     loss_function: Literal["smooth_l1", "l2"] = "smooth_l1"
-    gamma: float = 0.9
+    gamma: float = ranged(0.9, ge=0, lt=1)
     double_dqn: bool = False
     target_update: Literal["none", "hard", "soft"] = "none"
-    target_update_interval: int = 1000
-    tau: float = 0.005
-    n_steps: int = 1
+    target_update_interval: int = ranged(1000, ge=1)
+    tau: float = ranged(0.005, gt=0, le=1)
+    n_steps: int = ranged(1, ge=1)  # 1: one-step targets
 
     def __post_init__(self) -> None:
-        if self.n_steps < 1:
-            raise ConfigError(f"loss.n_steps must be at least 1 (1: one-step targets), "
-                              f"not {self.n_steps}")
+        check_ranges(self, "loss")
         if self.double_dqn and self.target_update == "none":
             raise ConfigError("loss.double_dqn needs a target network: set loss.target_update")
 
 
 @dataclass(frozen=True)
 class OptimConfig:
-    lr: float = 1e-3
-    updates_per_batch: int = 1
-    max_grad_norm: float = 0.0  # 0 = no clipping
+    lr: float = ranged(1e-3, gt=0)
+    updates_per_batch: int = ranged(1, ge=1)
+    max_grad_norm: float = ranged(0.0, ge=0)  # 0 = no clipping
+
+    def __post_init__(self) -> None:
+        check_ranges(self, "optim")
 
 
 @dataclass(frozen=True)
@@ -124,27 +147,39 @@ class LoggerConfig:
     is always written."""
 
     backend: Literal["none", "csv", "tensorboard", "wandb", "mlflow"] = "none"
-    score_window: int = 1000
-    log_every: int = 100
-    save_every: int = 5000
-    eval_every: int = 0
-    eval_ticks: int = 5000
+    score_window: int = ranged(1000, ge=1)
+    log_every: int = ranged(100, ge=1)
+    save_every: int = ranged(5000, ge=1)
+    eval_every: int = ranged(0, ge=0)
+    eval_ticks: int = 5000  # >= 1 when evaluating (eval_every > 0)
     progress: bool = True
+
+    def __post_init__(self) -> None:
+        check_ranges(self, "logger")
+        if self.eval_every and self.eval_ticks < 1:
+            raise ConfigError(f"logger.eval_ticks = {self.eval_ticks}: an evaluation drives at "
+                              f"least 1 tick; set it >= 1, or logger.eval_every = 0 for none")
 
 
 @dataclass(frozen=True)
 class Recipe:
-    name: str
-    total_ticks: int
+    name: str  # also the run folder's name: a plain file name
+    total_ticks: int = ranged(ge=1)
     env: dict[str, Any]
     preset: str = "custom"
-    seed: int = 0
+    seed: int = ranged(0, ge=0, le=MAX_SEED)
     agent: AgentConfig = field(default_factory=AgentConfig)
     collector: CollectorConfig = field(default_factory=CollectorConfig)
     buffer: BufferConfig = field(default_factory=BufferConfig)
     loss: LossConfig = field(default_factory=LossConfig)
     optim: OptimConfig = field(default_factory=OptimConfig)
     logger: LoggerConfig = field(default_factory=LoggerConfig)
+
+    def __post_init__(self) -> None:
+        check_ranges(self, None)
+        if self.name in ("", ".", "..") or any(sep in self.name for sep in "/\\"):
+            raise ConfigError(f"name = {self.name!r}: the run folder is named after it, so give "
+                              f"a plain file name (no / or \\)")
 
     def to_dict(self) -> dict[str, Any]:
         return to_dict(self)
@@ -187,7 +222,7 @@ def recipe_from_dict(data: dict[str, Any], where: str = "recipe") -> Recipe:
         if required not in data:
             raise ConfigError(f"{where}: missing {required!r}")
     recipe = from_dict(Recipe, data, where)
-    from traffic_dqn.training.envs import parse_env_table
+    from traffic_dqn.backends import parse_env_table
 
     parse_env_table(recipe.env)  # the backend and its world key; the env checks the rest
     return recipe

@@ -33,23 +33,12 @@ from torchrl.data import (
 from torchrl.envs.transforms import MultiStepTransform
 from torchrl.record.loggers import get_logger
 
+from traffic_dqn.backends import EnvSpec, parse_env_table
 from traffic_dqn.config import ConfigError, read_toml
 from traffic_dqn.io import atomic_write_text
+from traffic_dqn.training import brain as brains
 from traffic_dqn.training.agent import make_actor, make_exploring_policy, make_loss, make_qnet
-from traffic_dqn.training.brain import (
-    BrainError,
-    check_brain_fits,
-    load_brain,
-    load_qnet_state,
-    save_brain,
-)
-from traffic_dqn.training.envs import (
-    ONE_PER_PROCESS,
-    DrivingBatchEnv,
-    EnvFactory,
-    EnvSpec,
-    parse_env_table,
-)
+from traffic_dqn.training.envs import DrivingBatchEnv, EnvFactory
 from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
 from traffic_dqn.training.metrics import (
     EVAL_COLUMNS,
@@ -126,7 +115,14 @@ class Progress:
     wall_seconds: float = 0.0
     goals_reached: int = 0
     ticks_on_obstacle: int = 0
-    collisions: int = 0
+    ticks_touching: int = 0  # ticks a car touched another vehicle (not distinct collisions)
+
+    @classmethod
+    def from_brain(cls, saved: dict[str, Any]) -> Progress:
+        saved = dict(saved)
+        if "collisions" in saved:  # the name in brains saved before ticks_touching
+            saved["ticks_touching"] = saved.pop("collisions")
+        return cls(**saved)
 
 
 class Learner:
@@ -178,11 +174,11 @@ class Learner:
         self.n_step_returns = self._make_n_step_returns()
 
         self.progress = Progress()
-        self.window = ScoreWindow(recipe.logger.score_window)
+        self.window = ScoreWindow(recipe.logger.score_window, spec.declared.reward_terms)
         self.metrics = CsvLog(self.run_dir / "metrics.csv", METRIC_COLUMNS)
         self.evals = CsvLog(self.run_dir / "eval.csv", EVAL_COLUMNS)
         if resume:
-            self._restore(load_brain(self.brain_path))
+            self._restore(self.brain_path)
         else:
             if self.brain_path.exists():
                 raise ConfigError(
@@ -202,6 +198,7 @@ class Learner:
         self.collector = make_collector(recipe, spec, policy, self.env)
         self._batches = iter(self.collector)
         self._cars = recipe.collector.envs * recipe.collector.workers
+        self._obstacle_term = spec.declared.obstacle_index
         self._last = dict.fromkeys(("log", "eval", "save"), self.progress.tick)
         self._since_row = {"tick": self.progress.tick, "wall": self.progress.wall_seconds}
         self._losses: list[torch.Tensor] = []
@@ -228,8 +225,8 @@ class Learner:
         nxt = batch["next"]
         self.window.add(nxt["reward"].reshape(-1).numpy(), nxt["reward_term"].numpy())
         progress.goals_reached += int(nxt["goal_reached"].sum())
-        progress.ticks_on_obstacle += int((nxt["reward_term"] == 0).sum())
-        progress.collisions += int(nxt["collision"].sum())
+        progress.ticks_on_obstacle += int((nxt["reward_term"] == self._obstacle_term).sum())
+        progress.ticks_touching += int(nxt["collision"].sum())
         progress.sim_seconds += float(nxt["sim_seconds"].sum()) / self._cars
         if self.n_step_returns is None:
             self.memory.extend(batch.select(*MEMORY_KEYS))
@@ -285,7 +282,7 @@ class Learner:
             **{f"reward/share_{t}": s for t, s in self.window.shares().items()},
             "task/goals_reached": progress.goals_reached,
             "task/ticks_on_obstacle": progress.ticks_on_obstacle,
-            "task/collisions": progress.collisions,
+            "task/ticks_touching": progress.ticks_touching,
             "loss/td": float(torch.stack(self._losses).mean()) if self._losses else float("nan"),
         }
         self.metrics.append(row)
@@ -333,7 +330,7 @@ class Learner:
 
     def save(self, path: str | Path | None = None) -> Path:
         """Write the brain (atomically), metrics, evaluations and the reward curve."""
-        brain_path = save_brain(path or self.brain_path, self.brain())
+        brain_path = brains.save_brain(path or self.brain_path, self.brain())
         self.metrics.flush()
         self.evals.flush()
         if self.metrics.rows:
@@ -344,31 +341,30 @@ class Learner:
 
     def load_network(self, path: str | Path) -> dict[str, Any]:
         """Start from another brain's network (a transfer, or the app's load button)."""
-        brain = load_brain(path)
-        check_brain_fits(brain, path, self.n_inputs, self.n_actions, self.spec.label)
-        if tuple(brain["hidden"]) != tuple(self.recipe.agent.hidden):
-            raise BrainError(
-                f"{path} has hidden layers {list(brain['hidden'])}, the recipe "
-                f"{list(self.recipe.agent.hidden)}: set agent.hidden to match"
-            )
-        load_qnet_state(self.qnet, brain, path)
+        qnet, brain = self._load_fitting(path)
+        self.qnet.load_state_dict(qnet.state_dict())
         if self.target_updater is not None:
             with warnings.catch_warnings():  # re-initialising is the point: copy the new weights
                 warnings.filterwarnings("ignore", "Updated already initialized")
                 self.target_updater.init_()
         return brain
 
-    def _restore(self, brain: dict[str, Any]) -> None:
+    def _restore(self, path: Path) -> None:
         """Continue a run from its brain: network, optimizer, counters and score window."""
-        check_brain_fits(brain, self.brain_path, self.n_inputs, self.n_actions, self.spec.label)
-        load_qnet_state(self.qnet, brain, self.brain_path)
+        qnet, brain = self._load_fitting(path)
+        brains.check_resumable(brain, path)
+        self.qnet.load_state_dict(qnet.state_dict())
         self.loss_module.load_state_dict(brain["loss"])
         self.optimizer.load_state_dict(brain["optimizer"])
-        self.progress = Progress(**brain["progress"])
+        self.progress = Progress.from_brain(brain["progress"])
         self.window.add(np.asarray(brain["score_rewards"]), np.asarray(brain["score_terms"], int))
         self.origin = brain.get("origin")
         self.metrics.resume(self.progress.tick)
         self.evals.resume(self.progress.tick)
+
+    def _load_fitting(self, path: str | Path) -> tuple[torch.nn.Module, dict[str, Any]]:
+        return brains.load(path, self.n_inputs, self.n_actions, self.spec.label,
+                           hidden=self.recipe.agent.hidden)
 
     def close(self) -> Path:
         """Log the last partial interval, save, and stop the collector."""
@@ -444,7 +440,7 @@ class _StopOnCtrlC:
 
 def _shared_gym_env(first_env: DrivingBatchEnv | None):
     """The Gymnasium env to evaluate in: the collector's own one for one-per-process backends."""
-    if first_env is not None and first_env.spec_.backend in ONE_PER_PROCESS:
+    if first_env is not None and first_env.spec_.declared.one_per_process:
         return first_env.envs[0]
     return None
 

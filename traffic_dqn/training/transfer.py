@@ -16,9 +16,10 @@ target's and its hidden layers by the brain's. A brain whose input or output siz
 the target's is refused (:class:`~traffic_dqn.training.brain.BrainError`).
 
 Heading input: the sand env's heading error points straight at the goal; the SUMO env's points,
-by default, at a waypoint on the road route (``heading_to="route"``). A brain from sand is
-therefore driven in SUMO with ``heading_to="goal"`` unless the recipe or ``--set
-env.heading_to=...`` says otherwise: the input then means what it meant when the brain learnt.
+by default, at a waypoint on the road route (``heading_to="route"``). A brain from a backend
+whose heading always points at the goal (sand, highway: no ``heading_choice``) is therefore
+driven in a backend with a choice (SUMO's ``heading_to``) with ``"goal"``, unless the recipe or
+``--set env.heading_to=...`` says otherwise: the input then means what it meant when it learnt.
 """
 
 from __future__ import annotations
@@ -29,22 +30,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from traffic_dqn.backends import BACKENDS, EnvSpec, get_backend, parse_env_table
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import DrivingConfig
 from traffic_dqn.io import atomic_write_text
-from traffic_dqn.training.agent import make_qnet
-from traffic_dqn.training.brain import check_brain_fits, load_brain, load_qnet_state
-from traffic_dqn.training.envs import BACKENDS, EnvSpec, parse_env_table
+from traffic_dqn.training.brain import brain_file, load
 from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
 from traffic_dqn.training.recipe import Recipe, load_recipe, recipe_from_dict, to_toml
 
 if TYPE_CHECKING:
     from traffic_dqn.sumo_env.sand_map import ScenarioSandMap
-
-#: the recipe a transfer to each backend trains with, unless ``--recipe`` names another
-DEFAULT_RECIPES = {"sumo": "sumo_grid_default", "highway": "highway_default",
-                   "sand": "task1_default"}
-
 
 def parse_target(text: str) -> tuple[str, str]:
     """``BACKEND:WORLD`` (``sumo:grid``, ``sand:task2``), or a bare SUMO scenario: a built-in
@@ -65,29 +60,26 @@ def short_label(label: str) -> str:
     return label
 
 
-def resolve_brain(path: str | os.PathLike) -> Path:
-    path = Path(path)
-    return path / "brain.pt" if path.is_dir() else path
-
-
 def transfer_recipe(brain: dict[str, Any], target: str, recipe: str | os.PathLike | None = None,
                     overrides: list[str] = (), seed: int | None = None,
                     ticks: int | None = None) -> Recipe:
     """The recipe that drives and trains ``brain`` in ``target`` (see the module docstring)."""
-    backend, world = parse_target(target)
-    base = load_recipe(recipe or DEFAULT_RECIPES[backend], list(overrides))
+    name, world = parse_target(target)
+    backend = get_backend(name)
+    base = load_recipe(recipe or backend.transfer_recipe, list(overrides))
     recipe_backend = parse_env_table(base.env).backend
-    if recipe_backend != backend:
+    if recipe_backend != name:
         raise ConfigError(
             f"recipe {base.name!r} trains on backend {recipe_backend!r}, but --to {target!r} is "
-            f"{backend!r}: give a recipe for {backend!r} (e.g. {DEFAULT_RECIPES[backend]})"
+            f"{name!r}: give a recipe for {name!r} (e.g. {backend.transfer_recipe})"
         )
     data = base.to_dict()
-    env = {k: v for k, v in data["env"].items() if k not in ("backend", BACKENDS[backend][1])}
+    env = {k: v for k, v in data["env"].items() if k not in ("backend", backend.world_key)}
     source = str(brain.get("env", "")).partition(":")[0]  # the backend it trained in
-    if backend == "sumo" and source == "sand" and "heading_to" not in env:
-        env["heading_to"] = "goal"
-    data["env"] = {"backend": backend, BACKENDS[backend][1]: world, **env}
+    choice = backend.heading_choice
+    if choice and choice not in env and source in BACKENDS and not BACKENDS[source].heading_choice:
+        env[choice] = "goal"  # the brain learnt from the straight line to the goal
+    data["env"] = {"backend": name, backend.world_key: world, **env}
     data["agent"] = {**data["agent"], "hidden": list(brain["hidden"])}
     if seed is not None:
         data["seed"] = seed
@@ -117,15 +109,12 @@ class ZeroShot:
 def zero_shot(brain_path: str | os.PathLike, recipe: Recipe, ticks: int = 5000,
               episodes: int = 1, seed: int = 0) -> ZeroShot:
     """Drive the brain greedily in the recipe's env; a brain of the wrong size is a BrainError."""
-    path = resolve_brain(brain_path)
-    brain = load_brain(path)
+    path = brain_file(brain_path)
     spec = parse_env_table(recipe.env).for_evaluation()  # [env.eval] keys apply, as in evaluate
     env = spec.make_gym()  # one env for the check and the drive (SUMO: one per process)
     try:
         n_inputs, n_actions = env.observation_space.shape[0], int(env.action_space.n)
-        check_brain_fits(brain, path, n_inputs, n_actions, spec.label)
-        qnet = make_qnet(brain["n_inputs"], brain["n_actions"], tuple(brain["hidden"]))
-        load_qnet_state(qnet, brain, path)
+        qnet, brain = load(path, n_inputs, n_actions, spec.label)
         result = greedy_rollout(qnet, spec, ticks=ticks, episodes=episodes, seed=seed, env=env)
     finally:
         env.close()
@@ -144,8 +133,8 @@ def write_origin(run_dir: str | os.PathLike, shot: ZeroShot) -> Path:
     data = {**shot.origin(), "target": shot.spec.label,
             "zero_shot": {"ticks": r.ticks, "goals_reached": r.goals_reached,
                           "ticks_on_obstacle": r.ticks_on_obstacle,
-                          "ticks_at_border": r.ticks_at_border, "collisions": r.contacts,
-                          "ticks_touching": r.collisions,
+                          "ticks_at_border": r.ticks_at_border, "collisions": r.collisions,
+                          "ticks_touching": r.ticks_touching,
                           "mean_reward": round(r.mean_reward, 6)}}
     path = Path(run_dir) / "origin.toml"
     path.parent.mkdir(parents=True, exist_ok=True)
