@@ -100,11 +100,13 @@ def test_bad_recipe_values_are_refused_before_any_folder(tmp_path, capsys, monke
     (["transfer", "BRAIN", "--to", "sand:task2", "--episodes", "0"], "--episodes: 0 is below 1"),
     (["transfer", "BRAIN", "--to", "sand:task2", "--finetune", "-1"], "--finetune: -1 is below 0"),
     (["app", "--ticks", "0"], "--ticks: 0 is below 1"),
+    (["compare", "RUN", "-o", "curves.csv"], "give a name ending in .png"),
 ])
 def test_bad_cli_values_are_refused_before_anything_runs(brain_path, tmp_path, capsys,
                                                          monkeypatch, argv, expected):
     monkeypatch.chdir(tmp_path)
-    argv = [str(brain_path) if a == "BRAIN" else a for a in argv]
+    names = {"BRAIN": str(brain_path), "RUN": str(brain_path.parent)}
+    argv = [names.get(a, a) for a in argv]
     assert expected in _refused(argv, capsys, tmp_path)
 
 
@@ -173,6 +175,7 @@ def test_validating_every_recipe_imports_no_torch():
     ("qnet", torch.zeros(3), "qnet must be a state dict (names -> tensors), got a tensor"),
     ("n_inputs", 5.0, "n_inputs must be a positive integer"),
     ("progress", [], "progress must be a table of counters"),
+    ("score_terms", ["x"], "score_terms must be a list of reward term indices"),
 ])
 def test_hand_made_brains_with_wrong_field_types_are_brain_errors(brain_path, tmp_path, capsys,
                                                                   field, value, expected):
@@ -204,6 +207,8 @@ def test_resume_with_other_hidden_layers_names_the_mismatch(brain_path, capsys):
 
 def test_progress_of_older_brains_reads_collisions_as_ticks_touching():
     assert Progress.from_brain({"tick": 5, "collisions": 2}).ticks_touching == 2
+    with pytest.raises(BrainError, match=r"unknown progress counters \['laps'\]"):
+        Progress.from_brain({"tick": 5, "laps": 2})
 
 
 def test_every_package_error_is_one_class():

@@ -68,7 +68,14 @@ _FIELD_TYPES = {
     "origin": (lambda v: v is None or isinstance(v, dict), "a table or None"),
     "loss": (lambda v: isinstance(v, dict), "a state dict"),
     "optimizer": (lambda v: isinstance(v, dict), "a state dict"),
-    "progress": (lambda v: isinstance(v, dict), "a table of counters"),
+    "progress": (lambda v: isinstance(v, dict) and all(
+        isinstance(n, int | float) and not isinstance(n, bool) for n in v.values()),
+        "a table of counters"),
+    "score_rewards": (lambda v: isinstance(v, list) and all(
+        isinstance(r, int | float) and not isinstance(r, bool) for r in v), "a list of rewards"),
+    "score_terms": (lambda v: isinstance(v, list) and all(
+        isinstance(t, int) and not isinstance(t, bool) and t >= 0 for t in v),
+        "a list of reward term indices"),
 }
 
 

@@ -88,6 +88,8 @@ def compare_runs(runs: list[Path], figure_path: Path) -> tuple[Path, Path]:
 
     if not runs:
         raise ConfigError("compare needs at least one run folder")
+    if Path(figure_path).suffix.lower() != ".png":  # the numbers go beside it as .csv
+        raise ConfigError(f"-o {figure_path}: the figure is a PNG, give a name ending in .png")
     data = curves(runs)
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.8), sharey=True)
     for ax, (x_key, x_label) in zip(axes, X_AXES, strict=True):

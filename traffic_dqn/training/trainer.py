@@ -118,10 +118,14 @@ class Progress:
     ticks_touching: int = 0  # ticks a car touched another vehicle (not distinct collisions)
 
     @classmethod
-    def from_brain(cls, saved: dict[str, Any]) -> Progress:
+    def from_brain(cls, saved: dict[str, Any], path: str | Path = "the brain") -> Progress:
         saved = dict(saved)
         if "collisions" in saved:  # the name in brains saved before ticks_touching
             saved["ticks_touching"] = saved.pop("collisions")
+        unknown = set(saved) - {f.name for f in dataclasses.fields(cls)}
+        if unknown:
+            raise brains.BrainError(f"{path} has unknown progress counters {sorted(unknown)}: "
+                                    f"was it saved by another program? Start a new run from it")
         return cls(**saved)
 
 
@@ -198,7 +202,7 @@ class Learner:
         self.collector = make_collector(recipe, spec, policy, self.env)
         self._batches = iter(self.collector)
         self._cars = recipe.collector.envs * recipe.collector.workers
-        self._obstacle_term = spec.declared.obstacle_index
+        self._obstacle_index = spec.declared.obstacle_index
         self._last = dict.fromkeys(("log", "eval", "save"), self.progress.tick)
         self._since_row = {"tick": self.progress.tick, "wall": self.progress.wall_seconds}
         self._losses: list[torch.Tensor] = []
@@ -225,7 +229,7 @@ class Learner:
         nxt = batch["next"]
         self.window.add(nxt["reward"].reshape(-1).numpy(), nxt["reward_term"].numpy())
         progress.goals_reached += int(nxt["goal_reached"].sum())
-        progress.ticks_on_obstacle += int((nxt["reward_term"] == self._obstacle_term).sum())
+        progress.ticks_on_obstacle += int((nxt["reward_term"] == self._obstacle_index).sum())
         progress.ticks_touching += int(nxt["collision"].sum())
         progress.sim_seconds += float(nxt["sim_seconds"].sum()) / self._cars
         if self.n_step_returns is None:
@@ -356,7 +360,7 @@ class Learner:
         self.qnet.load_state_dict(qnet.state_dict())
         self.loss_module.load_state_dict(brain["loss"])
         self.optimizer.load_state_dict(brain["optimizer"])
-        self.progress = Progress.from_brain(brain["progress"])
+        self.progress = Progress.from_brain(brain["progress"], path)
         self.window.add(np.asarray(brain["score_rewards"]), np.asarray(brain["score_terms"], int))
         self.origin = brain.get("origin")
         self.metrics.resume(self.progress.tick)
