@@ -282,3 +282,12 @@ def test_a_new_backend_trains_without_touching_a_training_file(tmp_path, monkeyp
     # the obstacle term is found by name, not by its place: sand ticks counted as on sand
     assert row["task/ticks_on_obstacle"] == round(row["reward/share_obstacle"] * 300) > 0
     assert EnvSpec("slow_sand", "task1", {}).label == "slow_sand:task1"
+
+
+def test_a_backend_whose_package_is_missing_is_one_clear_error(monkeypatch):
+    if "test/Ghost-v0" not in registry:
+        register(id="test/Ghost-v0", entry_point="no_such_package_here.env:GhostEnv")
+    monkeypatch.setitem(backends.BACKENDS, "ghost",
+                        Backend("ghost", "test/Ghost-v0", transfer_recipe="task1_default"))
+    with pytest.raises(ConfigError, match="backend 'ghost' cannot be used here.*no_such_package"):
+        load_recipe("task1_faithful", ["env.backend=ghost"])

@@ -55,7 +55,12 @@ class Backend:
     @functools.cached_property
     def env_class(self) -> type[DrivingEnv]:
         entry = gym.spec(self.gym_id).entry_point  # "module:Class", or the class itself
-        return load_env_creator(entry) if isinstance(entry, str) else entry
+        if not isinstance(entry, str):
+            return entry
+        try:
+            return load_env_creator(entry)
+        except ModuleNotFoundError as err:  # an optional dependency (highway-env) is missing
+            raise ConfigError(f"backend {self.name!r} cannot be used here: {err}") from None
 
     @property
     def world_key(self) -> str:
@@ -108,7 +113,7 @@ def get_backend(name: str) -> Backend:
 
 @dataclasses.dataclass(frozen=True)
 class EnvSpec:
-    """Which backend and world, and the env's own keyword arguments (checked by the env).
+    """Which backend and world, and the env's own keyword arguments.
 
     ``eval_kwargs`` override ``kwargs`` for greedy evaluations (``[env.eval]`` in a recipe), so a
     recipe can train with random starts and short episodes and still be judged on the task.

@@ -1,14 +1,16 @@
 """Training recipes: one TOML file per experiment, grouped by component.
 
 A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``) and one table per
-component. Every key is checked: an unknown one is an error that lists the valid ones. ``--set
-section.key=value`` overrides are parsed as TOML values and checked the same way.
+component. Every key is checked: an unknown one is an error that lists the valid ones, and a
+number outside the range written beside its key (``ranged(...)`` below) is an error naming the
+key and the range, all before any run folder is made or env built. ``--set section.key=value``
+overrides are parsed as TOML values and checked the same way.
 
 ===========  ===============================================================================
 table        what it configures
 ===========  ===============================================================================
 env          ``backend`` (sand, sumo, highway), the world (``map`` or ``scenario``) and the
-             env's own keys (checked by the env when it is built)
+             env's own keys (checked against the backend's config classes when read)
 agent        the Q-network's hidden layers and the exploration rule
 collector    cars per process (``envs``), worker processes, ticks per collected batch
 buffer       replay memory size, batch size, when learning starts, prioritised sampling
