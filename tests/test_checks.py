@@ -172,6 +172,8 @@ def test_validating_every_recipe_imports_no_torch():
     ("tick", "abc", "tick must be a tick count >= 0"),
     ("hidden", [-3], "hidden must be a list of positive layer sizes"),
     ("recipe", 5, "recipe must be a recipe table"),
+    ("recipe", {"name": "x"}, "recipe must be a recipe table with an [env] table"),
+    ("origin", {"env": 3}, "origin must be a table (its env a label) or None"),
     ("qnet", torch.zeros(3), "qnet must be a state dict (names -> tensors), got a tensor"),
     ("n_inputs", 5.0, "n_inputs must be a positive integer"),
     ("progress", [], "progress must be a table of counters"),

@@ -63,9 +63,11 @@ _FIELD_TYPES = {
     "n_actions": (_positive_int, "a positive integer"),
     "tick": (lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 0,
              "a tick count >= 0"),
-    "recipe": (lambda v: isinstance(v, dict), "a recipe table"),
+    "recipe": (lambda v: isinstance(v, dict) and isinstance(v.get("env"), dict),
+               "a recipe table with an [env] table"),
     "env": (lambda v: isinstance(v, str), "an env label such as sand:task1"),
-    "origin": (lambda v: v is None or isinstance(v, dict), "a table or None"),
+    "origin": (lambda v: v is None or (isinstance(v, dict) and isinstance(v.get("env", ""), str)),
+               "a table (its env a label) or None"),
     "loss": (lambda v: isinstance(v, dict), "a state dict"),
     "optimizer": (lambda v: isinstance(v, dict), "a state dict"),
     "progress": (lambda v: isinstance(v, dict) and all(
