@@ -52,7 +52,7 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
     from stable_baselines3 import DQN
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from traffic_dqn.training.envs import parse_env_table
+    from traffic_dqn.backends import parse_env_table
     from traffic_dqn.training.evaluate import greedy_rollout
     from traffic_dqn.training.recipe import load_recipe
 

@@ -21,8 +21,9 @@ import torch
 
 
 def car_ticks_per_second(recipe, batches: int) -> float:
+    from traffic_dqn.backends import parse_env_table
     from traffic_dqn.training.agent import make_actor, make_exploring_policy, make_qnet
-    from traffic_dqn.training.envs import DrivingBatchEnv, parse_env_table
+    from traffic_dqn.training.envs import DrivingBatchEnv
     from traffic_dqn.training.trainer import make_collector
 
     spec = parse_env_table(recipe.env)

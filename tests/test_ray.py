@@ -184,9 +184,10 @@ def test_a_killed_ray_worker_is_retried_and_the_sweep_finishes(cluster, local_ru
 
 def test_ray_collector_actors_drive_with_the_weights_pushed_after_each_batch(cluster,
                                                                             monkeypatch):
+    from traffic_dqn.backends import parse_env_table
     from traffic_dqn.training.agent import make_actor, make_exploring_policy, make_qnet
     from traffic_dqn.training.distributed import make_ray_collector
-    from traffic_dqn.training.envs import DrivingBatchEnv, parse_env_table
+    from traffic_dqn.training.envs import DrivingBatchEnv
     from traffic_dqn.training.recipe import load_recipe
 
     monkeypatch.setenv("RAY_ADDRESS", cluster)

@@ -19,9 +19,10 @@ import numpy as np
 
 from traffic_dqn.app import session
 from traffic_dqn.app.saving import BackgroundSave
+from traffic_dqn.backends import parse_env_table
 from traffic_dqn.config import ConfigError
 from traffic_dqn.sand_env import maps
-from traffic_dqn.training.brain import BrainError, check_brain_fits, load_brain
+from traffic_dqn.training.brain import BrainError, load
 from traffic_dqn.training.recipe import Recipe
 from traffic_dqn.training.trainer import Learner
 
@@ -56,14 +57,17 @@ class ScoreCurve:
 
 def read_brain(path: str | os.PathLike, recipe: Recipe,
                learner: Learner | None = None) -> dict[str, Any]:
-    """The brain at ``path``, checked against the recipe's hidden layers and, given the
-    ``learner``, its input and output sizes: the app's one door to reading a brain file."""
-    brain = load_brain(path)
-    if learner is not None:
-        check_brain_fits(brain, path, learner.n_inputs, learner.n_actions, learner.spec.label)
-    if tuple(brain["hidden"]) != tuple(recipe.agent.hidden):
-        raise BrainError(f"{path} has hidden layers {list(brain['hidden'])}, the recipe "
-                         f"{list(recipe.agent.hidden)}: set agent.hidden to match")
+    """The brain at ``path``, checked against the recipe's hidden layers and the input and
+    output sizes of the env it drives (the ``learner``'s, or the recipe's before the learner
+    exists): the app's one door to reading a brain file."""
+    if learner is None:
+        spec = parse_env_table(recipe.env)
+        env = spec.make_gym()
+        sizes = env.observation_space.shape[0], int(env.action_space.n), spec.label
+        env.close()
+    else:
+        sizes = learner.n_inputs, learner.n_actions, learner.spec.label
+    _, brain = load(path, *sizes, hidden=recipe.agent.hidden)
     return brain
 
 

@@ -286,6 +286,9 @@ class HighwayEnv(DrivingEnv):
     """The driving task on a highway-env scenario; see the module docstring."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 15}
+    world_key = "scenario"
+    config_class = HighwayConfig
+    reports_collisions = True
 
     def __init__(
         self, scenario: str = "highway", render_mode: str | None = None, **config: Any

@@ -87,6 +87,9 @@ class SandEnv(DrivingEnv):
 
     #: each overrides the SandConfig field of its name for one episode
     reset_options = ("random_start", "random_goals")
+    world_key = "map"
+    config_class = SandConfig
+    seconds_per_tick = 1 / 60  # the original's clock
 
     def __init__(
         self,

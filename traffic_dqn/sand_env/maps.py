@@ -53,6 +53,7 @@ import numpy as np
 from PIL import Image
 
 from traffic_dqn.config import read_toml
+from traffic_dqn.errors import TrafficDqnError
 from traffic_dqn.io import atomic_path
 
 __all__ = [
@@ -67,7 +68,7 @@ __all__ = [
 ]
 
 
-class MapError(ValueError):
+class MapError(TrafficDqnError, ValueError):
     """A map source that cannot be used; the message names the file, the problem and the fix."""
 
 

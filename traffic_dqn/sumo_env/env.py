@@ -102,6 +102,11 @@ class SumoEnv(DrivingEnv):
 
     reset_options = ("random_start",)
     ego = EGO  # the car's vehicle id in SUMO
+    world_key = "scenario"
+    config_class = SumoConfig
+    one_per_process = True  # libsumo: one simulation per process
+    reports_collisions = True
+    heading_choice = "heading_to"
 
     def __init__(
         self,

@@ -54,6 +54,7 @@ import csv
 import io
 import itertools
 import json
+import re
 import shutil
 import signal
 import statistics
@@ -63,7 +64,7 @@ import time
 import traceback
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from pathlib import Path
+from pathlib import Path, PurePath
 from typing import Any
 
 from traffic_dqn.config import ConfigError, from_dict, read_toml
@@ -165,6 +166,13 @@ def _value_text(value: Any) -> str:
     return to_toml({"v": value}).split("=", 1)[1].strip()
 
 
+def _name_part(value: Any) -> str:
+    """A grid value as part of a run folder's name: a path by its file name, no separators."""
+    text = _value_text(value).strip('"')
+    return re.sub(r"[^\w.+-]+", "-", PurePath(text).name if "/" in text or "\\" in text
+                  else text)
+
+
 def plan(study: Study) -> list[RunTask]:
     """Every run of the study, each recipe and grid point checked as a recipe first."""
     from traffic_dqn.training.recipe import load_recipe, resolve_recipe_path
@@ -176,7 +184,7 @@ def plan(study: Study) -> list[RunTask]:
         stem = resolve_recipe_path(recipe).stem
         for point in points:
             grid_sets = [f"{key}={_value_text(value)}" for key, value in point.items()]
-            suffix = "".join(f"_{key.split('.')[-1]}{_value_text(value).strip(chr(34))}"
+            suffix = "".join(f"_{key.split('.')[-1]}{_name_part(value)}"
                              for key, value in point.items())
             # the recipe's name tells grid points apart in compare's figure
             overrides = (*study.set, *grid_sets, f"name={stem}{suffix}")
