@@ -2,10 +2,12 @@
 
 from collections import deque
 
+import gymnasium as gym
 import numpy as np
 import pytest
 from PIL import Image
 
+import traffic_dqn  # noqa: F401 - registers the envs
 from traffic_dqn.sand_env.maps import (
     BRUSH,
     BUILTIN_MAPS,
@@ -311,7 +313,8 @@ def test_corrupt_npy(tmp_path):
         (np.zeros((800, 600, 3), dtype=np.uint8), "3 dimensions"),
         (np.zeros((600, 800), dtype=np.uint8), "transposed"),
         (np.zeros((10, 10), dtype=np.uint8), "(10, 10)"),
-        (np.zeros((800, 600), dtype=np.float32), "float32"),
+        (np.full((800, 600), 0.5, dtype=np.float32), "0.0 and 1.0"),
+        (np.zeros((800, 600), dtype=np.complex64), "complex64"),
         (np.full((800, 600), 2, dtype=np.uint8), "0 and 1"),
     ],
 )
@@ -319,6 +322,42 @@ def test_bad_npy_arrays(tmp_path, array, fragment):
     path = tmp_path / "bad.npy"
     np.save(path, array)
     assert_map_error(path, fragment)
+
+
+def test_float_npy_of_zeros_and_ones_loads(tmp_path):
+    """The original program's own ``sand`` is a float64 array of 0.0 and 1.0."""
+    sand = np.zeros((800, 600))
+    sand[100:120, 200:220] = 1.0
+    np.save(tmp_path / "original.npy", sand)
+    loaded = load_map(tmp_path / "original.npy")
+    assert loaded.dtype == np.uint8 and loaded.sum() == 400 and loaded[110, 210] == 1
+
+
+@pytest.mark.parametrize(
+    ("values", "fragment"),
+    [(np.nan, "nan"), (7, "[7]"), (-1, "[-1]"), (0.5, "0.0 and 1.0")],
+)
+def test_map_arrays_are_checked_as_npy_files(values, fragment):
+    sand = np.zeros((800, 600), dtype=np.asarray(values).dtype)
+    sand[5, 5] = values
+    with pytest.raises(MapError, match="map array") as caught:
+        gym.make("traffic_dqn/Sand-v0", map=sand)
+    assert fragment in str(caught.value)
+
+
+@pytest.mark.parametrize("source", [None, 3, 2.5, b"task1", [[0, 1], [1, 0]]])
+def test_a_map_that_is_no_source_is_a_map_error(source):
+    with pytest.raises(MapError, match="not a map source.*numpy array"):
+        gym.make("traffic_dqn/Sand-v0", map=source)
+
+
+def test_float_map_array_of_zeros_and_ones_drives():
+    sand = np.zeros((200, 100))
+    sand[:, :10] = 1.0
+    env = gym.make("traffic_dqn/Sand-v0", map=sand)
+    env.reset(seed=0)
+    assert env.unwrapped.sand.dtype == np.uint8 and env.unwrapped.sand.sum() == 2000
+    assert sand.sum() == 2000  # the caller's array is not changed
 
 
 def test_pickled_npy_is_refused(tmp_path):
@@ -378,7 +417,7 @@ def test_save_with_unknown_suffix(tmp_path):
     "bad",
     [
         np.full((8, 6), 3, dtype=np.uint8),
-        np.zeros((8, 6), dtype=float),
+        np.full((8, 6), 0.5),
         np.zeros(8, dtype=np.uint8),
     ],
 )

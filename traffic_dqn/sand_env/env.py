@@ -117,8 +117,8 @@ class SandEnv(DrivingEnv):
         self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
         self.map_name = map if isinstance(map, str) else "custom"
         self._renderer = None
-        # a map file is read at its own size; a built-in map is 800 x 600
-        self.set_map(maps.load_map(map, None, None) if not isinstance(map, np.ndarray) else map)
+        # a map file or array is read at its own size; a built-in map is 800 x 600
+        self.set_map(maps.load_map(map, None, None))
         super().__init__()
 
     # --- the map -----------------------------------------------------------------------------

@@ -34,8 +34,11 @@ Map sources accepted by :func:`load_map`
       (black-ish); anything else is sand. :func:`save_map` writes sand as green (64, 255, 64),
       the colour of the original's strokes, and road as black, so that save -> load gives back
       the same array.
-    * ``.npy`` -- a 2-D array of shape ``(width, height)`` (indexed ``[x, y]``, y up) with bool or
-      integer dtype and only the values 0 and 1.
+    * ``.npy`` -- a 2-D array of shape ``(width, height)`` (indexed ``[x, y]``, y up) holding only
+      the values 0 and 1, of bool, integer or float dtype (the original program's own ``sand``
+      is float64).
+    * a ``numpy.ndarray`` (the Python API: ``gym.make("traffic_dqn/Sand-v0", map=array)``),
+      checked exactly as a ``.npy`` file.
 
 Every problem with a map source raises :class:`MapError`, whose message names the file, what is
 wrong and how to fix it.
@@ -84,6 +87,8 @@ SAND_RGB = (64, 255, 64)
 ROAD_RGB = (0, 0, 0)
 
 MAP_SUFFIXES = (".png", ".npy", ".toml")
+ARRAY_SOURCE = "the map array"
+"""How messages name a map given as a numpy array (it has no file name)."""
 SOURCE_KEYS = ("width", "height", "brush", "stroke")
 STROKE_KEYS = ("points", "brush")
 
@@ -142,18 +147,27 @@ def builtin_map(name: str, width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEI
 
 
 def load_map(
-    spec: str | os.PathLike[str],
+    spec: str | os.PathLike[str] | np.ndarray,
     width: int | None = DEFAULT_WIDTH,
     height: int | None = DEFAULT_HEIGHT,
 ) -> np.ndarray:
-    """Load a map from a built-in name or a ``.png``, ``.npy`` or stroke-source ``.toml`` file.
+    """Load a map from a built-in name, a ``.png``, ``.npy`` or stroke-source ``.toml`` file, or
+    a numpy array.
 
     Returns a new ``uint8`` array of shape ``(width, height)``; raises :class:`MapError` for any
-    unusable source. ``width = height = None`` takes a ``.png`` or ``.npy`` file at its own size
-    (a stroke source or a built-in map is then drawn at 800 x 600).
+    unusable source. ``width = height = None`` takes a ``.png`` or ``.npy`` file (or an array)
+    at its own size (a stroke source or a built-in map is then drawn at 800 x 600).
     """
     if (width is None) != (height is None):
         raise ValueError("give both width and height, or neither (None: the source's own size)")
+    if isinstance(spec, np.ndarray):
+        return _checked_sand(spec, ARRAY_SOURCE, width, height)
+    if not isinstance(spec, str | os.PathLike):
+        raise MapError(
+            f"map {spec!r} ({type(spec).__name__}) is not a map source; give a built-in map name "
+            f"({', '.join(BUILTIN_MAPS)}), the path of a {', '.join(MAP_SUFFIXES)} file, or a "
+            "2-D numpy array of 0 (road) and 1 (sand) indexed [x, y]"
+        )
     if isinstance(spec, str) and spec in BUILTIN_MAPS:
         return builtin_map(spec, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
     path = Path(spec)
@@ -228,15 +242,22 @@ def _load_npy(path: Path, width: int | None, height: int | None) -> np.ndarray:
         raise MapError(
             f"{path}: not a readable .npy array ({error}); write it with numpy.save"
         ) from None
+    return _checked_sand(array, path, width, height)
+
+
+def _checked_sand(
+    array: np.ndarray, source: Path | str, width: int | None, height: int | None
+) -> np.ndarray:
     expected = None if width is None else (width, height)
-    _check_sand_values(array, path, expected_shape=expected)
+    _check_sand_values(array, source, expected_shape=expected)
     return array.astype(np.uint8)
 
 
 def _check_sand_values(
-    array: np.ndarray, path: Path, expected_shape: tuple[int, int] | None
+    array: np.ndarray, path: Path | str, expected_shape: tuple[int, int] | None
 ) -> None:
-    """Raise MapError unless ``array`` is a 2-D 0/1 array of bool or integer dtype (and shape)."""
+    """Raise MapError unless ``array`` is a 2-D 0/1 array of bool, integer or float dtype (and
+    shape)."""
     if array.ndim != 2:
         raise MapError(
             f"{path}: map array has {array.ndim} dimensions, shape {array.shape}; "
@@ -252,15 +273,16 @@ def _check_sand_values(
             f"{path}: map array has shape {array.shape}, expected (width, height) = "
             f"{expected_shape}{hint}"
         )
-    if array.dtype.kind not in "biu":
+    if array.dtype.kind not in "biuf":
         raise MapError(
             f"{path}: map array has dtype {array.dtype}; use bool or an integer dtype (uint8)"
         )
-    if array.size and not np.isin(array, (0, 1)).all():
+    if array.size and not np.isin(array, (0, 1)).all():  # NaN is neither
         unexpected = np.unique(array[~np.isin(array, (0, 1))])[:5].tolist()
+        dtype = " (a float array may hold only 0.0 and 1.0)" if array.dtype.kind == "f" else ""
         raise MapError(
-            f"{path}: map array holds values other than 0 and 1 (for example {unexpected}); "
-            "use 1 for sand and 0 for road"
+            f"{path}: map array holds values other than 0 and 1 (for example {unexpected})"
+            f"{dtype}; use 1 for sand and 0 for road"
         )
 
 
