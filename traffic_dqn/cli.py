@@ -8,17 +8,24 @@
     traffic-dqn sand-map SCENARIO -o FILE.png [--recipe-out FILE.toml]
     traffic-dqn recipes
 
-Every user mistake (a typo in a recipe, a missing map, a corrupt brain) ends with one line saying
-what is wrong and how to fix it, and exit status 2.
+Every user mistake (a typo in a recipe, a missing map, a corrupt brain) and every file that cannot
+be written (a full or read-only disk, a path that is a file) ends with one line saying what is
+wrong and how to fix it, and exit status 2. SIGINT (Ctrl-C) and SIGTERM: see
+:mod:`traffic_dqn.training.stopping` (a run saves and exits 0; before it starts, one line and
+exit status 130 or 143).
 """
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
 from traffic_dqn.config import ConfigError
+from traffic_dqn.io import os_error_message
+from traffic_dqn.training.run_folder import is_in_use
+from traffic_dqn.training.stopping import install_stop_signals, uninstall_stop_signals
 
 RUNS_DIR = Path("runs")
 
@@ -34,9 +41,11 @@ def _user_errors() -> tuple[type[Exception], ...]:
 
 
 def _free_run_dir(runs_dir: Path, name: str) -> Path:
-    """``runs/NAME``, or ``runs/NAME-2``, ``-3``... so a new run never overwrites an old one."""
+    """``runs/NAME``, or ``runs/NAME-2``, ``-3``... so a new run never overwrites an old one
+    (nor joins one that is starting)."""
     candidate, n = runs_dir / name, 1
-    while (candidate / "brain.pt").exists() or (candidate / "config.toml").exists():
+    while ((candidate / "brain.pt").exists() or (candidate / "config.toml").exists()
+           or is_in_use(candidate)):
         n += 1
         candidate = runs_dir / f"{name}-{n}"
     return candidate
@@ -258,12 +267,28 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    stop = install_stop_signals()  # first: a Ctrl-C while torch imports is one line too
     try:
-        return args.func(args)
-    except _user_errors() as err:
-        print(f"traffic-dqn {args.command}: error: {err}", file=sys.stderr)
-        return 2
+        args = build_parser().parse_args(argv)
+        try:
+            return args.func(args)
+        except KeyboardInterrupt:  # before _user_errors(), which imports torch
+            return _interrupted(args.command, stop.raised or signal.SIGINT)
+        except _user_errors() as err:
+            print(f"traffic-dqn {args.command}: error: {err}", file=sys.stderr)
+            return 2
+        except OSError as err:
+            print(f"traffic-dqn {args.command}: error: {os_error_message(err)}", file=sys.stderr)
+            return 2
+    finally:
+        uninstall_stop_signals()
+
+
+def _interrupted(command: str, signum: signal.Signals) -> int:
+    print(f"traffic-dqn {command}: interrupted by {signum.name} before training started "
+          "(nothing to save)" if command == "train" else
+          f"traffic-dqn {command}: interrupted by {signum.name}", file=sys.stderr)
+    return 128 + signum
 
 
 if __name__ == "__main__":

@@ -1,9 +1,18 @@
-"""Atomic file writes: a reader sees the old file or the new one, never half of either."""
+"""Atomic file writes: a reader sees the old file or the new one, never half of either.
+
+The temporary file of a write to ``DIR/NAME.SUFFIX`` is ``DIR/.NAME.XXXXXXXX.tmp.SUFFIX`` (eight
+random characters from ``tempfile``); a process killed mid-write leaves it behind, and
+:func:`remove_stale_temp_files` clears such files from a folder nobody else is writing to.
+An :class:`OSError` while writing names the file that was meant to be written, not its temporary
+file; :func:`os_error_message` turns one into a line for the user.
+"""
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
+import re
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -35,8 +44,50 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
             os.fsync(written.fileno())
         tmp_path.chmod(0o666 & ~_umask())  # mkstemp makes it private (0600)
         os.replace(tmp_path, path)
+    except OSError as error:
+        if error.filename not in (None, str(tmp_path)):
+            raise
+        # a full disk shows up on the temporary file (or on no file at all): name the real one
+        raise OSError(error.errno, error.strerror or str(error), str(path)) from error
     finally:
         tmp_path.unlink(missing_ok=True)
+
+
+_TEMP_NAME = re.compile(r"\..+\.[a-z0-9_]{8}\.tmp(\.[^.]+)?")
+
+
+def remove_stale_temp_files(folder: str | os.PathLike) -> list[Path]:
+    """Delete the temporary files that interrupted :func:`atomic_path` writes left in ``folder``.
+
+    Only call it while no other process writes there (the run folder's lock): a live write's
+    temporary file has the same name. Returns the files removed.
+    """
+    stale = [p for p in Path(folder).iterdir() if _TEMP_NAME.fullmatch(p.name) and p.is_file()]
+    for path in stale:
+        path.unlink(missing_ok=True)
+    return stale
+
+
+_OS_ERROR_FIXES = {
+    errno.ENOSPC: "free some space; the files saved before are intact",
+    errno.EDQUOT: "free some space; the files saved before are intact",
+    errno.EROFS: "the file system is read-only: choose a writable folder (--runs-dir)",
+    errno.EACCES: "no permission to write there: choose a folder you may write to",
+    errno.EPERM: "no permission to write there: choose a folder you may write to",
+    errno.EEXIST: "it is a file, not a folder: choose another name (--name)",
+    errno.ENOTDIR: "part of that path is a file, not a folder: choose another --runs-dir",
+    errno.ENOENT: "no folder can be made there (a missing parent, or a special file system "
+    "such as /proc): choose another --runs-dir",
+}
+
+
+def os_error_message(error: OSError) -> str:
+    """One line for the user: the path, the cause (with its errno name) and the fix."""
+    cause = error.strerror or str(error)
+    name = errno.errorcode.get(error.errno or 0)
+    fix = _OS_ERROR_FIXES.get(error.errno or 0)
+    return (f"{error.filename or 'a file'}: {cause}" + (f" ({name})" if name else "")
+            + (f"; {fix}" if fix else ""))
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:

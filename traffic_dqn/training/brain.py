@@ -7,6 +7,7 @@ brain whose input or output size does not fit the env, is one clear :class:`Brai
 
 from __future__ import annotations
 
+import io
 import os
 from pathlib import Path
 from typing import Any
@@ -27,8 +28,12 @@ class BrainError(ValueError):
 def save_brain(path: str | os.PathLike, brain: dict[str, Any]) -> Path:
     """Write ``brain`` atomically: a crash mid-save leaves the previous file intact."""
     brain = {"format": BRAIN_FORMAT, "version": BRAIN_VERSION, **brain}
+    # serialised in memory first: torch.save on a full disk raises a RuntimeError with no errno,
+    # a plain write raises OSError(ENOSPC) naming the file
+    data = io.BytesIO()
+    torch.save(brain, data)
     with atomic_path(path) as tmp:
-        torch.save(brain, tmp)
+        tmp.write_bytes(data.getbuffer())
     return Path(path)
 
 

@@ -12,8 +12,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 import random
-import signal
-import threading
 import time
 import warnings
 from collections.abc import Callable
@@ -59,6 +57,8 @@ from traffic_dqn.training.metrics import (
     plot_reward_curve,
 )
 from traffic_dqn.training.recipe import BufferConfig, Recipe, recipe_from_dict, to_toml
+from traffic_dqn.training.run_folder import RunFolder
+from traffic_dqn.training.stopping import blocked_in_new_processes, stop_between_steps
 
 # TorchRL logs each storage it initialises at INFO level on stdout: noise in a progress bar.
 logging.getLogger("torchrl").setLevel(logging.WARNING)
@@ -111,9 +111,10 @@ def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatc
     factories = [
         EnvFactory(spec, cfg.envs, recipe.seed + 1000 * w) for w in range(cfg.workers)
     ]
-    return MultiSyncCollector(
-        factories, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1
-    )
+    with blocked_in_new_processes():  # a terminal's Ctrl-C reaches the workers too: ours to stop
+        return MultiSyncCollector(
+            factories, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1
+        )
 
 
 @dataclasses.dataclass
@@ -260,15 +261,15 @@ class Learner:
                 self.collector.update_policy_weights_()
         progress.wall_seconds += time.perf_counter() - started
 
-        # --- log, evaluate, save -------------------------------------------------------------
+        # --- log, evaluate, save: on a grid of ticks, which a resumed run keeps to ------------
         logger, last = recipe.logger, self._last
-        if progress.tick - last["log"] >= logger.log_every:
+        if _crossed(last["log"], progress.tick, logger.log_every):
             last["log"] = progress.tick
             self.log_row()
-        if logger.eval_every and progress.tick - last["eval"] >= logger.eval_every:
+        if logger.eval_every and _crossed(last["eval"], progress.tick, logger.eval_every):
             last["eval"] = progress.tick
             self.evaluate()
-        if progress.tick - last["save"] >= logger.save_every:
+        if _crossed(last["save"], progress.tick, logger.save_every):
             last["save"] = progress.tick
             self.save()
 
@@ -371,13 +372,15 @@ class Learner:
         self.evals.resume(self.progress.tick)
 
     def close(self) -> Path:
-        """Log the last partial interval, save, and stop the collector."""
-        last_row = self.metrics.rows[-1]["tick"] if self.metrics.rows else 0
-        if self.progress.tick > last_row:
-            self.log_row()
-        path = self.save()
-        self.collector.shutdown()
-        return path
+        """Log the last partial interval, save, and stop the collector (even if saving fails:
+        its worker processes would keep this one from exiting)."""
+        try:
+            last_row = self.metrics.rows[-1]["tick"] if self.metrics.rows else 0
+            if self.progress.tick > last_row:
+                self.log_row()
+            return self.save()
+        finally:
+            self.collector.shutdown()
 
 
 def train(
@@ -390,56 +393,36 @@ def train(
 ) -> Path:
     """Train ``recipe`` into ``run_dir`` (see :class:`Learner`); returns the brain's path.
 
-    Ctrl-C stops it after the current step, saving the brain and the logs; a second Ctrl-C
-    stops at once.
+    The run holds the folder's lock throughout (:class:`.run_folder.RunFolder`). Ctrl-C or
+    SIGTERM stops it after the current step, saving the brain and the logs; further signals do
+    not interrupt the saving (:mod:`traffic_dqn.training.stopping`).
     """
-    learner = Learner(recipe, run_dir, resume, on_eval, origin, init_brain)
-    bar = _progress_bar(recipe, learner.progress.tick)
-    interrupted = _StopOnCtrlC()
-    try:
-        with interrupted:
-            while not learner.done and not interrupted.requested:
-                learner.step()
-                bar.update(learner.progress.tick - bar.n)
-                if learner.metrics.rows:
-                    row = learner.metrics.rows[-1]
-                    bar.set_postfix(score=f"{row['reward/score']:+.3f}",
-                                    goals=int(row["task/goals_reached"]),
-                                    tps=f"{row['time/ticks_per_second']:,.0f}", refresh=False)
-        if interrupted.requested:
-            bar.write(f"interrupted at tick {learner.progress.tick:,}: "
-                      f"saving {learner.brain_path}")
-    finally:
-        bar.close()
-        learner.close()
+    with RunFolder(run_dir):
+        learner = Learner(recipe, run_dir, resume, on_eval, origin, init_brain)
+        bar = _progress_bar(recipe, learner.progress.tick)
+        with stop_between_steps() as stop:
+            try:
+                while not learner.done and stop.requested is None:
+                    learner.step()
+                    bar.update(learner.progress.tick - bar.n)
+                    if learner.metrics.rows:
+                        row = learner.metrics.rows[-1]
+                        bar.set_postfix(score=f"{row['reward/score']:+.3f}",
+                                        goals=int(row["task/goals_reached"]),
+                                        tps=f"{row['time/ticks_per_second']:,.0f}",
+                                        refresh=False)
+                if stop.requested is not None:
+                    bar.write(f"{stop.requested}: interrupted at tick "
+                              f"{learner.progress.tick:,}: saving {learner.brain_path}")
+            finally:
+                bar.close()
+                learner.close()
     return learner.brain_path
 
 
-class _StopOnCtrlC:
-    """Turn the first Ctrl-C into a request to stop after the current step.
-
-    A KeyboardInterrupt in the middle of a gradient step can leave TorchRL's loss module with
-    swapped parameters; stopping between steps saves a consistent brain. A second Ctrl-C
-    interrupts at once.
-    """
-
-    def __init__(self) -> None:
-        self.requested = False
-        self._previous = None
-
-    def _handle(self, signum, frame) -> None:
-        if self.requested:
-            raise KeyboardInterrupt
-        self.requested = True
-
-    def __enter__(self) -> _StopOnCtrlC:
-        if threading.current_thread() is threading.main_thread():
-            self._previous = signal.signal(signal.SIGINT, self._handle)
-        return self
-
-    def __exit__(self, *exc) -> None:
-        if self._previous is not None:
-            signal.signal(signal.SIGINT, self._previous)
+def _crossed(previous_tick: int, tick: int, every: int) -> bool:
+    """Whether a multiple of ``every`` lies in (previous_tick, tick]."""
+    return tick // every > previous_tick // every
 
 
 def _shared_gym_env(first_env: DrivingBatchEnv | None):
