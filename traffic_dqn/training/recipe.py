@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import importlib.resources
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,7 +30,17 @@ from typing import Any, Literal
 
 from traffic_dqn.config import ConfigError, from_dict, read_toml, to_dict, unknown_key_message
 
-RECIPE_DIR = Path(__file__).resolve().parents[2] / "train"
+
+def _recipe_dir() -> Path:
+    """The installed package ``traffic_dqn.recipes`` (the repository's ``train/``), else the
+    checkout's ``train/`` (running from source without ``pip install``)."""
+    try:
+        return Path(str(importlib.resources.files("traffic_dqn.recipes")))
+    except ModuleNotFoundError:
+        return Path(__file__).resolve().parents[2] / "train"
+
+
+RECIPE_DIR = _recipe_dir()
 
 
 @dataclass(frozen=True)
