@@ -22,13 +22,28 @@ QUIET = ["--set", "logger.progress=false"]
 ENV = {**os.environ, "SDL_VIDEODRIVER": "dummy"}
 
 
+STARTED: list[subprocess.Popen] = []
+
+
+@pytest.fixture(autouse=True)
+def _no_process_left():
+    yield
+    while STARTED:  # a failed test must not leave a training process behind
+        proc = STARTED.pop()
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+
+
 def start_training(runs_dir: Path, *args: str, recipe: str = "task1_faithful",
                    new_session: bool = False) -> subprocess.Popen:
-    return subprocess.Popen(
+    proc = subprocess.Popen(
         [sys.executable, "-m", "traffic_dqn.cli", "train", recipe, *QUIET,
          "--runs-dir", str(runs_dir), "--name", "r", *args],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV,
         start_new_session=new_session)
+    STARTED.append(proc)
+    return proc
 
 
 def wait_for(condition, proc: subprocess.Popen, timeout: float = 240) -> None:
@@ -37,6 +52,19 @@ def wait_for(condition, proc: subprocess.Popen, timeout: float = 240) -> None:
         assert proc.poll() is None, proc.communicate()
         assert time.monotonic() < deadline, "timed out"
         time.sleep(0.05)
+
+
+def group_ends(group: int, timeout: float = 20) -> bool:
+    """Whether every process of the group ends within ``timeout`` s (the resource tracker
+    leaves a moment after the run)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            os.killpg(group, 0)
+        except ProcessLookupError:
+            return True
+        time.sleep(0.2)
+    return False
 
 
 def stray_files(folder: Path) -> list[str]:
@@ -66,11 +94,14 @@ def test_a_second_ctrl_c_while_saving_loses_nothing(tmp_path):
     assert stray_files(run) == []
 
 
-def test_sigterm_saves_and_exits_like_ctrl_c(tmp_path):
+def test_sigterm_saves_and_exits_like_ctrl_c(tmp_path, capsys):
     proc = start_training(tmp_path, "--set", "total_ticks=10000000",
                           "--set", "logger.save_every=50")
     run = tmp_path / "r"
     wait_for(lambda: (run / "brain.pt").exists(), proc)
+    # meanwhile a second writer, here a resume of the live run, is refused
+    assert main(["train", str(run), "--resume", *QUIET]) == 2
+    assert "in use by another traffic-dqn run" in one_error_line(capsys.readouterr().err)
     proc.send_signal(signal.SIGTERM)
     out, err = proc.communicate(timeout=240)
     assert proc.returncode == 0 and "Traceback" not in err, err
@@ -104,9 +135,7 @@ def test_a_terminal_ctrl_c_on_sumo_workers_saves_and_exits(tmp_path):
     assert proc.returncode == 0, err
     assert "Traceback" not in err and "process failed" not in err
     assert load_brain(run / "brain.pt")["tick"] > 0 and (run / "drive.png").is_file()
-    with contextlib.suppress(ProcessLookupError):
-        os.killpg(proc.pid, 0)
-        pytest.fail("a worker process outlived the run")
+    assert group_ends(proc.pid), "a worker process outlived the run"
 
 
 @pytest.mark.slow
@@ -116,25 +145,25 @@ def test_a_terminal_ctrl_c_while_sumo_workers_start(tmp_path):
     wait_for(lambda: (tmp_path / "r" / "config.toml").exists(), proc, timeout=400)
     os.killpg(proc.pid, signal.SIGINT)  # while the collector starts its worker processes
     out, err = proc.communicate(timeout=240)
-    assert proc.returncode in (0, 128 + signal.SIGINT), err
-    assert "Traceback" not in err and "process failed" not in err
+    assert proc.returncode == 128 + signal.SIGINT, err
+    assert "interrupted by SIGINT" in one_error_line(err)
+    assert not (tmp_path / "r").exists()
+    assert group_ends(proc.pid), "a worker process outlived the run"
 
 
 # --- one run, one folder -----------------------------------------------------------------------
 
 def test_a_second_writer_to_a_run_folder_is_refused(tmp_path, capsys):
-    run = tmp_path / "r"
-    with RunFolder(run):  # what a live run holds
-        assert main(["train", "task1_faithful", *QUIET, "--runs-dir", str(tmp_path),
-                     "--name", "r"]) == 2
+    run = tmp_path / "task1_faithful"
+    tiny = ["train", "task1_faithful", *QUIET, "--set", "total_ticks=20", "--runs-dir",
+            str(tmp_path)]
+    with RunFolder(run):  # what a live run holds while it starts, before it wrote anything
+        assert main([*tiny, "--name", "task1_faithful"]) == 2
         assert "in use by another traffic-dqn run" in one_error_line(capsys.readouterr().err)
         assert list(run.iterdir()) == []
-        # without --name a new run goes beside it
-        assert main(["train", "task1_faithful", *QUIET, "--set", "total_ticks=20",
-                     "--runs-dir", str(tmp_path)]) == 0
-        assert (tmp_path / "task1_faithful" / "brain.pt").is_file()
-    assert main(["train", "task1_faithful", *QUIET, "--set", "total_ticks=20",
-                 "--runs-dir", str(tmp_path), "--name", "r"]) == 0
+        assert main(tiny) == 0  # without --name a new run goes beside it
+        assert (tmp_path / "task1_faithful-2" / "brain.pt").is_file()
+    assert main([*tiny, "--name", "task1_faithful"]) == 0
 
 
 def test_resume_removes_only_our_stale_temp_files(tmp_path):

@@ -273,7 +273,7 @@ def main(argv: list[str] | None = None) -> int:
         try:
             return args.func(args)
         except KeyboardInterrupt:  # before _user_errors(), which imports torch
-            return _interrupted(args.command, stop.raised or signal.SIGINT)
+            return _interrupted(args.command, stop.raised or stop.requested or signal.SIGINT)
         except _user_errors() as err:
             print(f"traffic-dqn {args.command}: error: {err}", file=sys.stderr)
             return 2

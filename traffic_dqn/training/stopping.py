@@ -3,8 +3,11 @@
 =========================  ======================================================================
 the signal comes           what happens
 =========================  ======================================================================
-before training starts     ``KeyboardInterrupt``: the command ends with one line (exit status
-                           130, 143 for SIGTERM), and removes a run folder it had just made
+while the CLI starts       ``KeyboardInterrupt``: the command ends with one line (exit status
+(torch importing)          130, 143 for SIGTERM)
+while a run is set up      the run stops before its first step (a signal must not cut short the
+(env, workers)             start of worker processes), removes a run folder it had just made,
+                           and ends the same way
 while training             the first asks the run to stop after the current step; it saves the
                            brain, logs, reward curve and drive picture and exits with status 0
 while stopping, saving     one line saying so, and nothing is interrupted: a double Ctrl-C loses
@@ -30,11 +33,11 @@ STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
 
 class StopSignals:
-    """The process's SIGINT and SIGTERM handler; ``requested`` names the first signal that asked
-    a run to stop (None before)."""
+    """The process's SIGINT and SIGTERM handler; ``requested`` is the first signal that asked a
+    run to stop (None before)."""
 
     def __init__(self) -> None:
-        self.requested: str | None = None
+        self.requested: signal.Signals | None = None
         self.raised: signal.Signals | None = None  # the signal behind a KeyboardInterrupt
         self.deferring = False  # True from the first training step on
         self._previous: dict[int, object] = {}
@@ -51,11 +54,13 @@ class StopSignals:
 
     def _handle(self, signum: int, frame) -> None:
         name = signal.Signals(signum).name
+        if self.raised is not None:
+            return  # already on its way out: a second KeyboardInterrupt would be a traceback
         if not self.deferring:
             self.raised = signal.Signals(signum)
             raise KeyboardInterrupt
         if self.requested is None:
-            self.requested = name
+            self.requested = signal.Signals(signum)
         else:  # os.write: print() here could re-enter a write the main code was doing
             os.write(2, f"\n{name}: still stopping and saving, please wait (Ctrl-\\ quits at "
                         f"once; the last save stays intact)\n".encode())
@@ -65,7 +70,7 @@ _installed: StopSignals | None = None
 
 
 def install_stop_signals() -> StopSignals:
-    """For the CLI: signals raise KeyboardInterrupt until training starts, then are deferred for
+    """For the CLI: signals raise KeyboardInterrupt until a run is set up, then are deferred for
     the rest of the process (so that the pictures written after training are covered too)."""
     global _installed
     if threading.current_thread() is not threading.main_thread():

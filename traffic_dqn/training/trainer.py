@@ -397,26 +397,29 @@ def train(
     SIGTERM stops it after the current step, saving the brain and the logs; further signals do
     not interrupt the saving (:mod:`traffic_dqn.training.stopping`).
     """
-    with RunFolder(run_dir):
+    with RunFolder(run_dir), stop_between_steps() as stop:
+        # a signal while the collector starts its workers would leave them waiting for ever
         learner = Learner(recipe, run_dir, resume, on_eval, origin, init_brain)
+        if stop.requested is not None:  # before the first step: nothing learnt to save
+            learner.collector.shutdown()
+            raise KeyboardInterrupt
         bar = _progress_bar(recipe, learner.progress.tick)
-        with stop_between_steps() as stop:
-            try:
-                while not learner.done and stop.requested is None:
-                    learner.step()
-                    bar.update(learner.progress.tick - bar.n)
-                    if learner.metrics.rows:
-                        row = learner.metrics.rows[-1]
-                        bar.set_postfix(score=f"{row['reward/score']:+.3f}",
-                                        goals=int(row["task/goals_reached"]),
-                                        tps=f"{row['time/ticks_per_second']:,.0f}",
-                                        refresh=False)
-                if stop.requested is not None:
-                    bar.write(f"{stop.requested}: interrupted at tick "
-                              f"{learner.progress.tick:,}: saving {learner.brain_path}")
-            finally:
-                bar.close()
-                learner.close()
+        try:
+            while not learner.done and stop.requested is None:
+                learner.step()
+                bar.update(learner.progress.tick - bar.n)
+                if learner.metrics.rows:
+                    row = learner.metrics.rows[-1]
+                    bar.set_postfix(score=f"{row['reward/score']:+.3f}",
+                                    goals=int(row["task/goals_reached"]),
+                                    tps=f"{row['time/ticks_per_second']:,.0f}",
+                                    refresh=False)
+            if stop.requested is not None:
+                bar.write(f"{stop.requested.name}: interrupted at tick "
+                          f"{learner.progress.tick:,}: saving {learner.brain_path}")
+        finally:
+            bar.close()
+            learner.close()
     return learner.brain_path
 
 
