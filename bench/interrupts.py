@@ -5,9 +5,10 @@
 Cases, each on a fresh run folder: a terminal Ctrl-C (SIGINT to the whole process group) on the
 two-worker SUMO recipe at a random moment from start-up to a few seconds into training; two
 Ctrl-Cs 0.1-0.6 s apart on task1_faithful once it trains; SIGTERM on task1_faithful. A trial is
-bad if the exit status is not 0 (stopped while training) or 130 (before training started), if
-stderr has a traceback or "process failed", if a worker process outlives it, or if a run that
-trained lacks brain.pt, reward_curve.png or drive.png, or keeps a temporary file.
+bad if it hangs, if the exit status is not 0 (stopped while training) or 130 (before training
+started), if stderr has a traceback or "process failed", if a worker process outlives it by 20 s,
+or if a run that trained lacks brain.pt, reward_curve.png or drive.png, or keeps a temporary
+file.
 """
 
 from __future__ import annotations
@@ -40,7 +41,12 @@ def trial(recipe: str, runs: Path, signals: list[tuple[float, int, bool]]) -> tu
             os.killpg(proc.pid, signum)
         else:
             proc.send_signal(signum)
-    out, err = proc.communicate(timeout=600)
+    try:
+        out, err = proc.communicate(timeout=300)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        return proc.returncode, "hung: killed after 300 s"
     run = runs / "r"
     if "Traceback" in err or "process failed" in err:
         return proc.returncode, err.strip().splitlines()[-1]
