@@ -6,9 +6,9 @@ Cases, each on a fresh run folder: a terminal Ctrl-C (SIGINT to the whole proces
 two-worker SUMO recipe at a random moment from start-up to a few seconds into training; two
 Ctrl-Cs 0.1-0.6 s apart on task1_faithful once it trains; SIGTERM on task1_faithful. A trial is
 bad if it hangs, if the exit status is not 0 (stopped while training) or 130 (before training
-started), if stderr has a traceback or "process failed", if a worker process outlives it by 20 s,
-or if a run that trained lacks brain.pt, reward_curve.png or drive.png, or keeps a temporary
-file.
+started; 143 for SIGTERM), if stderr has a traceback or "process failed", if a worker process
+outlives it by 20 s, or if a run that trained lacks brain.pt, reward_curve.png or drive.png, or
+keeps a temporary file.
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ def trial(recipe: str, runs: Path, signals: list[tuple[float, int, bool]]) -> tu
     run = runs / "r"
     if "Traceback" in err or "process failed" in err:
         return proc.returncode, err.strip().splitlines()[-1]
-    if proc.returncode not in (0, 130):
+    if proc.returncode not in (0, 128 + signal.SIGINT, 128 + signal.SIGTERM):
         return proc.returncode, f"rc {proc.returncode}"
     if not group_ends(proc.pid):
         return proc.returncode, "a worker process outlived the run by 20 s"
