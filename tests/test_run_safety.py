@@ -120,7 +120,8 @@ def test_ctrl_c_while_torch_imports_is_one_line_and_no_folder(tmp_path):
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 128 + signal.SIGINT, err
     assert "interrupted by SIGINT" in one_error_line(err)
-    assert not (tmp_path / "runs" / "r").exists()
+    assert list(tmp_path.iterdir()) == []
+
 
 
 @pytest.mark.slow
@@ -164,6 +165,14 @@ def test_a_second_writer_to_a_run_folder_is_refused(tmp_path, capsys):
         assert main(tiny) == 0  # without --name a new run goes beside it
         assert (tmp_path / "task1_faithful-2" / "brain.pt").is_file()
     assert main([*tiny, "--name", "task1_faithful"]) == 0
+
+
+def test_a_run_that_fails_to_start_leaves_no_folder(tmp_path, capsys):
+    runs = tmp_path / "new" / "runs"
+    assert main(["train", "task1_faithful", *QUIET, "--set", "env.goal_a=[5000, 5000]",
+                 "--runs-dir", str(runs)]) == 2  # refused by the env, once the folder exists
+    assert "goal_a" in one_error_line(capsys.readouterr().err)
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_resume_removes_only_our_stale_temp_files(tmp_path):

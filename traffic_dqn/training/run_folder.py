@@ -3,7 +3,8 @@
 The lock is ``flock`` on the folder itself (no lock file; the kernel drops it when the process
 ends, ``kill -9`` included). Holding it, a run clears the temporary files that a process killed
 mid-save left behind. A folder the run made is removed again if the run fails before its first
-save, so a failed start leaves no half run folder (and the next run is not pushed to ``NAME-2``).
+save, so a failed start leaves no half run folder (and the next run is not pushed to ``NAME-2``),
+nor a ``runs/`` folder it made for it.
 """
 
 from __future__ import annotations
@@ -31,10 +32,13 @@ class RunFolder:
     def __init__(self, path: str | os.PathLike) -> None:
         self.path = Path(path)
         self._fd: int | None = None
-        self._made = False
+        self._made: Path | None = None  # the top folder this run made (runs/ too, if new)
 
     def __enter__(self) -> RunFolder:
-        self._made = not self.path.is_dir()
+        if not self.path.is_dir():
+            self._made = self.path
+            while not self._made.parent.exists():
+                self._made = self._made.parent
         self.path.mkdir(parents=True, exist_ok=True)
         fd = os.open(self.path, os.O_RDONLY | os.O_DIRECTORY)
         try:
@@ -52,7 +56,7 @@ class RunFolder:
     def __exit__(self, exc_type, exc, tb) -> None:
         try:
             if exc_type is not None and self._made and not (self.path / "brain.pt").exists():
-                shutil.rmtree(self.path, ignore_errors=True)
+                shutil.rmtree(self._made, ignore_errors=True)
         finally:
             os.close(self._fd)
             self._fd = None
