@@ -1,9 +1,10 @@
 """How often a signal ends a real training run badly (issue 15): prints one line per case.
 
-    python bench/interrupts.py [--trials 6]
+    python bench/interrupts.py [--trials 6] [--only sumo]
 
 Cases, each on a fresh run folder: a terminal Ctrl-C (SIGINT to the whole process group) on the
-two-worker SUMO recipe at a random moment from start-up to a few seconds into training; two
+two-worker SUMO recipe at a random moment from start-up to some seconds into training, and
+SIGTERM to the whole group (what a scheduler sends to a job) the same way; two
 Ctrl-Cs 0.1-0.6 s apart on task1_faithful once it trains; SIGTERM on task1_faithful. A trial is
 bad if it hangs, if the exit status is not 0 (stopped while training) or 130 (before training
 started; 143 for SIGTERM), if stderr has a traceback or "process failed", if a worker process
@@ -77,11 +78,14 @@ def group_ends(group: int, timeout: float = 20) -> bool:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--trials", type=int, default=6)
+    parser.add_argument("--only", default="", help="run the cases whose label has this text")
     args = parser.parse_args()
     rng = random.Random(0)
     cases = {
-        "terminal Ctrl-C, sumo_grid_default (2 workers), 5-60 s after launch":
-            ("sumo_grid_default", lambda: [(rng.uniform(5, 60), signal.SIGINT, True)]),
+        "terminal Ctrl-C, sumo_grid_default (2 workers), 2-30 s after launch":
+            ("sumo_grid_default", lambda: [(rng.uniform(2, 30), signal.SIGINT, True)]),
+        "SIGTERM to the process group, sumo_grid_default (2 workers), 2-30 s after launch":
+            ("sumo_grid_default", lambda: [(rng.uniform(2, 30), signal.SIGTERM, True)]),
         "two Ctrl-Cs 0.1-0.6 s apart, task1_faithful, 15-25 s after launch":
             ("task1_faithful", lambda: [(rng.uniform(15, 25), signal.SIGINT, False),
                                         (rng.uniform(0.1, 0.6), signal.SIGINT, False)]),
@@ -89,6 +93,8 @@ def main() -> None:
             ("task1_faithful", lambda: [(rng.uniform(15, 25), signal.SIGTERM, False)]),
     }
     for label, (recipe, plan) in cases.items():
+        if args.only not in label:
+            continue
         problems, saved = [], 0
         for _ in range(args.trials):
             with tempfile.TemporaryDirectory() as runs:
