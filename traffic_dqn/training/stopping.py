@@ -39,7 +39,7 @@ class StopSignals:
     def __init__(self) -> None:
         self.requested: signal.Signals | None = None
         self.raised: signal.Signals | None = None  # the signal behind a KeyboardInterrupt
-        self.deferring = False  # True from the first training step on
+        self.deferring = False  # True once a run is being set up (train())
         self._previous: dict[int, object] = {}
 
     def install(self) -> StopSignals:
