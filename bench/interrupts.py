@@ -65,6 +65,7 @@ def trial(recipe: str, runs: Path, signals: list[tuple[float, int, bool]]) -> tu
 
 
 def group_ends(group: int, timeout: float = 20) -> bool:
+    """Whether every process of the group ends within ``timeout`` s (also used by the tests)."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         try:

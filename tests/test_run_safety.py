@@ -4,6 +4,7 @@ systems, one run per folder, and resumed runs that line up with uninterrupted on
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import os
 import signal
 import subprocess
@@ -54,17 +55,16 @@ def wait_for(condition, proc: subprocess.Popen, timeout: float = 240) -> None:
         time.sleep(0.05)
 
 
-def group_ends(group: int, timeout: float = 20) -> bool:
-    """Whether every process of the group ends within ``timeout`` s (the resource tracker
-    leaves a moment after the run)."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        try:
-            os.killpg(group, 0)
-        except ProcessLookupError:
-            return True
-        time.sleep(0.2)
-    return False
+def _bench_interrupts():
+    spec = importlib.util.spec_from_file_location(
+        "interrupts", Path(__file__).resolve().parents[1] / "bench" / "interrupts.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+#: whether every process of a group ends within 20 s (the resource tracker leaves a moment after)
+group_ends = _bench_interrupts().group_ends
 
 
 def stray_files(folder: Path) -> list[str]:
