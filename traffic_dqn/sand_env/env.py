@@ -100,11 +100,10 @@ class SandEnv(DrivingEnv):
         self._set_render_mode(render_mode)
         self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
         self.map_name = map if isinstance(map, str) else "custom"
-        # a map file is read at its own size; a built-in map is 800 x 600; "random" changes at reset
-        if isinstance(map, np.ndarray):
-            self.set_map(map)
-        else:
-            self.set_map(maps.load_map("random:0" if map == RANDOM_MAP else map, None, None))
+        # a map file or array is read at its own size; a built-in map is 800 x 600; "random"
+        # changes at reset
+        random = isinstance(map, str) and map == RANDOM_MAP
+        self.set_map(maps.load_map("random:0" if random else map, None, None))
         super().__init__()
 
     # --- the map -----------------------------------------------------------------------------

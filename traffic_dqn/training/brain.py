@@ -11,6 +11,7 @@ clear :class:`BrainError` naming the file, the problem and the fix. :func:`load_
 
 from __future__ import annotations
 
+import io
 import os
 from collections.abc import Sequence
 from pathlib import Path
@@ -42,8 +43,12 @@ def brain_file(path: str | os.PathLike) -> Path:
 def save_brain(path: str | os.PathLike, brain: dict[str, Any]) -> Path:
     """Write ``brain`` atomically: a crash mid-save leaves the previous file intact."""
     brain = {"format": BRAIN_FORMAT, "version": BRAIN_VERSION, **brain}
+    # serialised in memory first: torch.save on a full disk raises a RuntimeError with no errno,
+    # a plain write raises OSError(ENOSPC) naming the file
+    data = io.BytesIO()
+    torch.save(brain, data)
     with atomic_path(path) as tmp:
-        torch.save(brain, tmp)
+        tmp.write_bytes(data.getbuffer())
     return Path(path)
 
 
