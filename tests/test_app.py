@@ -61,7 +61,7 @@ def click(app, label_start):
 
 def test_a_drag_paints_sand_that_the_sensors_see_on_the_next_tick(make_app):
     app = make_app()
-    env = app.learner.env.envs[0].unwrapped
+    env = app.learner.env.world.envs[0].unwrapped
     assert env is app.env and env.sand.sum() == 0
     app.tick()
     assert env.car.signals == (0.0, 0.0, 0.0)

@@ -151,6 +151,39 @@ def test_batch_env_specs_and_steps_match_the_gym_env():
     gym_env.close()
 
 
+def test_gym_batch_follows_the_batch_world_contract():
+    from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
+    from traffic_dqn.training.envs import make_batch_world
+
+    spec = EnvSpec("sand", "task2", {"max_ticks": 3})
+    world = make_batch_world(spec, 3)
+    scalar = [spec.make_gym() for _ in range(3)]
+    assert world.n_cars == 3 and world.seconds_per_tick == pytest.approx(1 / 60)
+    assert world.observation_space == scalar[0].observation_space
+    obs, info = world.reset(seed=5)
+    assert obs.dtype == np.float32 and obs.shape == (3, 5)
+    assert (info["reward_term"] == -1).all()
+    for i, env in enumerate(scalar):
+        assert np.array_equal(obs[i], env.reset(seed=5 + i)[0])
+    for _ in range(3):
+        actions = np.array([0, 1, 2])
+        obs, reward, terminated, truncated, info = world.step(actions)
+        assert set(info) == set(INFO_KEYS) | {"collision"}
+        for i, env in enumerate(scalar):
+            o, r, term, trunc, inf = env.step(int(actions[i]))
+            assert np.array_equal(obs[i], o) and reward[i] == np.float32(r)
+            assert (terminated[i], truncated[i]) == (term, trunc)
+            assert REWARD_TERMS[info["reward_term"][i]] == inf["reward_term"]
+            assert info["x"][i] == inf["x"] and not info["collision"][i]
+            assert info["rewards"][inf["reward_term"]][i] == np.float32(r)
+    assert truncated.all()  # no auto-reset: a finished car waits for reset(mask=...)
+    obs_before = obs.copy()
+    obs, _ = world.reset(mask=np.array([False, True, False]))
+    assert np.array_equal(obs[[0, 2]], obs_before[[0, 2]])
+    assert np.array_equal(obs[1], scalar[1].reset()[0])  # its own RNG continues
+    world.close()
+
+
 def _train_tiny(tmp_path, name, ticks, resume=False, extra=()):
     recipe = load_recipe("task1_faithful", [*QUIET, f"total_ticks={ticks}",
                                             "logger.save_every=100", *extra])

@@ -116,7 +116,7 @@ class App:
                 raise BrainError(f"{brain} has hidden layers {list(first['hidden'])}, the "
                                  f"recipe {list(recipe_obj.agent.hidden)}: set agent.hidden")
         self.learner = Learner(recipe_obj, run_dir)
-        self.env = self.learner.env.envs[0].unwrapped
+        self.env = self.learner.env.world.envs[0].unwrapped
         self.save_dir = Path(save_dir)
         self.run_dir = Path(run_dir)
         self.map_name = str(map_spec if map_spec is not None else recipe_obj.env["map"])

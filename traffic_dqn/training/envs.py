@@ -33,7 +33,7 @@ from torchrl.envs import EnvBase
 
 import traffic_dqn  # noqa: F401 - registers the envs
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import REWARD_TERMS
+from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
 
 #: backend name -> (Gymnasium id, the keyword that names its world)
 BACKENDS: dict[str, tuple[str, str]] = {
@@ -110,25 +110,102 @@ def parse_env_table(table: dict[str, Any]) -> EnvSpec:
     return EnvSpec(backend, str(world), table, dict(eval_kwargs))
 
 
-class DrivingBatchEnv(EnvBase):
-    """``n_envs`` cars of one backend in this process, as one TorchRL env of batch size [n_envs]."""
+class GymBatch:
+    """The batch world of any backend: ``n_cars`` scalar Gymnasium envs stepped in turn.
 
-    def __init__(self, spec: EnvSpec, n_envs: int = 1, seed: int = 0) -> None:
-        if spec.backend in ONE_PER_PROCESS and n_envs > 1:
+    It follows the batch-world contract that :class:`DrivingBatchEnv` wraps (and that
+    ``traffic_dqn.sand_env.batch.SandBatch`` follows with array operations): one car's spaces,
+    ``reset(seed, mask)`` and ``step(actions)`` on arrays of all cars, no auto-reset, and every key
+    of :data:`traffic_dqn.driving.INFO_KEYS` as an ``(n_cars,)`` array (``reward_term`` as an index
+    into ``REWARD_TERMS``, -1 at reset; ``rewards`` as term -> array) plus ``collision``.
+    """
+
+    def __init__(self, spec: EnvSpec, n_cars: int) -> None:
+        if spec.backend in ONE_PER_PROCESS and n_cars > 1:
             raise ConfigError(
                 f"backend {spec.backend!r} runs one simulation per process: set "
-                f"collector.envs = 1 and collector.workers = {n_envs} instead"
+                f"collector.envs = 1 and collector.workers = {n_cars} instead"
             )
-        super().__init__(batch_size=torch.Size([n_envs]))
-        self.spec_ = spec
-        self.envs = [spec.make_gym() for _ in range(n_envs)]
-        self._first_seed = seed
-        self._seeded = False
-        obs_space = self.envs[0].observation_space
-        n_actions = int(self.envs[0].action_space.n)
-        self.sim_seconds_per_tick = float(
+        self.n_cars = n_cars
+        self.envs = [spec.make_gym() for _ in range(n_cars)]
+        self.observation_space = self.envs[0].observation_space
+        self.action_space = self.envs[0].action_space
+        self.seconds_per_tick = float(
             getattr(self.envs[0].unwrapped, "seconds_per_tick", SAND_SECONDS_PER_TICK)
         )
+        self._obs = np.zeros((n_cars, *self.observation_space.shape), dtype=np.float32)
+        self._infos: list[dict[str, Any]] = [{} for _ in range(n_cars)]
+
+    def reset(
+        self, seed: int | None = None, mask: np.ndarray | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        """Reset the cars in ``mask`` (all if None); car i is seeded with ``seed + i``."""
+        for i, env in enumerate(self.envs):
+            if mask is not None and not mask[i]:
+                continue
+            self._obs[i], self._infos[i] = env.reset(seed=None if seed is None else seed + i)
+        return self._obs.copy(), self._stack_infos()
+
+    def step(
+        self, actions: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        n = self.n_cars
+        rewards = np.empty(n, dtype=np.float32)
+        terminated = np.empty(n, dtype=bool)
+        truncated = np.empty(n, dtype=bool)
+        for i, (env, action) in enumerate(zip(self.envs, actions.tolist(), strict=True)):
+            self._obs[i], rewards[i], terminated[i], truncated[i], self._infos[i] = \
+                env.step(action)
+        return self._obs.copy(), rewards, terminated, truncated, self._stack_infos()
+
+    def _stack_infos(self) -> dict[str, Any]:
+        infos = self._infos
+        stacked: dict[str, Any] = {
+            key: np.array([info.get(key, 0) for info in infos])
+            for key in INFO_KEYS if key not in ("reward_term", "rewards")
+        }
+        stacked["reward_term"] = np.array(
+            [_TERM_INDEX.get(info.get("reward_term", ""), -1) for info in infos], dtype=np.int64
+        )
+        stacked["rewards"] = {
+            term: np.array([info.get("rewards", {}).get(term, 0.0) for info in infos],
+                           dtype=np.float32)
+            for term in REWARD_TERMS
+        }
+        stacked["collision"] = np.array([info.get("collision", False) for info in infos],
+                                        dtype=bool)
+        return stacked
+
+    def close(self) -> None:
+        for env in self.envs:
+            env.close()
+        self.envs = []
+
+
+_TERM_INDEX = {name: i for i, name in enumerate(REWARD_TERMS)}
+
+
+def make_batch_world(spec: EnvSpec, n_cars: int) -> GymBatch:
+    """The batch world for ``n_cars`` cars of ``spec``'s backend: the one place that picks it."""
+    return GymBatch(spec, n_cars)
+
+
+class DrivingBatchEnv(EnvBase):
+    """A batch world (:func:`make_batch_world`) as one TorchRL env of batch size [n_envs].
+
+    A car that finishes is reset by TorchRL (``_reset`` with a mask), the others keep driving.
+    """
+
+    def __init__(self, spec: EnvSpec, n_envs: int = 1, seed: int = 0) -> None:
+        world = make_batch_world(spec, n_envs)  # first: it refuses what the backend cannot do
+        super().__init__(batch_size=torch.Size([n_envs]))
+        self.spec_ = spec
+        self.world = world
+        self._first_seed = seed
+        self._seeded = False
+        obs_space = world.observation_space
+        n_actions = int(world.action_space.n)
+        self.sim_seconds_per_tick = world.seconds_per_tick
         shape = (n_envs,)
         self.observation_spec = Composite(
             observation=Bounded(
@@ -149,8 +226,6 @@ class DrivingBatchEnv(EnvBase):
         self.done_spec = Composite(
             done=flag.clone(), terminated=flag.clone(), truncated=flag.clone(), shape=shape
         )
-        self._term_index = {name: i for i, name in enumerate(REWARD_TERMS)}
-        self._obs = np.zeros((n_envs, *obs_space.shape), dtype=np.float32)
 
     def _set_seed(self, seed: int | None) -> None:
         self._first_seed = seed if seed is not None else self._first_seed
@@ -160,16 +235,12 @@ class DrivingBatchEnv(EnvBase):
         n = self.batch_size[0]
         mask = None
         if tensordict is not None and "_reset" in tensordict.keys():
-            mask = tensordict["_reset"].reshape(n).tolist()
-        for i, env in enumerate(self.envs):
-            if mask is not None and not mask[i]:
-                continue
-            seed = None if self._seeded else self._first_seed + i
-            self._obs[i], _ = env.reset(seed=seed)
+            mask = tensordict["_reset"].reshape(n).numpy()
+        obs, _ = self.world.reset(seed=None if self._seeded else self._first_seed, mask=mask)
         self._seeded = True
         return TensorDict(
             {
-                "observation": torch.from_numpy(self._obs.copy()),
+                "observation": torch.from_numpy(obs),
                 "reward_term": torch.zeros(n, dtype=torch.int64),
                 "goal_reached": torch.zeros(n, dtype=torch.bool),
                 "collision": torch.zeros(n, dtype=torch.bool),
@@ -183,28 +254,18 @@ class DrivingBatchEnv(EnvBase):
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         n = self.batch_size[0]
-        actions = tensordict["action"].reshape(n).tolist()
-        rewards = np.empty(n, dtype=np.float32)
-        terms = np.empty(n, dtype=np.int64)
-        goals = np.empty(n, dtype=bool)
-        collisions = np.empty(n, dtype=bool)
-        terminated = np.empty(n, dtype=bool)
-        truncated = np.empty(n, dtype=bool)
-        for i, env in enumerate(self.envs):
-            self._obs[i], rewards[i], terminated[i], truncated[i], info = env.step(actions[i])
-            terms[i] = self._term_index[info["reward_term"]]
-            goals[i] = info["goal_reached"]
-            collisions[i] = info.get("collision", False)
-        done = terminated | truncated
+        obs, rewards, terminated, truncated, info = self.world.step(
+            tensordict["action"].reshape(n).numpy()
+        )
         return TensorDict(
             {
-                "observation": torch.from_numpy(self._obs.copy()),
+                "observation": torch.from_numpy(obs),
                 "reward": torch.from_numpy(rewards).unsqueeze(-1),
-                "reward_term": torch.from_numpy(terms),
-                "goal_reached": torch.from_numpy(goals),
-                "collision": torch.from_numpy(collisions),
+                "reward_term": torch.from_numpy(info["reward_term"]),
+                "goal_reached": torch.from_numpy(info["goal_reached"].astype(bool)),
+                "collision": torch.from_numpy(info["collision"]),
                 "sim_seconds": torch.full((n,), self.sim_seconds_per_tick),
-                "done": torch.from_numpy(done).unsqueeze(-1),
+                "done": torch.from_numpy(terminated | truncated).unsqueeze(-1),
                 "terminated": torch.from_numpy(terminated).unsqueeze(-1),
                 "truncated": torch.from_numpy(truncated).unsqueeze(-1),
             },
@@ -212,9 +273,7 @@ class DrivingBatchEnv(EnvBase):
         )
 
     def close(self, *, raise_if_closed: bool = True) -> None:
-        for env in self.envs:
-            env.close()
-        self.envs = []
+        self.world.close()
         super().close(raise_if_closed=raise_if_closed)
 
 

@@ -445,7 +445,7 @@ class _StopOnCtrlC:
 def _shared_gym_env(first_env: DrivingBatchEnv | None):
     """The Gymnasium env to evaluate in: the collector's own one for one-per-process backends."""
     if first_env is not None and first_env.spec_.backend in ONE_PER_PROCESS:
-        return first_env.envs[0]
+        return first_env.world.envs[0]
     return None
 
 
