@@ -9,7 +9,7 @@ each TorchRL piece's cost per call next to the plain loop's code for the same wo
 
     python bench/overhead.py                         # task1, faithful and default presets
     python bench/overhead.py --recipes task1_faithful --ticks 5000
-    python bench/overhead.py --recipes task1_default --set optim.updates_per_batch=1
+    python bench/overhead.py --recipes task1_default --set optim.replay_ratio=0.25
     python bench/overhead.py --parts                 # where the time goes, piece by piece
 """
 
@@ -119,7 +119,7 @@ def plain_loop(recipe: Recipe, ticks: int) -> float:
         if memory.stored > recipe.buffer.learning_starts:
             if started is None:
                 started, start_tick = time.perf_counter(), tick
-            for _ in range(recipe.optim.updates_per_batch):
+            for _ in range(int(recipe.optim.replay_ratio * recipe.collector.frames_per_batch)):
                 batch = memory.sample(recipe.buffer.batch_size)
                 plain_gradient_step(recipe, qnet, target, optimizer, loss_fn, batch)
                 updates += 1
@@ -221,7 +221,7 @@ def main() -> None:
         for _ in range(args.repeats):
             ours = max(ours, our_loop(recipe, args.ticks))
             plain = max(plain, plain_loop(recipe, args.ticks))
-        utd = recipe.optim.updates_per_batch / recipe.collector.frames_per_batch
+        utd = recipe.optim.replay_ratio
         print(f"{name:16s} {recipe.collector.envs:>4d} {utd:>8.2f} {ours:>9,.0f} {plain:>10,.0f} "
               f"{ours / plain:>6.2f}")
     if args.parts:

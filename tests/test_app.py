@@ -244,7 +244,7 @@ def test_events_from_the_queue(make_app):
 def test_the_app_recipe_has_one_car_one_tick_per_step_and_no_periodic_saves():
     recipe, sand = app_recipe("task3_default", "task1", ["seed=3"])
     assert (recipe.collector.envs, recipe.collector.workers, recipe.collector.frames_per_batch,
-            recipe.optim.updates_per_batch) == (1, 1, 1, 1)  # task3_default: 8 updates / 8 ticks
+            recipe.optim.replay_ratio) == (1, 1, 1, 1.0)  # task3_default: one step a tick
     assert recipe.env["map"] == "task1" and recipe.seed == 3 and recipe.loss.double_dqn
     assert recipe.logger.eval_every == 0 and not recipe.logger.progress
     assert recipe.logger.save_every >= recipe.total_ticks >= 10**12

@@ -302,7 +302,7 @@ def test_a_short_training_run_on_the_shared_stack_works(tmp_path):
     recipe = load_recipe(
         "highway_default",
         ["total_ticks=400", "collector.envs=2", "collector.frames_per_batch=2",
-         "optim.updates_per_batch=2", "logger.log_every=100", "logger.progress=false",
+         "optim.replay_ratio=1", "logger.log_every=100", "logger.progress=false",
          "env.scenario=roundabout"],
     )
     brain = train(recipe, tmp_path / "run")

@@ -81,7 +81,7 @@ def test_faithful_recipes_match_spec_dqn_rows():
         assert (r.buffer.size, r.buffer.batch_size, r.buffer.learning_starts) == (
             100_000, 100, 100)
         assert r.buffer.distinct and not r.buffer.prioritized
-        assert (r.collector.envs, r.collector.frames_per_batch, r.optim.updates_per_batch) == (
+        assert (r.collector.envs, r.collector.frames_per_batch, r.optim.replay_ratio) == (
             1, 1, 1)
         assert r.env["map"] == task and r.env["max_ticks"] == 0
 
@@ -105,6 +105,33 @@ def test_unknown_recipe_keys_are_rejected_with_the_valid_ones(tmp_path):
         load_recipe("no_such_recipe")
 
 
+def test_lean_learner_keys_are_checked():
+    with pytest.raises(ConfigError, match="replay_ratio must be above 0"):
+        load_recipe("task1_default", ["optim.replay_ratio=0"])
+    with pytest.raises(ConfigError, match=r"batch_size \(200000\) must be between 1 and"):
+        load_recipe("task1_default", ["buffer.batch_size=200000"])
+    with pytest.raises(ConfigError, match="device = 'gpu' is not one of 'cpu', 'cuda', 'auto'"):
+        load_recipe("task1_default", ["device=gpu"])
+    with pytest.raises(ConfigError, match="updates_per_batch is now optim.replay_ratio"):
+        load_recipe("task1_default", ["optim.updates_per_batch=4"])
+    assert load_recipe("task1_default", ["optim.replay_ratio=0.0625"]).optim.replay_ratio == 0.0625
+
+
+def test_a_fractional_replay_ratio_carries_over_between_batches(tmp_path):
+    recipe = load_recipe("task1_default", [*QUIET, "total_ticks=400", "collector.envs=8",
+                                           "collector.frames_per_batch=8",
+                                           "optim.replay_ratio=0.1", "loss.n_steps=1",
+                                           "device=auto"])
+    learner = Learner(recipe, tmp_path / "run")
+    while not learner.done:
+        learner.step()
+    # batches of 8 ticks learn from the one that ends at tick 104 (memory holds > 100) on
+    learned_ticks = learner.progress.tick - 96
+    assert learner.progress.updates == int(learned_ticks * 0.1 + 1e-9)
+    assert next(learner.qnet.parameters()).device == learner.device
+    learner.close()
+
+
 def test_env_keys_of_a_recipe_are_checked_by_the_env(tmp_path):
     recipe = load_recipe("task1_faithful", [*QUIET, "env.max_tick=3", "total_ticks=10"])
     with pytest.raises(ConfigError, match="unknown key 'max_tick'.*max_ticks"):
@@ -118,7 +145,7 @@ def test_docs_tables_match_the_code():
     tables = re.findall(r"^(\w+)\s{2,}\S", recipe_module.__doc__, re.M)
     sections = [t for t in tables if t != "table"]
     fields = [f for f in recipe_module.Recipe.__dataclass_fields__
-              if f not in ("name", "total_ticks", "preset", "seed")]
+              if f not in ("name", "total_ticks", "preset", "seed", "device")]
     assert sections == fields
 
 

@@ -36,7 +36,7 @@ QUIET = ["--set", "logger.progress=false"]
 #: SUMO kept small: few cars, a short warm-up, one car in this process
 LIGHT_SUMO = ["--set", "env.vehicles=10", "--set", "env.warmup_s=2.0",
               "--set", "collector.workers=1", "--set", "collector.frames_per_batch=1",
-              "--set", "optim.updates_per_batch=1", "--set", "buffer.learning_starts=10",
+              "--set", "optim.replay_ratio=1", "--set", "buffer.learning_starts=10",
               "--set", "logger.log_every=20"]
 
 

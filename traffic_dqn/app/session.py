@@ -28,8 +28,8 @@ def app_recipe(spec: str | os.PathLike = DEFAULT_RECIPE, map_spec: str | None = 
                overrides: list[str] = ()) -> tuple[Recipe, np.ndarray]:
     """The recipe ``spec`` (with the user's ``overrides``) made fit for the app, and its map.
 
-    One car in this process, one tick per ``Learner.step`` (the gradient steps per tick are kept:
-    ``updates_per_batch`` is divided by the recipe's ticks per batch), no progress bar, no
+    One car in this process, one tick per ``Learner.step`` (the recipe's replay ratio, gradient
+    steps per tick, is kept), no progress bar, no
     evaluations, no periodic saves (their reward-curve plot would freeze the window; the run is
     saved when the app closes) and a total that the app never reaches. ``map_spec`` replaces
     ``env.map`` (a file becomes an absolute path, so the run's ``config.toml`` names it).
@@ -48,12 +48,10 @@ def app_recipe(spec: str | os.PathLike = DEFAULT_RECIPE, map_spec: str | None = 
     data["env"]["map"] = map_label(world)
     data["name"] = f"{recipe.name}-app"
     data["total_ticks"] = APP_TOTAL_TICKS
-    per_tick = recipe.optim.updates_per_batch / recipe.collector.frames_per_batch
     data = apply_overrides(data, [
         "collector.envs=1",
         "collector.workers=1",
         "collector.frames_per_batch=1",
-        f"optim.updates_per_batch={max(1, round(per_tick))}",
         "logger.progress=false",
         "logger.eval_every=0",
         f"logger.save_every={APP_TOTAL_TICKS}",

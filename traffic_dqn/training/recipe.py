@@ -1,8 +1,10 @@
 """Training recipes: one TOML file per experiment, grouped by component.
 
-A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``) and one table per
-component. Every key is checked: an unknown one is an error that lists the valid ones. ``--set
-section.key=value`` overrides are parsed as TOML values and checked the same way.
+A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``, ``device``) and one
+table per component. ``device`` (``cpu``, ``cuda``, ``auto``: a GPU where one is visible) holds the
+Q-network, the replay memory and the loss; the cars always step on the CPU. Every key is checked:
+an unknown one is an error that lists the valid ones. ``--set section.key=value`` overrides are
+parsed as TOML values and checked the same way.
 
 ===========  ===============================================================================
 table        what it configures
@@ -13,7 +15,7 @@ agent        the Q-network's hidden layers and the exploration rule
 collector    cars per process (``envs``), worker processes, ticks per collected batch
 buffer       replay memory size, batch size, when learning starts, prioritised sampling
 loss         Huber or squared error, discount, double DQN, target network updates
-optim        Adam's learning rate, gradient steps per batch, gradient clipping
+optim        Adam's learning rate, replay ratio (gradient steps per car-tick), gradient clipping
 logger       score window, how often to log, save the brain and evaluate
 ===========  ===============================================================================
 """
@@ -83,6 +85,11 @@ class BufferConfig:
     alpha: float = 0.6
     beta: float = 0.4
 
+    def __post_init__(self) -> None:
+        if not 1 <= self.batch_size <= self.size:
+            raise ConfigError(f"buffer.batch_size ({self.batch_size}) must be between 1 and "
+                              f"buffer.size ({self.size}): raise the size or lower the batch")
+
 
 @dataclass(frozen=True)
 class LossConfig:
@@ -110,9 +117,17 @@ class LossConfig:
 
 @dataclass(frozen=True)
 class OptimConfig:
+    """``replay_ratio``: gradient steps per car-tick (1: one a tick, the original; 1/64: one
+    per 64 ticks, summed over all cars). Fractions carry over from batch to batch."""
+
     lr: float = 1e-3
-    updates_per_batch: int = 1
+    replay_ratio: float = 1.0
     max_grad_norm: float = 0.0  # 0 = no clipping
+
+    def __post_init__(self) -> None:
+        if not self.replay_ratio > 0:
+            raise ConfigError(f"optim.replay_ratio must be above 0 (gradient steps per car-tick, "
+                              f"e.g. 1 or 0.0625), not {self.replay_ratio}")
 
 
 @dataclass(frozen=True)
@@ -139,6 +154,7 @@ class Recipe:
     env: dict[str, Any]
     preset: str = "custom"
     seed: int = 0
+    device: Literal["cpu", "cuda", "auto"] = "cpu"
     agent: AgentConfig = field(default_factory=AgentConfig)
     collector: CollectorConfig = field(default_factory=CollectorConfig)
     buffer: BufferConfig = field(default_factory=BufferConfig)
@@ -183,6 +199,11 @@ def recipe_from_dict(data: dict[str, Any], where: str = "recipe") -> Recipe:
     for key in data:
         if key not in valid:
             raise ConfigError(unknown_key_message(key, valid, where))
+    if isinstance(data.get("optim"), dict) and "updates_per_batch" in data["optim"]:
+        raise ConfigError(
+            f"{where}: optim.updates_per_batch is now optim.replay_ratio, gradient steps per "
+            f"car-tick (updates_per_batch / collector.frames_per_batch): replace it there"
+        )
     for required in ("name", "total_ticks", "env"):
         if required not in data:
             raise ConfigError(f"{where}: missing {required!r}")

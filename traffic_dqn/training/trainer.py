@@ -90,8 +90,8 @@ class DistinctSampler(RandomSampler):
         return index, {}
 
 
-def make_buffer(cfg: BufferConfig) -> TensorDictReplayBuffer:
-    storage = LazyTensorStorage(cfg.size)
+def make_buffer(cfg: BufferConfig, device: torch.device | str = "cpu") -> TensorDictReplayBuffer:
+    storage = LazyTensorStorage(cfg.size, device=device)
     if cfg.prioritized:
         return TensorDictPrioritizedReplayBuffer(
             alpha=cfg.alpha, beta=cfg.beta, storage=storage, batch_size=cfg.batch_size,
@@ -101,18 +101,32 @@ def make_buffer(cfg: BufferConfig) -> TensorDictReplayBuffer:
     return TensorDictReplayBuffer(storage=storage, sampler=sampler, batch_size=cfg.batch_size)
 
 
+def resolve_device(name: str) -> torch.device:
+    """The recipe's ``device``: ``auto`` is a CUDA GPU where one is visible, else the CPU."""
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if name == "cuda" and not torch.cuda.is_available():
+        raise ConfigError("device = 'cuda', but torch sees no CUDA GPU here: set device = 'cpu' "
+                          "or 'auto' (--set device=auto)")
+    return torch.device(name)
+
+
 def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatchEnv | None):
     cfg = recipe.collector
+    # The cars step on the CPU; on a GPU the policy runs there and batches are stored there.
+    devices = {} if recipe.device == "cpu" else {
+        "env_device": "cpu", "policy_device": resolve_device(recipe.device),
+        "storing_device": resolve_device(recipe.device)}
     if cfg.workers == 1:
         # No trajectory ids: nothing here reads them, and they cost up to 0.2 ms a call.
         return Collector(first_env, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
-                         auto_register_policy_transforms=False, track_traj_ids=False)
+                         auto_register_policy_transforms=False, track_traj_ids=False, **devices)
     # One process per worker (libsumo runs one simulation per process); seeds kept apart.
     factories = [
         EnvFactory(spec, cfg.envs, recipe.seed + 1000 * w) for w in range(cfg.workers)
     ]
     return MultiSyncCollector(
-        factories, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1
+        factories, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1, **devices
     )
 
 
@@ -169,12 +183,13 @@ class Learner:
         if self.env is None:
             probe.close()  # workers build their own; libsumo allows one simulation per process
 
-        self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden)
+        self.device = resolve_device(recipe.device)
+        self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden).to(self.device)
         actor = make_actor(self.qnet, action_spec)
         policy, self.egreedy = make_exploring_policy(self.qnet, actor, action_spec, recipe.agent)
         self.loss_module, self.target_updater = make_loss(actor, action_spec, recipe.loss)
         self.optimizer = torch.optim.Adam(self.loss_module.parameters(), lr=recipe.optim.lr)
-        self.memory = make_buffer(recipe.buffer)
+        self.memory = make_buffer(recipe.buffer, self.device)
         self.n_step_returns = self._make_n_step_returns()
 
         self.progress = Progress()
@@ -205,6 +220,7 @@ class Learner:
         self._last = dict.fromkeys(("log", "eval", "save"), self.progress.tick)
         self._since_row = {"tick": self.progress.tick, "wall": self.progress.wall_seconds}
         self._losses: list[torch.Tensor] = []
+        self._updates_owed = 0.0  # replay_ratio's fraction of a gradient step, carried over
         self.stopped = False
 
     def _make_n_step_returns(self) -> MultiStepTransform | None:
@@ -226,7 +242,8 @@ class Learner:
         batch = per_car.reshape(-1)
         progress.tick += batch.numel()
         nxt = batch["next"]
-        self.window.add(nxt["reward"].reshape(-1).numpy(), nxt["reward_term"].numpy())
+        self.window.add(nxt["reward"].reshape(-1).cpu().numpy(),
+                        nxt["reward_term"].cpu().numpy())
         progress.goals_reached += int(nxt["goal_reached"].sum())
         progress.ticks_on_obstacle += int((nxt["reward_term"] == 0).sum())
         progress.collisions += int(nxt["collision"].sum())
@@ -240,9 +257,12 @@ class Learner:
         if self.egreedy is not None:
             self.egreedy.step(batch.numel())
 
-        # --- learn: a few gradient steps on random batches of memory -------------------------
+        # --- learn: replay_ratio gradient steps per tick, on random batches of memory --------
         if len(self.memory) > recipe.buffer.learning_starts:
-            for _ in range(recipe.optim.updates_per_batch):
+            self._updates_owed += batch.numel() * recipe.optim.replay_ratio
+            updates = int(self._updates_owed + 1e-9)  # 1e-9: 0.1 * 10 ticks is one step
+            self._updates_owed -= updates
+            for _ in range(updates):
                 sample = self.memory.sample()
                 loss = self.loss_module(sample)["loss"]
                 self.optimizer.zero_grad(set_to_none=True)
