@@ -161,7 +161,7 @@ def parts(recipe: Recipe) -> list[tuple[str, float, float]]:
         sample = learner.memory.sample()
 
         def our_update():
-            loss = learner.loss_module(sample)["loss"]
+            loss = learner.loss_module(sample)
             learner.optimizer.zero_grad(set_to_none=True)
             loss.backward()
             learner.optimizer.step()

@@ -211,6 +211,56 @@ def test_gym_batch_follows_the_batch_world_contract():
     world.close()
 
 
+@pytest.mark.parametrize("loss_keys", [
+    {},  # the original: no target network
+    {"double_dqn": True, "target_update": "hard", "target_update_interval": 2},
+    {"target_update": "soft", "tau": 0.1, "loss_function": "l2", "gamma": 0.98},
+])
+def test_lean_loss_matches_torchrl_dqn_loss_bit_for_bit(loss_keys):
+    from tensordict import TensorDict
+    from torchrl.data import Categorical
+    from torchrl.objectives import DQNLoss, HardUpdate, SoftUpdate
+
+    from traffic_dqn.training.agent import LeanDQNLoss, make_qnet
+
+    cfg = recipe_module.LossConfig(**loss_keys)
+    torch.manual_seed(0)
+    qnet = make_qnet(5, 3, (30,))
+    ours = LeanDQNLoss(qnet, cfg)
+    twin = make_qnet(5, 3, (30,))
+    twin.load_state_dict(qnet.state_dict())
+    theirs = DQNLoss(make_actor(twin, Categorical(3)), loss_function=cfg.loss_function,
+                     delay_value=cfg.target_update != "none", double_dqn=cfg.double_dqn,
+                     action_space=Categorical(3))
+    theirs.make_value_estimator(gamma=cfg.gamma)
+    updater = {"hard": lambda: HardUpdate(theirs, value_network_update_interval=2),
+               "soft": lambda: SoftUpdate(theirs, tau=cfg.tau), "none": lambda: None}[
+        cfg.target_update]()
+    opt_ours = torch.optim.Adam(qnet.parameters(), lr=0.01)
+    opt_theirs = torch.optim.Adam(twin.parameters(), lr=0.01)
+    for step in range(6):
+        n = 64
+        batch = TensorDict({
+            "observation": torch.rand(n, 5) * 2 - 1, "action": torch.randint(3, (n,)),
+            "steps_to_next_obs": torch.randint(1, 4, (n, 1)),
+            "next": {"observation": torch.rand(n, 5) * 2 - 1, "reward": torch.randn(n, 1),
+                     "done": torch.rand(n, 1) < 0.2, "terminated": torch.rand(n, 1) < 0.1},
+        }, [n])
+        for loss, opt in ((ours(batch.clone()), opt_ours),
+                          (theirs(batch.clone())["loss"], opt_theirs)):
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+        ours.update_target()
+        if updater is not None:
+            updater.step()
+        for a, b in zip(qnet.parameters(), twin.parameters(), strict=True):
+            assert torch.equal(a, b), f"online networks differ after step {step}"
+        if ours.target is not None:  # the target networks too, moved the same way
+            td = ours(batch.clone()) - theirs(batch.clone())["loss"]
+            assert td.item() == 0.0
+
+
 def _train_tiny(tmp_path, name, ticks, resume=False, extra=()):
     recipe = load_recipe("task1_faithful", [*QUIET, f"total_ticks={ticks}",
                                             "logger.save_every=100", *extra])

@@ -200,9 +200,13 @@ def recipe_from_dict(data: dict[str, Any], where: str = "recipe") -> Recipe:
         if key not in valid:
             raise ConfigError(unknown_key_message(key, valid, where))
     if isinstance(data.get("optim"), dict) and "updates_per_batch" in data["optim"]:
+        per_batch = data["optim"]["updates_per_batch"]
+        collector = data.get("collector")
+        ticks = collector.get("frames_per_batch", 1) if isinstance(collector, dict) else 1
         raise ConfigError(
             f"{where}: optim.updates_per_batch is now optim.replay_ratio, gradient steps per "
-            f"car-tick (updates_per_batch / collector.frames_per_batch): replace it there"
+            f"car-tick (updates_per_batch / collector.frames_per_batch): replace it there with "
+            f"replay_ratio = {per_batch / ticks!r}"
         )
     for required in ("name", "total_ticks", "env"):
         if required not in data:

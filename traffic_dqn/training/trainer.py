@@ -4,7 +4,8 @@ collect a batch of ticks -> remember it -> a few gradient steps on random batche
 move the target network -> log, evaluate, save. The pieces are TorchRL's: a collector
 (``Collector`` in this process, ``MultiSyncCollector`` over worker processes), a
 ``TensorDictReplayBuffer`` on ``LazyTensorStorage`` (fed n-step returns by ``MultiStepTransform``
-when ``loss.n_steps`` > 1), ``DQNLoss`` and its target-network updater.
+when ``loss.n_steps`` > 1), and DQN's loss with TorchRL's TD(0) return estimator
+(:class:`~traffic_dqn.training.agent.LeanDQNLoss`).
 """
 
 from __future__ import annotations
@@ -15,7 +16,6 @@ import random
 import signal
 import threading
 import time
-import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -35,7 +35,7 @@ from torchrl.record.loggers import get_logger
 
 from traffic_dqn.config import ConfigError, read_toml
 from traffic_dqn.io import atomic_write_text
-from traffic_dqn.training.agent import make_actor, make_exploring_policy, make_loss, make_qnet
+from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_exploring_policy, make_qnet
 from traffic_dqn.training.brain import (
     BrainError,
     check_brain_fits,
@@ -187,8 +187,8 @@ class Learner:
         self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden).to(self.device)
         actor = make_actor(self.qnet, action_spec)
         policy, self.egreedy = make_exploring_policy(self.qnet, actor, action_spec, recipe.agent)
-        self.loss_module, self.target_updater = make_loss(actor, action_spec, recipe.loss)
-        self.optimizer = torch.optim.Adam(self.loss_module.parameters(), lr=recipe.optim.lr)
+        self.loss_module = LeanDQNLoss(self.qnet, recipe.loss).to(self.device)
+        self.optimizer = torch.optim.Adam(self.qnet.parameters(), lr=recipe.optim.lr)
         self.memory = make_buffer(recipe.buffer, self.device)
         self.n_step_returns = self._make_n_step_returns()
 
@@ -264,7 +264,7 @@ class Learner:
             self._updates_owed -= updates
             for _ in range(updates):
                 sample = self.memory.sample()
-                loss = self.loss_module(sample)["loss"]
+                loss = self.loss_module(sample)
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 if recipe.optim.max_grad_norm > 0:
@@ -272,8 +272,7 @@ class Learner:
                 self.optimizer.step()
                 if recipe.buffer.prioritized:
                     self.memory.update_tensordict_priority(sample)
-                if self.target_updater is not None:
-                    self.target_updater.step()
+                self.loss_module.update_target()
                 progress.updates += 1
                 self._losses.append(loss.detach())
             if recipe.collector.workers > 1:
@@ -372,17 +371,14 @@ class Learner:
                 f"{list(self.recipe.agent.hidden)}: set agent.hidden to match"
             )
         load_qnet_state(self.qnet, brain, path)
-        if self.target_updater is not None:
-            with warnings.catch_warnings():  # re-initialising is the point: copy the new weights
-                warnings.filterwarnings("ignore", "Updated already initialized")
-                self.target_updater.init_()
+        self.loss_module.reset_target()
         return brain
 
     def _restore(self, brain: dict[str, Any]) -> None:
         """Continue a run from its brain: network, optimizer, counters and score window."""
         check_brain_fits(brain, self.brain_path, self.n_inputs, self.n_actions, self.spec.label)
         load_qnet_state(self.qnet, brain, self.brain_path)
-        self.loss_module.load_state_dict(brain["loss"])
+        self.loss_module.load_state_dict(_loss_state(brain["loss"]))
         self.optimizer.load_state_dict(brain["optimizer"])
         self.progress = Progress(**brain["progress"])
         self.window.add(np.asarray(brain["score_rewards"]), np.asarray(brain["score_terms"], int))
@@ -460,6 +456,23 @@ class _StopOnCtrlC:
     def __exit__(self, *exc) -> None:
         if self._previous is not None:
             signal.signal(signal.SIGINT, self._previous)
+
+
+#: how brains saved with TorchRL's ``DQNLoss`` (before ``LeanDQNLoss``) name the same tensors
+_DQNLOSS_NAMES = {"value_network_params.module.0.module.": "qnet.",
+                  "target_value_network_params.module.0.module.": "target.",
+                  "_value_estimator.gamma": "gamma"}
+
+
+def _loss_state(state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """A brain's loss state under ``LeanDQNLoss``'s names (older brains resume too)."""
+    renamed = {}
+    for key, tensor in state.items():
+        for old, new in _DQNLOSS_NAMES.items():
+            if key.startswith(old):
+                key = new + key[len(old):]
+        renamed[key] = tensor
+    return renamed
 
 
 def _shared_gym_env(first_env: DrivingBatchEnv | None):
