@@ -1,16 +1,19 @@
-"""What TorchRL costs: our training loop against a minimal plain-PyTorch loop of the same algorithm.
+"""What TorchRL costs: our training loop against a plain-PyTorch loop of the same algorithm.
 
-Both loops run the same recipe on the same env in this process: the same number of cars, ticks per
-batch, gradient steps per batch, batch size, loss, target network and exploration. The plain loop
-keeps its memory in preallocated numpy arrays and steps Gymnasium envs directly; ours is
-``traffic_dqn.training.trainer.Learner`` (TorchRL collector, replay buffer, DQNLoss). It prints
-ticks per second of each and their ratio (target: ours / plain >= 0.8), then where our time goes:
-each TorchRL piece's cost per call next to the plain loop's code for the same work.
+Both loops run the same recipe on the same batch world (``make_batch_world``: N cars stepped
+together) in this process: the same cars, replay ratio (gradient steps per car-tick), batch
+size, loss, target network, n-step returns and softmax exploration. The plain loop keeps its
+memory in preallocated numpy arrays and steps the batch world directly; ours is
+``traffic_dqn.training.trainer.Learner`` (TorchRL collector, replay buffer, ``MultiStepTransform``,
+``LeanDQNLoss``). It prints training car-ticks per second of each (evaluation excluded: the
+recipe's are switched off) and their ratio, for 1, 16, 256 and 1,024 cars (goals: >= 50,000
+car-ticks/s, ratio >= 0.8).
 
-    python bench/overhead.py                         # task1, faithful and default presets
-    python bench/overhead.py --recipes task1_faithful --ticks 5000
-    python bench/overhead.py --recipes task1_default --set optim.replay_ratio=0.25
-    python bench/overhead.py --parts                 # where the time goes, piece by piece
+    python bench/overhead.py                         # task1_fast with 1, 16, 256, 1,024 cars
+    python bench/overhead.py --recipe task1_faithful --cars 1
+    python bench/overhead.py --cars 256 --set optim.replay_ratio=0.25
+    python bench/overhead.py --losses                # DQNLoss, LeanDQNLoss, plain: ms per update
+    python bench/overhead.py --parts                 # where our time goes, piece by piece
 """
 
 from __future__ import annotations
@@ -18,19 +21,22 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from collections import deque
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 import torch
+from tensordict import TensorDict
 
-from traffic_dqn.training.agent import make_qnet
-from traffic_dqn.training.envs import parse_env_table
+from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_qnet
+from traffic_dqn.training.envs import make_batch_world, parse_env_table
 from traffic_dqn.training.recipe import Recipe, load_recipe
-from traffic_dqn.training.trainer import MEMORY_KEYS, Learner
+from traffic_dqn.training.trainer import MEMORY_KEYS, N_STEP_KEYS, Learner
 
 
 class PlainMemory:
-    """The plain loop's replay memory: preallocated numpy arrays (cheap writes of single ticks)."""
+    """The plain loop's replay memory: preallocated numpy arrays, written a batch at a time."""
 
     def __init__(self, size: int) -> None:
         self.size, self.stored = size, 0
@@ -39,22 +45,51 @@ class PlainMemory:
         self.action = np.zeros(size, np.int64)
         self.reward = np.zeros(size, np.float32)
         self.steps = np.ones(size, np.float32)  # ticks from obs to next_obs (n-step returns)
+        self.terminated = np.zeros(size, np.float32)
 
-    def add(self, obs, action: int, reward: float, steps: int, next_obs) -> None:
-        i = self.stored % self.size
+    def add(self, obs, action, reward, steps, next_obs, terminated) -> None:
+        i = (self.stored + np.arange(len(obs))) % self.size
         self.obs[i], self.action[i], self.reward[i] = obs, action, reward
-        self.steps[i], self.next_obs[i] = steps, next_obs
-        self.stored += 1
+        self.steps[i], self.next_obs[i], self.terminated[i] = steps, next_obs, terminated
+        self.stored += len(obs)
 
     def sample(self, batch_size: int) -> tuple[torch.Tensor, ...]:
         b = np.random.randint(min(self.stored, self.size), size=batch_size)
-        return tuple(torch.from_numpy(a[b]) for a in
-                     (self.obs, self.action, self.reward, self.steps, self.next_obs))
+        return tuple(torch.from_numpy(a[b]) for a in (self.obs, self.action, self.reward,
+                                                       self.steps, self.next_obs, self.terminated))
+
+
+class PlainNStep:
+    """n-step returns over all cars at once: a tick is remembered once n ticks have followed it,
+    its return cut at the first episode end (the same transitions as ``MultiStepTransform``)."""
+
+    def __init__(self, n_steps: int, gamma: float) -> None:
+        self.n, self.gamma = n_steps, gamma
+        self.window: deque = deque(maxlen=n_steps)
+
+    def add(self, obs, action, reward, terminated, done, next_obs):
+        self.window.append((obs, action, reward, terminated, done, next_obs))
+        if len(self.window) < self.n:
+            return None
+        obs0, action0 = self.window[0][:2]
+        n_cars = len(obs0)
+        total = np.zeros(n_cars, np.float32)
+        steps = np.zeros(n_cars, np.float32)
+        final_obs = np.empty_like(obs0)
+        final_term = np.zeros(n_cars, np.float32)
+        open_ = np.ones(n_cars, bool)  # no episode end yet between the first tick and this one
+        for j, (_, _, r, term, d, nxt) in enumerate(self.window):
+            total += open_ * self.gamma**j * r
+            steps += open_
+            final_obs[open_] = nxt[open_]
+            final_term[open_] = term[open_]
+            open_ &= ~d
+        return obs0, action0, total, steps, final_obs, final_term
 
 
 def plain_gradient_step(recipe: Recipe, qnet, target, optimizer, loss_fn, batch) -> None:
     """One DQN update as a user would write it, with the recipe's target network and double DQN."""
-    s, a, r, steps, s_next = batch
+    s, a, r, steps, s_next, terminated = batch
     q = qnet(s).gather(1, a[:, None]).squeeze(1)
     with torch.no_grad():
         bootstrap = target if recipe.loss.target_update != "none" else qnet
@@ -63,69 +98,64 @@ def plain_gradient_step(recipe: Recipe, qnet, target, optimizer, loss_fn, batch)
             next_q = bootstrap(s_next).gather(1, best).squeeze(1)
         else:
             next_q = bootstrap(s_next).max(1).values
-    loss = loss_fn(q, r + recipe.loss.gamma**steps * next_q)
+    loss = loss_fn(q, r + recipe.loss.gamma**steps * (1 - terminated) * next_q)
     optimizer.zero_grad(set_to_none=True)
     loss.backward()
     optimizer.step()
 
 
-def _plain_parts(recipe: Recipe):
-    """The plain loop's envs, first observations, networks, optimizer and loss function."""
-    spec = parse_env_table(recipe.env)
-    envs = [spec.make_gym() for _ in range(recipe.collector.envs)]
-    obs = np.stack([env.reset(seed=recipe.seed + i)[0] for i, env in enumerate(envs)])
+def _plain_nets(recipe: Recipe):
     qnet = make_qnet(5, 3, recipe.agent.hidden)
     target = make_qnet(5, 3, recipe.agent.hidden)
     target.load_state_dict(qnet.state_dict())
     optimizer = torch.optim.Adam(qnet.parameters(), lr=recipe.optim.lr)
     loss_fn = torch.nn.functional.smooth_l1_loss if recipe.loss.loss_function == "smooth_l1" \
         else torch.nn.functional.mse_loss
-    return envs, obs, qnet, target, optimizer, loss_fn
+    return qnet, target, optimizer, loss_fn
 
 
-def _plain_actions(recipe: Recipe, qnet, obs: np.ndarray) -> list[int]:
+def _plain_actions(recipe: Recipe, qnet, obs: np.ndarray) -> np.ndarray:
     with torch.no_grad():
         q = qnet(torch.from_numpy(obs))
         return torch.multinomial(torch.softmax(recipe.agent.softmax_beta * q, -1), 1) \
-            .squeeze(1).tolist()
+            .squeeze(1).numpy()
 
 
 def plain_loop(recipe: Recipe, ticks: int) -> float:
-    """The same DQN in plain PyTorch; returns ticks per second after learning has started."""
-    envs, obs, qnet, target, optimizer, loss_fn = _plain_parts(recipe)
-    cars, gamma, n_steps = len(envs), recipe.loss.gamma, recipe.loss.n_steps
+    """The same DQN in plain PyTorch; returns car-ticks per second after learning has started."""
+    if recipe.agent.exploration != "softmax":
+        raise SystemExit("the plain loop explores with softmax(beta Q) only")
+    cars = recipe.collector.envs
+    world = make_batch_world(parse_env_table(recipe.env), cars)
+    obs, _ = world.reset(seed=recipe.seed)
+    qnet, target, optimizer, loss_fn = _plain_nets(recipe)
     memory = PlainMemory(recipe.buffer.size)
-    pending: list[list[tuple]] = [[] for _ in range(cars)]  # each car's ticks awaiting n-step sums
-
-    def remember(car: int, final_obs: np.ndarray, flush: bool) -> None:
-        window = pending[car]
-        while window and (flush or len(window) == n_steps):
-            reward = sum(gamma**j * w[2] for j, w in enumerate(window))
-            memory.add(window[0][0], window[0][1], reward, len(window), final_obs)
-            window.pop(0)
-
-    steps_per_batch = recipe.collector.frames_per_batch // cars
+    n_step = PlainNStep(recipe.loss.n_steps, recipe.loss.gamma)
     tick = updates = 0
-    started = None
+    owed = 0.0
+    started = start_tick = None
     while tick < ticks:
-        for _ in range(steps_per_batch):
-            actions = _plain_actions(recipe, qnet, obs)
-            for i, env in enumerate(envs):
-                next_obs, reward, terminated, truncated, _ = env.step(actions[i])
-                pending[i].append((obs[i].copy(), actions[i], float(reward)))
-                remember(i, next_obs, flush=terminated or truncated)
-                obs[i] = env.reset()[0] if terminated or truncated else next_obs
-            tick += cars
+        actions = _plain_actions(recipe, qnet, obs)
+        next_obs, reward, terminated, truncated, _ = world.step(actions)
+        done = terminated | truncated
+        remembered = n_step.add(obs, actions, reward, terminated, done, next_obs)
+        if remembered is not None:
+            memory.add(*remembered)
+        obs = world.reset(mask=done)[0] if done.any() else next_obs
+        tick += cars
         if memory.stored > recipe.buffer.learning_starts:
             if started is None:
                 started, start_tick = time.perf_counter(), tick
-            for _ in range(int(recipe.optim.replay_ratio * recipe.collector.frames_per_batch)):
+            owed += cars * recipe.optim.replay_ratio
+            for _ in range(int(owed + 1e-9)):
                 batch = memory.sample(recipe.buffer.batch_size)
                 plain_gradient_step(recipe, qnet, target, optimizer, loss_fn, batch)
                 updates += 1
+                owed -= 1
                 if recipe.loss.target_update == "hard" and \
-                        updates % recipe.loss.target_update_interval == 0:
+                        updates % (recipe.loss.target_update_interval + 1) == 0:
                     target.load_state_dict(qnet.state_dict())
+    world.close()
     return (tick - start_tick) / (time.perf_counter() - started)
 
 
@@ -142,7 +172,7 @@ def our_loop(recipe: Recipe, ticks: int) -> float:
     return rate
 
 
-def _ms_per_call(fn, calls: int = 300) -> float:
+def _ms_per_call(fn, calls: int = 50) -> float:
     fn()  # warm up
     started = time.perf_counter()
     for _ in range(calls):
@@ -150,87 +180,120 @@ def _ms_per_call(fn, calls: int = 300) -> float:
     return (time.perf_counter() - started) / calls * 1e3
 
 
-def parts(recipe: Recipe) -> list[tuple[str, float, float]]:
-    """(piece, our ms per call, plain ms per call) for one batch of ticks and one update."""
-    cars = recipe.collector.envs
+def _gradient_step(loss_of, optimizer):
+    def run():
+        loss = loss_of()
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        optimizer.step()
+    return run
+
+
+def losses(recipe: Recipe, batch_sizes: list[int]) -> None:
+    """ms per gradient step (loss, backward, Adam) of TorchRL's DQNLoss, LeanDQNLoss, plain."""
+    from torchrl.data import Categorical
+    from torchrl.objectives import DQNLoss
+
+    cfg = recipe.loss
+    print(f"\nms per gradient step ({cfg.loss_function}, double DQN {cfg.double_dqn}, target "
+          f"{cfg.target_update}): {'batch':>6s} {'DQNLoss':>8s} {'lean':>8s} {'plain':>8s}")
+    for n in batch_sizes:
+        sample = TensorDict({
+            "observation": torch.rand(n, 5), "action": torch.randint(3, (n,)),
+            "steps_to_next_obs": torch.full((n, 1), cfg.n_steps),
+            "next": {"observation": torch.rand(n, 5), "reward": torch.randn(n, 1),
+                     "done": torch.zeros(n, 1, dtype=torch.bool),
+                     "terminated": torch.zeros(n, 1, dtype=torch.bool)}}, [n])
+        qnet, target, optimizer, loss_fn = _plain_nets(recipe)
+        torchrl_loss = DQNLoss(make_actor(qnet, Categorical(3)), loss_function=cfg.loss_function,
+                               delay_value=cfg.target_update != "none",
+                               double_dqn=cfg.double_dqn, action_space=Categorical(3))
+        torchrl_loss.make_value_estimator(gamma=cfg.gamma)
+        lean = LeanDQNLoss(qnet, cfg)
+
+        nxt = sample["next"]
+        plain_batch = (sample["observation"], sample["action"], nxt["reward"].squeeze(-1),
+                       sample["steps_to_next_obs"].squeeze(-1).float(), nxt["observation"],
+                       nxt["terminated"].squeeze(-1).float())
+        timed = [_ms_per_call(_gradient_step(lambda s=sample, m=torchrl_loss: m(s)["loss"],
+                                             optimizer), 100),
+                 _ms_per_call(_gradient_step(lambda s=sample, m=lean: m(s), optimizer), 100),
+                 _ms_per_call(partial(plain_gradient_step, recipe, qnet, target, optimizer,
+                                      loss_fn, plain_batch), 100)]
+        print(f"{'':78s} {n:>6d} {timed[0]:>8.3f} {timed[1]:>8.3f} {timed[2]:>8.3f}")
+
+
+def parts(recipe: Recipe) -> None:
+    """Our ms per call of each piece of one training step, for the recipe's batch of cars."""
     with tempfile.TemporaryDirectory() as tmp:
         learner = Learner(recipe, Path(tmp) / "run")
-        while len(learner.memory) <= max(recipe.buffer.learning_starts, 1000):
+        enough = max(recipe.buffer.learning_starts, 2 * recipe.buffer.batch_size)
+        while len(learner.memory) <= enough:
             learner.step()
-        batch = next(learner._batches).reshape(-1).select(*MEMORY_KEYS)
+        per_car = next(learner._batches)
+        keys = (*MEMORY_KEYS, *N_STEP_KEYS) if learner.n_step_returns else MEMORY_KEYS
+        rows = per_car.reshape(-1, per_car.shape[-1])
+        transitions = (learner.n_step_returns.inv(rows) if learner.n_step_returns else rows)
+        transitions = transitions.reshape(-1).select(*keys)
         sample = learner.memory.sample()
 
-        def our_update():
+        def update():
             loss = learner.loss_module(sample)
             learner.optimizer.zero_grad(set_to_none=True)
             loss.backward()
             learner.optimizer.step()
 
-        ours = {
-            "collect a batch": _ms_per_call(lambda: next(learner._batches)),
-            "remember it": _ms_per_call(lambda: learner.memory.extend(batch)),
-            "sample a batch": _ms_per_call(learner.memory.sample),
-            "gradient step": _ms_per_call(our_update),
-        }
+        pieces = {"collect a batch (collector, batch world, policy)":
+                  lambda: next(learner._batches)}
+        if learner.n_step_returns:
+            pieces["n-step returns (MultiStepTransform.inv)"] = \
+                lambda: learner.n_step_returns.inv(rows)
+        pieces |= {"remember it (replay buffer extend)": lambda: learner.memory.extend(transitions),
+                   "sample a batch": learner.memory.sample,
+                   "gradient step (LeanDQNLoss, backward, Adam)": update}
+        print(f"\n{recipe.name}, {recipe.collector.envs} cars, batch {recipe.buffer.batch_size}: "
+              f"ms per call")
+        for name, fn in pieces.items():
+            print(f"  {name:52s} {_ms_per_call(fn):>8.3f}")
         learner.collector.shutdown()
-
-    envs, obs, qnet, target, optimizer, loss_fn = _plain_parts(recipe)
-    memory = PlainMemory(recipe.buffer.size)
-    for _ in range(1000):
-        memory.add(obs[0], 0, 0.0, 1, obs[0])
-    steps = recipe.collector.frames_per_batch // cars
-
-    def plain_collect():
-        for _ in range(steps):
-            for i, (env, action) in enumerate(zip(envs, _plain_actions(recipe, qnet, obs),
-                                                  strict=True)):
-                obs[i] = env.step(action)[0]
-
-    def plain_remember():
-        for i in range(batch.numel()):
-            memory.add(obs[i % cars], 0, 0.0, 1, obs[i % cars])
-
-    batch_size = recipe.buffer.batch_size
-    plain = {
-        "collect a batch": _ms_per_call(plain_collect),
-        "remember it": _ms_per_call(plain_remember),
-        "sample a batch": _ms_per_call(lambda: memory.sample(batch_size)),
-        "gradient step": _ms_per_call(lambda: plain_gradient_step(
-            recipe, qnet, target, optimizer, loss_fn, memory.sample(batch_size))),
-    }
-    return [(name, ours[name], plain[name]) for name in ours]
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--recipes", nargs="+", default=["task1_faithful", "task1_default"])
-    parser.add_argument("--ticks", type=int, default=4000)
-    parser.add_argument("--repeats", type=int, default=3, help="best of N, alternating loops")
-    parser.add_argument("--set", action="append", default=[], help="recipe override, all recipes")
+    parser.add_argument("--recipe", default="task1_fast")
+    parser.add_argument("--cars", nargs="+", type=int, default=[1, 16, 256, 1024])
+    parser.add_argument("--seconds", type=float, default=3.0,
+                        help="about how long each loop trains for each car count")
+    parser.add_argument("--repeats", type=int, default=2, help="best of N, alternating loops")
+    parser.add_argument("--set", action="append", default=[], help="recipe override")
+    parser.add_argument("--losses", action="store_true",
+                        help="also time one gradient step of DQNLoss, LeanDQNLoss and plain")
     parser.add_argument("--parts", action="store_true",
-                        help="also time each piece of one training step, ours and plain")
+                        help="also time each piece of our training step")
     args = parser.parse_args()
     torch.set_num_threads(1)
-    overrides = ["logger.progress=false", "logger.save_every=100000000",
-                 "logger.log_every=100000000", "total_ticks=100000000", *args.set]
-    print(f"{'recipe':16s} {'cars':>4s} {'upd/tick':>8s} {'ours t/s':>9s} {'plain t/s':>10s} "
-          f"{'ratio':>6s}")
-    for name in args.recipes:
-        recipe = load_recipe(name, overrides)
+    quiet = ["logger.progress=false", "logger.save_every=100000000", "logger.eval_every=0",
+             "logger.log_every=100000000", "total_ticks=1000000000"]
+    base = load_recipe(args.recipe, [*quiet, *args.set])
+    print(f"{args.recipe}: replay ratio {base.optim.replay_ratio}, batch "
+          f"{base.buffer.batch_size}, {base.loss.n_steps}-step returns, one thread")
+    print(f"{'cars':>5s} {'ours car-ticks/s':>17s} {'plain car-ticks/s':>18s} {'ratio':>6s}")
+    for cars in args.cars:
+        recipe = load_recipe(args.recipe, [*quiet, f"collector.envs={cars}",
+                                           f"collector.frames_per_batch={cars}", *args.set])
+        warm = recipe.buffer.learning_starts + cars
+        ticks = warm + int(args.seconds * 2000 * cars ** 0.7)  # ~ seconds at the rates seen here
         ours = plain = 0.0
         for _ in range(args.repeats):
-            ours = max(ours, our_loop(recipe, args.ticks))
-            plain = max(plain, plain_loop(recipe, args.ticks))
-        utd = recipe.optim.replay_ratio
-        print(f"{name:16s} {recipe.collector.envs:>4d} {utd:>8.2f} {ours:>9,.0f} {plain:>10,.0f} "
-              f"{ours / plain:>6.2f}")
+            ours = max(ours, our_loop(recipe, ticks))
+            plain = max(plain, plain_loop(recipe, ticks))
+        print(f"{cars:>5d} {ours:>17,.0f} {plain:>18,.0f} {ours / plain:>6.2f}", flush=True)
+    if args.losses:
+        losses(base, [100, 1024, 4096])
     if args.parts:
-        print(f"\nms per call: {'piece':16s} {'ours':>7s} {'plain':>7s}  (plain's gradient step "
-              f"includes sampling its batch)")
-        for name in args.recipes:
-            print(name)
-            for piece, ours_ms, plain_ms in parts(load_recipe(name, overrides)):
-                print(f"             {piece:16s} {ours_ms:>7.3f} {plain_ms:>7.3f}")
+        for cars in args.cars:
+            parts(load_recipe(args.recipe, [*quiet, f"collector.envs={cars}",
+                                            f"collector.frames_per_batch={cars}", *args.set]))
 
 
 if __name__ == "__main__":
