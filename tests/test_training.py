@@ -261,6 +261,23 @@ def test_lean_loss_matches_torchrl_dqn_loss_bit_for_bit(loss_keys):
             assert td.item() == 0.0
 
 
+def test_a_short_throughput_run_beats_a_random_policy_on_task1(tmp_path):
+    recipe = load_recipe("task1_fast", [*QUIET, "total_ticks=4096", "collector.envs=64",
+                                        "collector.frames_per_batch=64", "logger.eval_every=0"])
+    learner = Learner(recipe, tmp_path / "run")
+    while not learner.done:
+        learner.step()
+    learner.close()
+    spec = learner.spec.for_evaluation()
+    trained = greedy_rollout(learner.qnet, spec, ticks=2000)
+    env = spec.make_gym()
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    random_reward = sum(env.step(env.action_space.sample())[1] for _ in range(2000)) / 2000
+    env.close()
+    assert trained.mean_reward > random_reward + 0.05, (trained.mean_reward, random_reward)
+
+
 def _train_tiny(tmp_path, name, ticks, resume=False, extra=()):
     recipe = load_recipe("task1_faithful", [*QUIET, f"total_ticks={ticks}",
                                             "logger.save_every=100", *extra])
