@@ -215,6 +215,7 @@ def test_gym_batch_follows_the_batch_world_contract():
     {},  # the original: no target network
     {"double_dqn": True, "target_update": "hard", "target_update_interval": 2},
     {"target_update": "soft", "tau": 0.1, "loss_function": "l2", "gamma": 0.98},
+    {"weighted": True},  # prioritized replay's importance weights
 ])
 def test_lean_loss_matches_torchrl_dqn_loss_bit_for_bit(loss_keys):
     from tensordict import TensorDict
@@ -223,6 +224,8 @@ def test_lean_loss_matches_torchrl_dqn_loss_bit_for_bit(loss_keys):
 
     from traffic_dqn.training.agent import LeanDQNLoss, make_qnet
 
+    loss_keys = dict(loss_keys)
+    weighted = loss_keys.pop("weighted", False)
     cfg = recipe_module.LossConfig(**loss_keys)
     torch.manual_seed(0)
     qnet = make_qnet(5, 3, (30,))
@@ -246,6 +249,8 @@ def test_lean_loss_matches_torchrl_dqn_loss_bit_for_bit(loss_keys):
             "next": {"observation": torch.rand(n, 5) * 2 - 1, "reward": torch.randn(n, 1),
                      "done": torch.rand(n, 1) < 0.2, "terminated": torch.rand(n, 1) < 0.1},
         }, [n])
+        if weighted:
+            batch["priority_weight"] = torch.rand(n)
         for loss, opt in ((ours(batch.clone()), opt_ours),
                           (theirs(batch.clone())["loss"], opt_theirs)):
             opt.zero_grad()

@@ -76,7 +76,8 @@ class LeanDQNLoss(torch.nn.Module):
 
     The target is TorchRL's TD(0) return (its functional ``td0_return_estimate``, with gamma
     raised to ``steps_to_next_obs`` for n-step returns) and the loss its ``distance_loss``, mean
-    over the batch (weighted by ``_weight`` under prioritized replay, which reads ``td_error``).
+    over the batch (weighted by ``priority_weight`` under prioritized replay, which reads
+    ``td_error``).
     What is left out is ``DQNLoss``'s swapping of parameters into the network and its TensorDict
     plumbing: 0.7 ms a call on this machine, more than a whole plain update of a batch of 1,024
     (``bench/overhead.py --losses``). The target network, when there is one, is a copy of the
@@ -110,7 +111,7 @@ class LeanDQNLoss(torch.nn.Module):
                                          nxt["terminated"]).squeeze(-1)
             sample.set("td_error", (q - target).pow(2).unsqueeze(-1))
         loss = distance_loss(q, target, self.cfg.loss_function)
-        weights = sample.get("_weight", None)
+        weights = sample.get("priority_weight", None)
         if weights is None:
             return loss.mean()
         weights = weights.view_as(loss)
