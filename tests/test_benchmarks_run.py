@@ -27,10 +27,10 @@ def test_learning_benchmark_prints_its_table():
 
 
 def test_overhead_benchmark_prints_the_ratio():
-    out = _run("bench/overhead.py", "--recipes", "task1_faithful", "--ticks", "400",
-               "--repeats", "1")
+    out = _run("bench/overhead.py", "--recipe", "task1_faithful", "--cars", "1", "4",
+               "--seconds", "0.05", "--repeats", "1")
     lines = out.splitlines()
-    header = next(i for i, line in enumerate(lines) if line.startswith("recipe"))
+    header = next(i for i, line in enumerate(lines) if line.split()[:1] == ["cars"])
     assert lines[header].split()[-1] == "ratio"
-    row = lines[header + 1].split()
-    assert row[0] == "task1_faithful" and float(row[-1]) > 0
+    for row, cars in zip(lines[header + 1:header + 3], ("1", "4"), strict=True):
+        assert row.split()[0] == cars and float(row.split()[-1]) > 0
