@@ -92,7 +92,7 @@ def _train(runs_dir, name: str) -> list[dict[str, str]]:
     # One car in the training process. With collector.workers > 1 a run does not reproduce,
     # and not because of SUMO: TorchRL's MultiSyncCollector lets the workers collect the next
     # batch while the trainer learns, so which weights chose an action depends on timing.
-    one_car = ["collector.workers=1", "collector.frames_per_batch=1", "optim.updates_per_batch=1"]
+    one_car = ["collector.workers=1", "collector.frames_per_batch=1", "optim.replay_ratio=1"]
     proc = subprocess.run(
         [sys.executable, "-m", "traffic_dqn.cli", "train", "sumo_grid_default", "--name", name,
          "--seed", "3", "--set", "total_ticks=600", "--set", "logger.progress=false",

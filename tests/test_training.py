@@ -82,7 +82,7 @@ def test_faithful_recipes_match_spec_dqn_rows():
         assert (r.buffer.size, r.buffer.batch_size, r.buffer.learning_starts) == (
             100_000, 100, 100)
         assert r.buffer.distinct and not r.buffer.prioritized
-        assert (r.collector.envs, r.collector.frames_per_batch, r.optim.updates_per_batch) == (
+        assert (r.collector.envs, r.collector.frames_per_batch, r.optim.replay_ratio) == (
             1, 1, 1)
         assert r.env["map"] == task and r.env["max_ticks"] == 0
 
@@ -116,6 +116,33 @@ def test_env_keys_of_a_recipe_are_checked_when_it_is_read():
         load_recipe("task1_faithful", ["env.road_speed=0"])
 
 
+def test_lean_learner_keys_are_checked():
+    with pytest.raises(ConfigError, match=r"optim.replay_ratio = 0 is out of range"):
+        load_recipe("task1_default", ["optim.replay_ratio=0"])
+    with pytest.raises(ConfigError, match=r"batch_size \(200000\) must be at most buffer.size"):
+        load_recipe("task1_default", ["buffer.batch_size=200000"])
+    with pytest.raises(ConfigError, match="device = 'gpu' is not one of 'cpu', 'cuda', 'auto'"):
+        load_recipe("task1_default", ["device=gpu"])
+    with pytest.raises(ConfigError, match="updates_per_batch is now optim.replay_ratio"):
+        load_recipe("task1_default", ["optim.updates_per_batch=4"])
+    assert load_recipe("task1_default", ["optim.replay_ratio=0.0625"]).optim.replay_ratio == 0.0625
+
+
+def test_a_fractional_replay_ratio_carries_over_between_batches(tmp_path):
+    recipe = load_recipe("task1_default", [*QUIET, "total_ticks=400", "collector.envs=8",
+                                           "collector.frames_per_batch=8",
+                                           "optim.replay_ratio=0.1", "loss.n_steps=1",
+                                           "device=auto"])
+    learner = Learner(recipe, tmp_path / "run")
+    while not learner.done:
+        learner.step()
+    # batches of 8 ticks learn from the one that ends at tick 104 (memory holds > 100) on
+    learned_ticks = learner.progress.tick - 96
+    assert learner.progress.updates == int(learned_ticks * 0.1 + 1e-9)
+    assert next(learner.qnet.parameters()).device == learner.device
+    learner.close()
+
+
 def test_docs_tables_match_the_code():
     doc_columns = re.findall(r"^(\S+)\s{2,}\S", metrics_module.__doc__, re.M)
     doc_columns = [c for c in doc_columns if c not in ("column",) and not c.startswith("=")]
@@ -123,7 +150,7 @@ def test_docs_tables_match_the_code():
     tables = re.findall(r"^(\w+)\s{2,}\S", recipe_module.__doc__, re.M)
     sections = [t for t in tables if t != "table"]
     fields = [f for f in recipe_module.Recipe.__dataclass_fields__
-              if f not in ("name", "total_ticks", "preset", "seed")]
+              if f not in ("name", "total_ticks", "preset", "seed", "device")]
     assert sections == fields
 
 
@@ -154,6 +181,111 @@ def test_batch_env_specs_and_steps_match_the_gym_env():
     assert out["reward"][1].item() == pytest.approx(reward)
     env.close()
     gym_env.close()
+
+
+def test_gym_batch_follows_the_batch_world_contract():
+    from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
+    from traffic_dqn.training.envs import make_batch_world
+
+    spec = EnvSpec("sand", "task2", {"max_ticks": 3})
+    world = make_batch_world(spec, 3)
+    scalar = [spec.make_gym() for _ in range(3)]
+    assert world.n_cars == 3 and world.seconds_per_tick == pytest.approx(1 / 60)
+    assert world.observation_space == scalar[0].observation_space
+    obs, info = world.reset(seed=5)
+    assert obs.dtype == np.float32 and obs.shape == (3, 5)
+    assert (info["reward_term"] == -1).all()
+    for i, env in enumerate(scalar):
+        assert np.array_equal(obs[i], env.reset(seed=5 + i)[0])
+    for _ in range(3):
+        actions = np.array([0, 1, 2])
+        obs, reward, terminated, truncated, info = world.step(actions)
+        assert set(info) == set(INFO_KEYS) | {"collision"}
+        for i, env in enumerate(scalar):
+            o, r, term, trunc, inf = env.step(int(actions[i]))
+            assert np.array_equal(obs[i], o) and reward[i] == np.float32(r)
+            assert (terminated[i], truncated[i]) == (term, trunc)
+            assert REWARD_TERMS[info["reward_term"][i]] == inf["reward_term"]
+            assert info["x"][i] == inf["x"] and not info["collision"][i]
+            assert info["rewards"][inf["reward_term"]][i] == np.float32(r)
+    assert truncated.all()  # no auto-reset: a finished car waits for reset(mask=...)
+    obs_before = obs.copy()
+    obs, _ = world.reset(mask=np.array([False, True, False]))
+    assert np.array_equal(obs[[0, 2]], obs_before[[0, 2]])
+    assert np.array_equal(obs[1], scalar[1].reset()[0])  # its own RNG continues
+    world.close()
+
+
+@pytest.mark.parametrize("loss_keys", [
+    {},  # the original: no target network
+    {"double_dqn": True, "target_update": "hard", "target_update_interval": 2},
+    {"target_update": "soft", "tau": 0.1, "loss_function": "l2", "gamma": 0.98},
+    {"weighted": True},  # prioritized replay's importance weights
+])
+def test_lean_loss_matches_torchrl_dqn_loss_bit_for_bit(loss_keys):
+    from tensordict import TensorDict
+    from torchrl.data import Categorical
+    from torchrl.objectives import DQNLoss, HardUpdate, SoftUpdate
+
+    from traffic_dqn.training.agent import LeanDQNLoss, make_qnet
+
+    loss_keys = dict(loss_keys)
+    weighted = loss_keys.pop("weighted", False)
+    cfg = recipe_module.LossConfig(**loss_keys)
+    torch.manual_seed(0)
+    qnet = make_qnet(5, 3, (30,))
+    ours = LeanDQNLoss(qnet, cfg)
+    twin = make_qnet(5, 3, (30,))
+    twin.load_state_dict(qnet.state_dict())
+    theirs = DQNLoss(make_actor(twin, Categorical(3)), loss_function=cfg.loss_function,
+                     delay_value=cfg.target_update != "none", double_dqn=cfg.double_dqn,
+                     action_space=Categorical(3))
+    theirs.make_value_estimator(gamma=cfg.gamma)
+    updater = {"hard": lambda: HardUpdate(theirs, value_network_update_interval=2),
+               "soft": lambda: SoftUpdate(theirs, tau=cfg.tau), "none": lambda: None}[
+        cfg.target_update]()
+    opt_ours = torch.optim.Adam(qnet.parameters(), lr=0.01)
+    opt_theirs = torch.optim.Adam(twin.parameters(), lr=0.01)
+    for step in range(6):
+        n = 64
+        batch = TensorDict({
+            "observation": torch.rand(n, 5) * 2 - 1, "action": torch.randint(3, (n,)),
+            "steps_to_next_obs": torch.randint(1, 4, (n, 1)),
+            "next": {"observation": torch.rand(n, 5) * 2 - 1, "reward": torch.randn(n, 1),
+                     "done": torch.rand(n, 1) < 0.2, "terminated": torch.rand(n, 1) < 0.1},
+        }, [n])
+        if weighted:
+            batch["priority_weight"] = torch.rand(n)
+        for loss, opt in ((ours(batch.clone()), opt_ours),
+                          (theirs(batch.clone())["loss"], opt_theirs)):
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+        ours.update_target()
+        if updater is not None:
+            updater.step()
+        for a, b in zip(qnet.parameters(), twin.parameters(), strict=True):
+            assert torch.equal(a, b), f"online networks differ after step {step}"
+        if ours.target is not None:  # the target networks too, moved the same way
+            td = ours(batch.clone()) - theirs(batch.clone())["loss"]
+            assert td.item() == 0.0
+
+
+def test_a_short_throughput_run_beats_a_random_policy_on_task1(tmp_path):
+    recipe = load_recipe("task1_fast", [*QUIET, "total_ticks=4096", "collector.envs=64",
+                                        "collector.frames_per_batch=64", "logger.eval_every=0"])
+    learner = Learner(recipe, tmp_path / "run")
+    while not learner.done:
+        learner.step()
+    learner.close()
+    spec = learner.spec.for_evaluation()
+    trained = greedy_rollout(learner.qnet, spec, ticks=2000)
+    env = spec.make_gym()
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    random_reward = sum(env.step(env.action_space.sample())[1] for _ in range(2000)) / 2000
+    env.close()
+    assert trained.mean_reward > random_reward + 0.05, (trained.mean_reward, random_reward)
 
 
 def _train_tiny(tmp_path, name, ticks, resume=False, extra=()):

@@ -20,6 +20,9 @@ heading_choice        the env key that picks what the heading input points at (`
                       the straight line to the goal)
 seconds_per_tick      simulated seconds one tick lasts (an instance attribute where it is
                       configurable)
+batch_world           ``"module:Class"`` of a native batch world that steps N cars of exactly
+                      this class's rules at once (``None``: N scalar envs in turn); read only
+                      where the class itself declares it, since a subclass may change the rules
 ====================  ===========================================================================
 
 Adding a backend is one line in :data:`BACKENDS` (its name, Gymnasium id and the recipe a transfer
@@ -90,6 +93,12 @@ class Backend:
     @property
     def heading_choice(self) -> str | None:
         return self.env_class.heading_choice
+
+    @property
+    def batch_world_class(self) -> type | None:
+        """The env class's own native batch world (None: N scalar envs in turn)."""
+        entry = vars(self.env_class).get("batch_world")
+        return None if entry is None else load_env_creator(entry)
 
 
 BACKENDS: dict[str, Backend] = {

@@ -192,6 +192,7 @@ class DrivingEnv(gym.Env):
     reward_terms: ClassVar[tuple[str, ...]] = REWARD_TERMS
     obstacle_term: ClassVar[str] = "obstacle"
     heading_choice: ClassVar[str | None] = None
+    batch_world: ClassVar[str | None] = None
     seconds_per_tick: float
 
     driving: DrivingConfig

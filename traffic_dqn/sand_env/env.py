@@ -90,6 +90,7 @@ class SandEnv(DrivingEnv):
     world_key = "map"
     config_class = SandConfig
     seconds_per_tick = 1 / 60  # the original's clock
+    batch_world = "traffic_dqn.sand_env.batch:SandBatch"
 
     def __init__(
         self,

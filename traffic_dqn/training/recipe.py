@@ -1,10 +1,12 @@
 """Training recipes: one TOML file per experiment, grouped by component.
 
-A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``) and one table per
-component. Every key is checked: an unknown one is an error that lists the valid ones, and a
-number outside the range written beside its key (``ranged(...)`` below) is an error naming the
-key and the range, all before any run folder is made or env built. ``--set section.key=value``
-overrides are parsed as TOML values and checked the same way.
+A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``, ``device``) and one
+table per component. ``device`` (``cpu``, ``cuda``, ``auto``: a GPU where one is visible) holds the
+Q-network, the replay memory and the loss; the cars always step on the CPU. Every key is checked:
+an unknown one is an error that lists the valid ones, and a number outside the range written
+beside its key (``ranged(...)`` below) is an error naming the key and the range, all before any
+run folder is made or env built. ``--set section.key=value`` overrides are parsed as TOML values
+and checked the same way.
 
 ===========  ===============================================================================
 table        what it configures
@@ -15,7 +17,7 @@ agent        the Q-network's hidden layers and the exploration rule
 collector    cars per process (``envs``), worker processes, ticks per collected batch
 buffer       replay memory size, batch size, when learning starts, prioritised sampling
 loss         Huber or squared error, discount, double DQN, target network updates
-optim        Adam's learning rate, gradient steps per batch, gradient clipping
+optim        Adam's learning rate, replay ratio (gradient steps per car-tick), gradient clipping
 logger       score window, how often to log, save the brain and evaluate
 ===========  ===============================================================================
 """
@@ -148,8 +150,11 @@ class LossConfig:
 
 @dataclass(frozen=True)
 class OptimConfig:
+    """``replay_ratio``: gradient steps per car-tick (1: one a tick, the original; 1/64: one
+    per 64 ticks, summed over all cars). Fractions carry over from batch to batch."""
+
     lr: float = ranged(1e-3, gt=0)
-    updates_per_batch: int = ranged(1, ge=1)
+    replay_ratio: float = ranged(1.0, gt=0)
     max_grad_norm: float = ranged(0.0, ge=0)  # 0 = no clipping
 
     def __post_init__(self) -> None:
@@ -186,6 +191,7 @@ class Recipe:
     env: dict[str, Any]
     preset: str = "custom"
     seed: int = ranged(0, ge=0, le=MAX_SEED)
+    device: Literal["cpu", "cuda", "auto"] = "cpu"
     agent: AgentConfig = field(default_factory=AgentConfig)
     collector: CollectorConfig = field(default_factory=CollectorConfig)
     buffer: BufferConfig = field(default_factory=BufferConfig)
@@ -236,6 +242,15 @@ def recipe_from_dict(data: dict[str, Any], where: str = "recipe") -> Recipe:
     for key in data:
         if key not in valid:
             raise ConfigError(unknown_key_message(key, valid, where))
+    if isinstance(data.get("optim"), dict) and "updates_per_batch" in data["optim"]:
+        per_batch = data["optim"]["updates_per_batch"]
+        collector = data.get("collector")
+        ticks = collector.get("frames_per_batch", 1) if isinstance(collector, dict) else 1
+        raise ConfigError(
+            f"{where}: optim.updates_per_batch is now optim.replay_ratio, gradient steps per "
+            f"car-tick (updates_per_batch / collector.frames_per_batch): replace it there with "
+            f"replay_ratio = {per_batch / ticks!r}"
+        )
     for required in ("name", "total_ticks", "env"):
         if required not in data:
             raise ConfigError(f"{where}: missing {required!r}")

@@ -4,7 +4,8 @@ collect a batch of ticks -> remember it -> a few gradient steps on random batche
 move the target network -> log, evaluate, save. The pieces are TorchRL's: a collector
 (``Collector`` in this process, ``MultiSyncCollector`` over worker processes), a
 ``TensorDictReplayBuffer`` on ``LazyTensorStorage`` (fed n-step returns by ``MultiStepTransform``
-when ``loss.n_steps`` > 1), ``DQNLoss`` and its target-network updater.
+when ``loss.n_steps`` > 1), and DQN's loss with TorchRL's TD(0) return estimator
+(:class:`~traffic_dqn.training.agent.LeanDQNLoss`).
 """
 
 from __future__ import annotations
@@ -13,7 +14,6 @@ import dataclasses
 import logging
 import random
 import time
-import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -35,7 +35,7 @@ from traffic_dqn.backends import EnvSpec, parse_env_table
 from traffic_dqn.config import ConfigError, read_toml
 from traffic_dqn.io import atomic_write_text
 from traffic_dqn.training import brain as brains
-from traffic_dqn.training.agent import make_actor, make_exploring_policy, make_loss, make_qnet
+from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_exploring_policy, make_qnet
 from traffic_dqn.training.envs import DrivingBatchEnv, EnvFactory
 from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
 from traffic_dqn.training.metrics import (
@@ -79,8 +79,8 @@ class DistinctSampler(RandomSampler):
         return index, {}
 
 
-def make_buffer(cfg: BufferConfig) -> TensorDictReplayBuffer:
-    storage = LazyTensorStorage(cfg.size)
+def make_buffer(cfg: BufferConfig, device: torch.device | str = "cpu") -> TensorDictReplayBuffer:
+    storage = LazyTensorStorage(cfg.size, device=device)
     if cfg.prioritized:
         return TensorDictPrioritizedReplayBuffer(
             alpha=cfg.alpha, beta=cfg.beta, storage=storage, batch_size=cfg.batch_size,
@@ -90,23 +90,37 @@ def make_buffer(cfg: BufferConfig) -> TensorDictReplayBuffer:
     return TensorDictReplayBuffer(storage=storage, sampler=sampler, batch_size=cfg.batch_size)
 
 
+def resolve_device(name: str) -> torch.device:
+    """The recipe's ``device``: ``auto`` is a CUDA GPU where one is visible, else the CPU."""
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if name == "cuda" and not torch.cuda.is_available():
+        raise ConfigError("device = 'cuda', but torch sees no CUDA GPU here: set device = 'cpu' "
+                          "or 'auto' (--set device=auto)")
+    return torch.device(name)
+
+
 def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatchEnv | None):
     cfg = recipe.collector
     if cfg.backend == "ray":
         from traffic_dqn.training.distributed import make_ray_collector
 
         return make_ray_collector(recipe, spec, policy)
+    # The cars step on the CPU; on a GPU the policy runs there and batches are stored there.
+    devices = {} if recipe.device == "cpu" else {
+        "env_device": "cpu", "policy_device": resolve_device(recipe.device),
+        "storing_device": resolve_device(recipe.device)}
     if cfg.workers == 1:
         # No trajectory ids: nothing here reads them, and they cost up to 0.2 ms a call.
         return Collector(first_env, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
-                         auto_register_policy_transforms=False, track_traj_ids=False)
+                         auto_register_policy_transforms=False, track_traj_ids=False, **devices)
     # One process per worker (libsumo runs one simulation per process); seeds kept apart.
     factories = [
         EnvFactory(spec, cfg.envs, recipe.seed + 1000 * w) for w in range(cfg.workers)
     ]
     with blocked_in_new_processes():  # a terminal's Ctrl-C reaches the workers too: ours to stop
         return MultiSyncCollector(
-            factories, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1
+            factories, policy, frames_per_batch=cfg.frames_per_batch, total_frames=-1, **devices
         )
 
 
@@ -174,12 +188,13 @@ class Learner:
         if self.env is None:
             probe.close()  # workers build their own; libsumo allows one simulation per process
 
-        self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden)
+        self.device = resolve_device(recipe.device)
+        self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden).to(self.device)
         actor = make_actor(self.qnet, action_spec)
         policy, self.egreedy = make_exploring_policy(self.qnet, actor, action_spec, recipe.agent)
-        self.loss_module, self.target_updater = make_loss(actor, action_spec, recipe.loss)
-        self.optimizer = torch.optim.Adam(self.loss_module.parameters(), lr=recipe.optim.lr)
-        self.memory = make_buffer(recipe.buffer)
+        self.loss_module = LeanDQNLoss(self.qnet, recipe.loss).to(self.device)
+        self.optimizer = torch.optim.Adam(self.qnet.parameters(), lr=recipe.optim.lr)
+        self.memory = make_buffer(recipe.buffer, self.device)
         self.n_step_returns = self._make_n_step_returns()
 
         self.progress = Progress()
@@ -211,6 +226,7 @@ class Learner:
         self._last = dict.fromkeys(("log", "eval", "save"), self.progress.tick)
         self._since_row = {"tick": self.progress.tick, "wall": self.progress.wall_seconds}
         self._losses: list[torch.Tensor] = []
+        self._updates_owed = 0.0  # replay_ratio's fraction of a gradient step, carried over
         self.stopped = False
 
     def _make_n_step_returns(self) -> MultiStepTransform | None:
@@ -232,7 +248,8 @@ class Learner:
         batch = per_car.reshape(-1)
         progress.tick += batch.numel()
         nxt = batch["next"]
-        self.window.add(nxt["reward"].reshape(-1).numpy(), nxt["reward_term"].numpy())
+        self.window.add(nxt["reward"].reshape(-1).cpu().numpy(),
+                        nxt["reward_term"].cpu().numpy())
         progress.goals_reached += int(nxt["goal_reached"].sum())
         progress.ticks_on_obstacle += int((nxt["reward_term"] == self._obstacle_index).sum())
         progress.ticks_touching += int(nxt["collision"].sum())
@@ -246,11 +263,14 @@ class Learner:
         if self.egreedy is not None:
             self.egreedy.step(batch.numel())
 
-        # --- learn: a few gradient steps on random batches of memory -------------------------
+        # --- learn: replay_ratio gradient steps per tick, on random batches of memory --------
         if len(self.memory) > recipe.buffer.learning_starts:
-            for _ in range(recipe.optim.updates_per_batch):
+            self._updates_owed += batch.numel() * recipe.optim.replay_ratio
+            updates = int(self._updates_owed + 1e-9)  # 1e-9: 0.1 * 10 ticks is one step
+            self._updates_owed -= updates
+            for _ in range(updates):
                 sample = self.memory.sample()
-                loss = self.loss_module(sample)["loss"]
+                loss = self.loss_module(sample)
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 if recipe.optim.max_grad_norm > 0:
@@ -258,8 +278,7 @@ class Learner:
                 self.optimizer.step()
                 if recipe.buffer.prioritized:
                     self.memory.update_tensordict_priority(sample)
-                if self.target_updater is not None:
-                    self.target_updater.step()
+                self.loss_module.update_target()
                 progress.updates += 1
                 self._losses.append(loss.detach())
             if self.env is None:  # the cars drive in other processes: send them the weights
@@ -352,16 +371,13 @@ class Learner:
     def driven_env(self):
         """The Gymnasium env (unwrapped) of the first car this learner drives in this process, for
         the app to watch and edit; None when the cars live in worker processes."""
-        return self.env.envs[0].unwrapped if self.env is not None else None
+        return self.env.world.envs[0].unwrapped if self.env is not None else None
 
     def load_network(self, path: str | Path) -> dict[str, Any]:
         """Start from another brain's network (a transfer, or the app's load button)."""
         qnet, brain = self._load_fitting(path)
         self.qnet.load_state_dict(qnet.state_dict())
-        if self.target_updater is not None:
-            with warnings.catch_warnings():  # re-initialising is the point: copy the new weights
-                warnings.filterwarnings("ignore", "Updated already initialized")
-                self.target_updater.init_()
+        self.loss_module.reset_target()
         return brain
 
     def _restore(self, path: Path) -> None:
@@ -369,7 +385,7 @@ class Learner:
         qnet, brain = self._load_fitting(path)
         brains.check_resumable(brain, path)
         self.qnet.load_state_dict(qnet.state_dict())
-        self.loss_module.load_state_dict(brain["loss"])
+        self.loss_module.load_state_dict(_loss_state(brain["loss"]))
         self.optimizer.load_state_dict(brain["optimizer"])
         self.progress = Progress.from_brain(brain["progress"], path)
         self.window.add(np.asarray(brain["score_rewards"]), np.asarray(brain["score_terms"], int))
@@ -438,10 +454,27 @@ def _crossed(previous_tick: int, tick: int, every: int) -> bool:
     return tick // every > previous_tick // every
 
 
+#: how brains saved with TorchRL's ``DQNLoss`` (before ``LeanDQNLoss``) name the same tensors
+_DQNLOSS_NAMES = {"value_network_params.module.0.module.": "qnet.",
+                  "target_value_network_params.module.0.module.": "target.",
+                  "_value_estimator.gamma": "gamma"}
+
+
+def _loss_state(state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """A brain's loss state under ``LeanDQNLoss``'s names (older brains resume too)."""
+    renamed = {}
+    for key, tensor in state.items():
+        for old, new in _DQNLOSS_NAMES.items():
+            if key.startswith(old):
+                key = new + key[len(old):]
+        renamed[key] = tensor
+    return renamed
+
+
 def _shared_gym_env(first_env: DrivingBatchEnv | None):
     """The Gymnasium env to evaluate in: the collector's own one for one-per-process backends."""
     if first_env is not None and first_env.spec_.declared.one_per_process:
-        return first_env.envs[0]
+        return first_env.world.envs[0]
     return None
 
 
