@@ -27,7 +27,9 @@ import tempfile
 import time
 from pathlib import Path
 
-PASSES_IN_A_ROW = 3
+from traffic_dqn.training.sweep import Criterion
+
+PASSES_IN_A_ROW = Criterion().passes_in_a_row  # the learning table's bar, one place
 EVAL_EVERY = 500
 EVAL_TICKS = 5000
 PEER = "sb3-dqn"
