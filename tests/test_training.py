@@ -117,7 +117,7 @@ def test_env_keys_of_a_recipe_are_checked_when_it_is_read():
 
 
 def test_lean_learner_keys_are_checked():
-    with pytest.raises(ConfigError, match=r"optim.replay_ratio = 0.0 is out of range: it must be > 0"):
+    with pytest.raises(ConfigError, match=r"replay_ratio = 0.0 is out of range: it must be > 0"):
         load_recipe("task1_default", ["optim.replay_ratio=0"])
     with pytest.raises(ConfigError, match=r"batch_size \(200000\) must be at most buffer.size"):
         load_recipe("task1_default", ["buffer.batch_size=200000"])
