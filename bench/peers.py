@@ -73,7 +73,8 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
             if self.num_timesteps % EVAL_EVERY:
                 return True
             self.train_seconds += time.perf_counter() - self.mark
-            result = greedy_rollout(self.model.q_net, spec.for_evaluation(), EVAL_TICKS,
+            # the MLP behind SB3's (identity) flatten of the 5 inputs
+            result = greedy_rollout(self.model.q_net.q_net, spec.for_evaluation(), EVAL_TICKS,
                                     seed=seed)
             done = on_eval(self.num_timesteps, result, self.train_seconds)
             self.mark = time.perf_counter()
