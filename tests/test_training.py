@@ -470,3 +470,23 @@ def test_set_reaches_nested_tables_and_names_what_is_not_a_table():
     assert "random_goals" not in load_recipe("task3_default").env["eval"]  # the file is intact
     with pytest.raises(ConfigError, match="'seed' is not a table"):
         load_recipe("task3_default", ["seed.x=1"])
+
+
+def test_sand_cars_drive_in_the_batch_world_and_one_car_in_the_scalar_env(tmp_path):
+    """make_batch_world: the backend's declared native world for several cars (the app edits
+    the scalar env of a single car)."""
+    from traffic_dqn.sand_env.batch import SandBatch
+    from traffic_dqn.sand_env.env import SandEnv
+    from traffic_dqn.training.envs import GymBatch
+
+    several = Learner(load_recipe("task1_default", [*QUIET, "total_ticks=8"]), tmp_path / "four")
+    one = Learner(load_recipe("task1_faithful", [*QUIET, "total_ticks=8"]), tmp_path / "one")
+    try:
+        assert isinstance(several.env.world, SandBatch) and several.env.world.n_cars == 4
+        assert several.driven_env is None
+        assert isinstance(one.env.world, GymBatch) and isinstance(one.driven_env, SandEnv)
+        several.step()
+        assert several.progress.tick == 4
+    finally:
+        several.close()
+        one.close()

@@ -370,8 +370,10 @@ class Learner:
     @property
     def driven_env(self):
         """The Gymnasium env (unwrapped) of the first car this learner drives in this process, for
-        the app to watch and edit; None when the cars live in worker processes."""
-        return self.env.world.envs[0].unwrapped if self.env is not None else None
+        the app to watch and edit; None when the cars live in worker processes or in a native
+        batch world (more than one sand car), which has no per-car env."""
+        envs = getattr(self.env.world, "envs", None) if self.env is not None else None
+        return envs[0].unwrapped if envs else None
 
     def load_network(self, path: str | Path) -> dict[str, Any]:
         """Start from another brain's network (a transfer, or the app's load button)."""
