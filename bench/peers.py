@@ -27,26 +27,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from traffic_dqn.training.sweep import Criterion
+from traffic_dqn.training.sweep import PassStreak
 
-PASSES_IN_A_ROW = Criterion().passes_in_a_row  # the learning table's bar, one place
 EVAL_EVERY = 500
 EVAL_TICKS = 5000
 PEER = "sb3-dqn"
-
-
-def _streak_tracker():
-    """on_eval(tick, result, train_seconds) -> True once passed PASSES_IN_A_ROW in a row."""
-    state = {"streak": 0, "passed_at": None, "passed_wall": None, "evals": 0}
-
-    def on_eval(tick: int, result, train_seconds: float) -> bool:
-        state["evals"] += 1
-        state["streak"] = state["streak"] + 1 if result.passed else 0
-        if state["streak"] >= PASSES_IN_A_ROW and state["passed_at"] is None:
-            state["passed_at"], state["passed_wall"] = tick, train_seconds
-        return state["passed_at"] is not None
-
-    return state, on_eval
 
 
 def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
@@ -61,7 +46,7 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
     torch.set_num_threads(1)
     spec = parse_env_table(load_recipe(f"{task}_faithful").env)
     env = spec.make_gym()
-    state, on_eval = _streak_tracker()
+    streak = PassStreak()
 
     class Judge(BaseCallback):
         """Evaluates every EVAL_EVERY ticks; the clock stops while it does."""
@@ -76,7 +61,7 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
             # the MLP behind SB3's (identity) flatten of the 5 inputs
             result = greedy_rollout(self.model.q_net.q_net, spec.for_evaluation(), EVAL_TICKS,
                                     seed=seed)
-            done = on_eval(self.num_timesteps, result, self.train_seconds)
+            done = streak.see(self.num_timesteps, result, self.train_seconds)
             self.mark = time.perf_counter()
             return not done
 
@@ -92,8 +77,8 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
     model.learn(total_timesteps=budget, callback=judge)
     judge.train_seconds += time.perf_counter() - judge.mark  # the ticks after the last evaluation
     env.close()
-    return {"learner": PEER, "task": task, "seed": seed, "passed_at": state["passed_at"],
-            "passed_wall": state["passed_wall"], "ticks": model.num_timesteps,
+    return {"learner": PEER, "task": task, "seed": seed, "passed_at": streak.passed_at,
+            "passed_wall": streak.seconds_to_pass, "ticks": model.num_timesteps,
             "train_seconds": judge.train_seconds, "total_seconds": time.perf_counter() - started}
 
 
@@ -108,11 +93,11 @@ def run_ours(task: str, preset: str, seed: int, budget: int) -> dict:
         f"seed={seed}", f"total_ticks={budget}", f"logger.eval_every={EVAL_EVERY}",
         f"logger.eval_ticks={EVAL_TICKS}", "logger.progress=false",
         "logger.save_every=1000000000"])
-    state, on_eval = _streak_tracker()
+    streak = PassStreak()
     holder: dict = {}
 
     def judge(tick, result) -> bool:
-        return on_eval(tick, result, holder["learner"].progress.wall_seconds)
+        return streak.see(tick, result, holder["learner"].progress.wall_seconds)
 
     with tempfile.TemporaryDirectory() as tmp:
         started = time.perf_counter()
@@ -121,8 +106,8 @@ def run_ours(task: str, preset: str, seed: int, budget: int) -> dict:
             learner.step()
         learner.close()
         total = time.perf_counter() - started
-    return {"learner": preset, "task": task, "seed": seed, "passed_at": state["passed_at"],
-            "passed_wall": state["passed_wall"], "ticks": learner.progress.tick,
+    return {"learner": preset, "task": task, "seed": seed, "passed_at": streak.passed_at,
+            "passed_wall": streak.seconds_to_pass, "ticks": learner.progress.tick,
             "train_seconds": learner.progress.wall_seconds, "total_seconds": total}
 
 

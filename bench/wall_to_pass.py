@@ -21,13 +21,12 @@ import statistics
 import tempfile
 from pathlib import Path
 
-PASSES_IN_A_ROW = 3
-
 
 def run_one(job: tuple[str, int, float, int, list[str]]) -> dict:
     import torch
 
     from traffic_dqn.training.recipe import load_recipe
+    from traffic_dqn.training.sweep import PassStreak
     from traffic_dqn.training.trainer import Learner
 
     name, seed, budget_s, budget_ticks, extra = job
@@ -36,27 +35,22 @@ def run_one(job: tuple[str, int, float, int, list[str]]) -> dict:
                  "logger.eval_ticks=5000", f"total_ticks={budget_ticks}", *extra]
     every = max(500, load_recipe(name, overrides).logger.eval_every)  # wider if the recipe says
     recipe = load_recipe(name, [*overrides, f"logger.eval_every={every}"])
-    state = {"streak": 0, "tick": None, "wall": None, "evals": 0}
+    streak = PassStreak()
 
     with tempfile.TemporaryDirectory() as tmp:
         learner = None
 
         def on_eval(tick, result) -> bool:
-            state["evals"] += 1
-            state["streak"] = state["streak"] + 1 if result.passed else 0
-            if state["streak"] >= PASSES_IN_A_ROW:
-                state["tick"], state["wall"] = tick, learner.progress.wall_seconds
-                return True
-            return False
+            return streak.see(tick, result, learner.progress.wall_seconds)
 
         learner = Learner(recipe, Path(tmp) / "run", on_eval=on_eval)
         while not learner.done and learner.progress.wall_seconds < budget_s:
             learner.step()
         learner.close()
         progress = learner.progress
-    return {"recipe": name, "seed": seed, "passed_tick": state["tick"],
-            "passed_wall_s": state["wall"], "ticks": progress.tick,
-            "wall_s": progress.wall_seconds, "evals": state["evals"],
+    return {"recipe": name, "seed": seed, "passed_tick": streak.passed_at,
+            "passed_wall_s": streak.seconds_to_pass, "ticks": progress.tick,
+            "wall_s": progress.wall_seconds, "evals": streak.evaluations,
             "ticks_per_s": progress.tick / max(progress.wall_seconds, 1e-9)}
 
 

@@ -89,6 +89,27 @@ class Criterion:
                               f"{self.passes_in_a_row}")
 
 
+@dataclass
+class PassStreak:
+    """One run's evaluations judged by ``criterion``: when it first passed enough in a row."""
+
+    criterion: Criterion = field(default_factory=Criterion)
+    streak: int = 0
+    evaluations: int = 0
+    passed_at: int | None = None
+    seconds_to_pass: float | None = None  # training wall seconds at ``passed_at``
+    last: Any = None  # the last EvalResult
+
+    def see(self, tick: int, result: Any, train_seconds: float) -> bool:
+        """Count one evaluation at ``tick``; True once the run has passed."""
+        self.evaluations += 1
+        self.last = result
+        self.streak = self.streak + 1 if result.passed else 0
+        if self.passed_at is None and self.streak >= self.criterion.passes_in_a_row:
+            self.passed_at, self.seconds_to_pass = tick, train_seconds
+        return self.passed_at is not None
+
+
 @dataclass(frozen=True)
 class Study:
     name: str
@@ -238,15 +259,11 @@ def _train(task: RunTask, run_dir: Path) -> dict[str, Any]:
 
     recipe = load_recipe(task.recipe, list(task.overrides))
     criterion = task.criterion
-    seen: dict[str, Any] = {"streak": 0, "passed_at": None, "seconds_to_pass": None,
-                            "score_at": None, "last": None}
+    streak = PassStreak(criterion)
+    score_at = None
 
     def on_eval(tick, result) -> bool:
-        seen["last"] = result
-        seen["streak"] = seen["streak"] + 1 if result.passed else 0
-        if seen["streak"] >= criterion.passes_in_a_row and seen["passed_at"] is None:
-            seen["passed_at"] = tick
-            seen["seconds_to_pass"] = learner.progress.wall_seconds
+        streak.see(tick, result, learner.progress.wall_seconds)
         return False
 
     learner = Learner(recipe, run_dir, on_eval=on_eval)
@@ -254,21 +271,20 @@ def _train(task: RunTask, run_dir: Path) -> dict[str, Any]:
         while not learner.done:
             learner.step()
             window = learner.window
-            if seen["score_at"] is None and window.filled == window.size \
+            if score_at is None and window.filled == window.size \
                     and window.score() >= criterion.score_mark:
-                seen["score_at"] = learner.progress.tick
-            if task.stop_when_known and seen["passed_at"] is not None \
-                    and seen["score_at"] is not None:
+                score_at = learner.progress.tick
+            if task.stop_when_known and streak.passed_at is not None and score_at is not None:
                 break
     finally:
         brain = learner.close()
     write_drive_picture(brain, run_dir / "drive.png")
-    last, final = seen["last"], learner.metrics.rows[-1]
+    last, final = streak.last, learner.metrics.rows[-1]
     return {
-        "status": "passed" if seen["passed_at"] is not None else "not passed",
-        "passed_at": seen["passed_at"],
-        "train_seconds_to_pass": seen["seconds_to_pass"],
-        "score_mark_at": seen["score_at"],
+        "status": "passed" if streak.passed_at is not None else "not passed",
+        "passed_at": streak.passed_at,
+        "train_seconds_to_pass": streak.seconds_to_pass,
+        "score_mark_at": score_at,
         "final_score": final["reward/score"],
         "ticks": learner.progress.tick,
         "train_seconds": learner.progress.wall_seconds,
