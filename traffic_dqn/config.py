@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import importlib.resources
 import math
 import tomllib
 import types
@@ -193,3 +194,13 @@ def check_ranges(obj: Any, section: str | None) -> None:
         valid = f.metadata.get("range")
         if valid is not None and value not in valid:
             raise ConfigError(f"{key} = {value!r} is out of range: it must be {valid}")
+
+
+def shipped_folder(package: str, checkout_folder: str) -> Path:
+    """A folder of data files the wheel ships as ``package`` (the repository's top-level
+    ``checkout_folder``, e.g. ``networks/`` as ``traffic_dqn.networks``), else the checkout's own
+    folder (running from source without ``pip install``)."""
+    try:
+        return Path(str(importlib.resources.files(package)))
+    except ModuleNotFoundError:
+        return Path(__file__).resolve().parents[1] / checkout_folder

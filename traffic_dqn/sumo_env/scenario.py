@@ -13,14 +13,13 @@ a malformed file can crash SUMO outright, and that must not take the training pr
 from __future__ import annotations
 
 import functools
-import importlib.resources
 import signal
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from traffic_dqn.config import ConfigError, from_dict, read_toml
+from traffic_dqn.config import ConfigError, from_dict, read_toml, shipped_folder
 from traffic_dqn.errors import TrafficDqnError
 
 
@@ -81,10 +80,7 @@ class ScenarioSource:
 def networks_dir() -> Path:
     """The folder of built-in scenarios: the installed ``traffic_dqn.networks``, else the
     checkout's top-level ``networks/`` (running from source without ``pip install``)."""
-    try:
-        return Path(str(importlib.resources.files("traffic_dqn.networks")))
-    except ModuleNotFoundError:
-        return Path(__file__).resolve().parents[2] / "networks"
+    return shipped_folder("traffic_dqn.networks", "networks")
 
 
 def builtin_scenarios() -> list[str]:

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import importlib.resources
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -39,21 +38,12 @@ from traffic_dqn.config import (
     from_dict,
     ranged,
     read_toml,
+    shipped_folder,
     to_dict,
     unknown_key_message,
 )
 
-
-def _recipe_dir() -> Path:
-    """The installed package ``traffic_dqn.recipes`` (the repository's ``train/``), else the
-    checkout's ``train/`` (running from source without ``pip install``)."""
-    try:
-        return Path(str(importlib.resources.files("traffic_dqn.recipes")))
-    except ModuleNotFoundError:
-        return Path(__file__).resolve().parents[2] / "train"
-
-
-RECIPE_DIR = _recipe_dir()
+RECIPE_DIR = shipped_folder("traffic_dqn.recipes", "train")
 
 
 @dataclass(frozen=True)
