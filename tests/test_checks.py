@@ -100,6 +100,8 @@ def test_bad_recipe_values_are_refused_before_any_folder(tmp_path, capsys, monke
     (["transfer", "BRAIN", "--to", "sand:task2", "--episodes", "0"], "--episodes: 0 is below 1"),
     (["transfer", "BRAIN", "--to", "sand:task2", "--finetune", "-1"], "--finetune: -1 is below 0"),
     (["app", "--ticks", "0"], "--ticks: 0 is below 1"),
+    (["sweep", "learning", "--jobs", "0"], "--jobs: 0 is below 1"),
+    (["evaluate", "BRAIN", "--seed", "abc"], "--seed: 'abc' is not an integer"),
     (["compare", "RUN", "-o", "curves.csv"], "give a name ending in .png"),
 ])
 def test_bad_cli_values_are_refused_before_anything_runs(brain_path, tmp_path, capsys,

@@ -39,12 +39,16 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
+def _integer(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+
+
 def _at_least(low: int):
     def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        value = _integer(text)
         if value < low:
             raise argparse.ArgumentTypeError(f"{value} is below {low}: give {low} or more")
         return value
@@ -54,10 +58,7 @@ def _at_least(low: int):
 
 
 def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    value = _integer(text)
     if not 0 <= value <= MAX_SEED:
         raise argparse.ArgumentTypeError(f"{value} is not a seed: give 0 to {MAX_SEED}")
     return value
@@ -311,7 +312,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", help="run a study: recipes x seeds x override grid, locally "
                        "or on Ray, with a summary table and figures")
     p.add_argument("study", help="a study .toml file, or a name from train/studies/")
-    p.add_argument("--jobs", type=int, default=2, help="runs at once (default: %(default)s)")
+    p.add_argument("--jobs", type=_at_least(1), default=2,
+                   help="runs at once (default: %(default)s)")
     p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
                    help="run each run as a Ray task: on the cluster at ADDRESS, or (no "
                    "address) on a local Ray started for the sweep (needs the extra 'ray')")
