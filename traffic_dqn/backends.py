@@ -150,6 +150,14 @@ class EnvSpec:
         return gym.make(backend.gym_id, **{backend.world_key: self.world},
                         render_mode=render_mode, **self.kwargs)
 
+    def sizes(self) -> tuple[int, int]:
+        """(observation size, number of actions) of this env, read from one made and closed."""
+        probe = self.make_gym()
+        try:
+            return probe.observation_space.shape[0], int(probe.action_space.n)
+        finally:
+            probe.close()
+
 
 def parse_env_table(table: dict[str, Any]) -> EnvSpec:
     """``[env]`` of a recipe: ``backend``, the world (``map`` or ``scenario``), env keys, and an

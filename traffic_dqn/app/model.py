@@ -62,9 +62,7 @@ def read_brain(path: str | os.PathLike, recipe: Recipe,
     exists): the app's one door to reading a brain file."""
     if learner is None:
         spec = parse_env_table(recipe.env)
-        env = spec.make_gym()
-        sizes = env.observation_space.shape[0], int(env.action_space.n), spec.label
-        env.close()
+        sizes = *spec.sizes(), spec.label
     else:
         sizes = learner.n_inputs, learner.n_actions, learner.spec.label
     _, brain = load(path, *sizes, hidden=recipe.agent.hidden)

@@ -24,13 +24,7 @@ def qnet_from_brain(path: str | os.PathLike, env: str | None = None):
     """(qnet, brain, env spec) for evaluating a saved brain, checked against the env."""
     path = brain_file(path)
     spec = brain_env_spec(load_brain(path), env)
-    probe = spec.make_gym()
-    try:
-        n_inputs = probe.observation_space.shape[0]
-        n_actions = int(probe.action_space.n)
-    finally:
-        probe.close()
-    qnet, brain = load(path, n_inputs, n_actions, spec.label)
+    qnet, brain = load(path, *spec.sizes(), spec.label)
     return qnet, brain, spec
 
 
