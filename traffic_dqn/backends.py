@@ -23,6 +23,8 @@ seconds_per_tick      simulated seconds one tick lasts (an instance attribute wh
 batch_world           ``"module:Class"`` of a native batch world that steps N cars of exactly
                       this class's rules at once (``None``: N scalar envs in turn); read only
                       where the class itself declares it, since a subclass may change the rules
+gui_key               the env key that shows the world in the backend's own GUI while it runs
+                      (``sumo_gui``: sumo-gui); ``None``: it has none (watch rendered frames)
 ====================  ===========================================================================
 
 Adding a backend is one line in :data:`BACKENDS` (its name, Gymnasium id and the recipe a transfer
@@ -95,6 +97,10 @@ class Backend:
         return self.env_class.heading_choice
 
     @property
+    def gui_key(self) -> str | None:
+        return self.env_class.gui_key
+
+    @property
     def batch_world_class(self) -> type | None:
         """The env class's own native batch world (None: N scalar envs in turn)."""
         entry = vars(self.env_class).get("batch_world")
@@ -145,6 +151,19 @@ class EnvSpec:
     def label(self) -> str:
         return f"{self.backend}:{self.world}"
 
+    def with_gui(self) -> EnvSpec:
+        """This env shown in its backend's own GUI as it runs (sumo-gui for SUMO); a
+        ConfigError for a backend that has none."""
+        key = self.declared.gui_key
+        if key is None:
+            having = [name for name in BACKENDS if _has_gui(name)]
+            raise ConfigError(
+                f"{self.label}: backend {self.backend!r} has no GUI of its own to drive in "
+                f"(backends with one: {', '.join(having)}; e.g. --env {having[0]}:NAME); watch "
+                "this one as rendered frames instead (--video drive.gif)"
+            )
+        return EnvSpec(self.backend, self.world, {**self.kwargs, key: True}, self.eval_kwargs)
+
     def make_gym(self, render_mode: str | None = None) -> gym.Env:
         backend = self.declared
         return gym.make(backend.gym_id, **{backend.world_key: self.world},
@@ -157,6 +176,13 @@ class EnvSpec:
             return probe.observation_space.shape[0], int(probe.action_space.n)
         finally:
             probe.close()
+
+
+def _has_gui(name: str) -> bool:
+    try:
+        return BACKENDS[name].gui_key is not None
+    except ConfigError:  # its optional dependency is missing here
+        return False
 
 
 def parse_env_table(table: dict[str, Any]) -> EnvSpec:

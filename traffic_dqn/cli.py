@@ -1,7 +1,7 @@
 """``traffic-dqn``: train, evaluate and compare driving agents.
 
     traffic-dqn train RECIPE [--set section.key=value ...] [--name NAME] [--resume]
-    traffic-dqn evaluate BRAIN [--env BACKEND:WORLD] [--episodes N] [--ticks T] [--video F]
+    traffic-dqn evaluate BRAIN [--env BACKEND:WORLD] [--episodes N] [--ticks T] [--video F] [--gui]
     traffic-dqn compare RUN [RUN ...] [-o curves.png]
     traffic-dqn app [--map NAME|FILE] [--brain FILE] [--recipe NAME] [--save-dir DIR]
     traffic-dqn transfer BRAIN --to SCENARIO [--finetune TICKS] [--recipe R] [--seed N]
@@ -111,6 +111,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.video:
         check_video_path(args.video)  # before the rollout, not after it
     qnet, brain, spec = qnet_from_brain(args.brain, args.env)
+    if args.gui:
+        spec = spec.with_gui()
     result = greedy_rollout(qnet, spec, ticks=args.ticks, episodes=args.episodes, seed=args.seed,
                             record_every=args.frame_every if args.video else 0)
     print(f"brain {args.brain} (trained {brain['tick']:,} ticks on {brain.get('env', '?')}) "
@@ -254,6 +256,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_seed, default=0)
     p.add_argument("--video", help="write the drive as .gif (or .mp4 with imageio-ffmpeg)")
     p.add_argument("--frame-every", type=_at_least(1), default=4, help="record every Nth tick")
+    p.add_argument("--gui", action="store_true",
+                   help="drive in the backend's own GUI, in real time (SUMO: sumo-gui, the "
+                   "car magenta and followed; needs a display)")
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("compare", help="overlay the score curves of several runs")

@@ -63,7 +63,8 @@ libsumo runs one simulation per process: a second SumoEnv in one process raises
 :class:`SumoError` (use worker processes: TorchRL's MultiSyncCollector or ParallelEnv).
 SUMO failing mid-episode raises :class:`SumoError` naming the scenario and the tick; the next
 ``reset()`` starts SUMO afresh. ``sumo_gui=True`` runs the simulation in ``sumo-gui`` (through
-traci, much slower) where a display exists.
+traci, in real time, the car magenta and followed; see :mod:`traffic_dqn.sumo_env.simulation`)
+where a display exists; ``traffic-dqn evaluate BRAIN --env sumo:grid --gui`` drives a brain so.
 """
 
 from __future__ import annotations
@@ -94,7 +95,7 @@ from traffic_dqn.sumo_env.scenario import (
     load_scenario,
     networks_dir,
 )
-from traffic_dqn.sumo_env.simulation import EGO, Simulation
+from traffic_dqn.sumo_env.simulation import EGO, Simulation, check_gui
 
 
 class SumoEnv(DrivingEnv):
@@ -107,6 +108,7 @@ class SumoEnv(DrivingEnv):
     one_per_process = True  # libsumo: one simulation per process
     reports_collisions = True
     heading_choice = "heading_to"
+    gui_key = "sumo_gui"
 
     def __init__(
         self,
@@ -127,11 +129,8 @@ class SumoEnv(DrivingEnv):
             raise SumoError(f"scenario {source.name!r}: network file {net_path} not found")
         if networks_dir().resolve() not in net_path.parents:
             check_network(net_path, source.name)
-        if cfg.sumo_gui and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-            raise SumoError(
-                f"scenario {source.name!r}: sumo_gui=True needs a display, and DISPLAY is not "
-                "set here; watch with render_mode='rgb_array' (frames) or 'human' instead"
-            )
+        if cfg.sumo_gui:
+            check_gui(source.name)
         try:
             self.roadmap = load_roadmap(net_path, cfg.cell_size, cfg.margin_m)
         except SumoError as err:

@@ -44,12 +44,22 @@ Egos
     not teleport or remove an ego for it. Should SUMO still drop or move an ego (it reached the
     end of the road, it was teleported), the next tick puts it back where its agent drove it:
     the agent's pose is the truth and SUMO follows it, so the cars never fall out of step.
+
+In ``sumo-gui``
+    With ``gui=True`` the same simulation runs in ``sumo-gui`` through traci (libsumo cannot
+    open a window; the two share one API). The egos are magenta (a colour sumo-gui draws nothing
+    else in: roads are black, traffic yellow, signals red, yellow and green), the view follows the
+    first ego at :data:`GUI_VIEW_M` metres across, and each tick of an episode lasts at least
+    ``step_length`` seconds of wall time, so the drive plays in real time (sumo-gui's Delay box
+    slows it further); warm-up and reset run as fast as SUMO goes.
 """
 
 from __future__ import annotations
 
+import os
 import shutil
 import tempfile
+import time
 import weakref
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -65,6 +75,9 @@ EGO = "ego"
 BACKGROUND_TYPE = "background"
 ROUTES_PER_POOL = 100
 WARM_STATES_KEPT = 4
+EGO_GUI_COLOUR = (255, 0, 255, 255)  # the egos in sumo-gui (RGBA)
+GUI_VIEW_M = 200.0  # how much of the network sumo-gui shows around the ego: the frames' 800 cells
+GUI_WINDOW = "1024,768"  # sumo-gui's window, pixels
 
 _owner: weakref.ref | None = None  # the Simulation that holds this process's libsumo
 
@@ -78,6 +91,26 @@ def _sumo_module(gui: bool):
     import libsumo
 
     return libsumo
+
+
+def check_gui(scenario: str) -> None:
+    """A :class:`SumoError` naming the fix unless ``sumo-gui`` can run here: its program found
+    (as the simulation will look for it) and a display to open its window on."""
+    import sumolib
+
+    binary = sumolib.checkBinary("sumo-gui")
+    if not (os.path.isfile(binary) or shutil.which(binary)):
+        raise SumoError(
+            f"scenario {scenario!r}: sumo_gui=True needs the sumo-gui program, and none was "
+            "found (in $SUMO_HOME/bin, the eclipse-sumo package or on PATH): pip install "
+            "eclipse-sumo (the version of libsumo), or set GUISIM_BINARY to its path"
+        )
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise SumoError(
+            f"scenario {scenario!r}: sumo_gui=True needs a display, and DISPLAY is not set "
+            "here: run on a desktop or under xvfb-run, or watch rendered frames instead "
+            "(render_mode='rgb_array'; traffic-dqn evaluate --video drive.gif)"
+        )
 
 
 @dataclass(frozen=True)
@@ -139,6 +172,7 @@ class Simulation:
         self._next_vehicle = 0
         self._entry_routes: list[str] = []
         self._context_range = 0.0
+        self._tick_due = 0.0  # sumo-gui: when the next tick may start (time.monotonic)
         _owner = weakref.ref(self)
 
     # --- starting, warming up, resetting -------------------------------------------------------
@@ -150,7 +184,7 @@ class Simulation:
             "--collision.action", "none",
             "--no-step-log", "--no-warnings", "--duration-log.disable",
             "--error-log", str(self._scratch / "errors.log"),
-        ] + (["--start", "--quit-on-end"] if self.gui else [])
+        ] + (["--start", "--quit-on-end", "--window-size", GUI_WINDOW] if self.gui else [])
 
     def _load(self, seed: int) -> None:
         """A fresh simulation of the network: ``load`` if SUMO runs, else ``start``."""
@@ -205,7 +239,7 @@ class Simulation:
             sumo.vehicletype.copy("DEFAULT_VEHTYPE", EGO)
             sumo.vehicletype.setLength(EGO, self.ego_size_m[0])
             sumo.vehicletype.setWidth(EGO, self.ego_size_m[1])
-            sumo.vehicletype.setColor(EGO, (255, 255, 255, 255))
+            sumo.vehicletype.setColor(EGO, EGO_GUI_COLOUR)
             sumo.route.add(EGO, [next(iter(self.roadmap.edges))])
             self._rng = np.random.default_rng(traffic_seed)
             fill_routes = self._route_pool("fill", list(self.roadmap.edges))
@@ -276,7 +310,17 @@ class Simulation:
             sumo.vehicle.add(ego, EGO, typeID=EGO, depart="now")
             sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, self._context_range,
                                           [tc.VAR_POSITION, tc.VAR_ANGLE])
+            if self.gui and ego == self.ego_ids[0]:
+                self._follow(ego)
         self._present.add(ego)
+
+    def _follow(self, ego: str) -> None:
+        """sumo-gui's view tracks ``ego``, :data:`GUI_VIEW_M` metres across."""
+        gui = self.sumo.gui
+        view = gui.DEFAULT_VIEW
+        (left, _), (right, _) = gui.getBoundary(view)
+        gui.setZoom(view, gui.getZoom(view) * (right - left) / GUI_VIEW_M)
+        gui.trackVehicle(view, ego)
 
     # --- one tick --------------------------------------------------------------------------------
     def place(self, ego: str, x: float, y: float, angle: float, tick: int) -> None:
@@ -296,7 +340,13 @@ class Simulation:
                 sumo.vehicle.moveToXY(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
 
     def step(self, tick: int) -> None:
-        """:meth:`step_traffic`, a failure named by the episode's ``tick``."""
+        """:meth:`step_traffic`, a failure named by the episode's ``tick``; in sumo-gui, in
+        real time."""
+        if self.gui:
+            now = time.monotonic()
+            if self._tick_due > now:
+                time.sleep(self._tick_due - now)
+            self._tick_due = max(now, self._tick_due) + self.step_length
         with self._failing(f"at tick {tick} of the episode"):
             self.step_traffic()
 
