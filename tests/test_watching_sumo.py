@@ -1,5 +1,7 @@
-"""The drive in sumo-gui (through traci), on an X display of its own (Xvfb), checked with SUMO's
-own screenshot call; and the clear errors of ``--gui`` where it cannot run."""
+"""Watching a drive in SUMO: ``evaluate --video`` (our frames: traffic moves, the ego and traffic
+drawn as oriented rectangles of their own colours) and ``evaluate --gui`` (sumo-gui through traci,
+on an X display of its own from Xvfb, checked with SUMO's own screenshot call), with the clear
+errors of ``--gui`` where it cannot run."""
 
 from __future__ import annotations
 
@@ -12,9 +14,10 @@ import numpy as np
 import pytest
 import sumo
 import torch
-from PIL import Image
+from PIL import Image, ImageSequence
 
 from traffic_dqn.cli import main
+from traffic_dqn.render import CAR, TRAFFIC, Box, FrameRenderer
 from traffic_dqn.sumo_env.env import SumoEnv, SumoError
 from traffic_dqn.sumo_env.simulation import EGO_GUI_COLOUR
 from traffic_dqn.training.agent import make_qnet
@@ -65,6 +68,62 @@ def brain_of(tmp_path, recipe: str) -> str:
     brain = {"qnet": make_qnet(5, 3, (30,)).state_dict(), "hidden": [30], "n_inputs": 5,
              "n_actions": 3, "tick": 0, "recipe": load_recipe(recipe).to_dict()}
     return str(save_brain(tmp_path / f"{recipe}.pt", brain))
+
+
+def colour_at(picture: np.ndarray, frame, points) -> list[tuple[int, int, int]]:
+    """The picture's colours at world points (cells) of ``frame``."""
+    (ox, oy), (_, height) = frame.origin, frame.size
+    return [tuple(picture[int(height - (y - oy)), int(x - ox)]) for x, y in points]
+
+
+def rectangle_points(box: Box, scale_length: float, scale_width: float):
+    """Points of ``box``'s own axes: a 5 x 3 grid over it, scaled from its centre."""
+    rad = np.radians(box.heading)
+    c, s = np.cos(rad), np.sin(rad)
+    return [(box.x + c * dx - s * dy, box.y + s * dx + c * dy)
+            for dx in np.linspace(-1, 1, 5) * box.length / 2 * scale_length
+            for dy in np.linspace(-1, 1, 3) * box.width / 2 * scale_width]
+
+
+def test_sumo_pictures_show_traffic_moving_and_cars_as_oriented_rectangles():
+    env = SumoEnv("grid", vehicles=60, warmup_s=20.0)
+    renderer = FrameRenderer()
+    try:
+        env.reset(seed=0)
+        frames, pictures = [], []
+        for action in (1, 1, 0, 0, 0, 0, 0, 0):  # two left turns: the car at 40 degrees
+            env.step(action)
+            frames.append(env.frame(whole_world=True))
+            pictures.append(renderer.draw(frames[-1]))
+    finally:
+        renderer.close()
+        env.close()
+    first, last = (np.all(p == TRAFFIC, axis=2) for p in (pictures[0], pictures[-1]))
+    assert first.sum() > 0 and (first != last).sum() > 100, "the traffic does not move"
+    frame, picture = frames[-1], pictures[-1]
+    body = frame.egos[0].body
+    assert body.heading % 90 != 0  # turned: an axis-aligned box would fail the checks below
+    assert set(colour_at(picture, frame, rectangle_points(body, 0.8, 0.8))) == {CAR}
+    outside = rectangle_points(body, 0.8, 1.6)[::3] + rectangle_points(body, 0.8, 1.6)[2::3]
+    assert CAR not in colour_at(picture, frame, outside)  # beside its long sides: not the car
+    inside_traffic = [set(colour_at(picture, frame, rectangle_points(box, 0.8, 0.7)))
+                      for box in frame.vehicles]
+    drawn = sum(colours == {TRAFFIC} for colours in inside_traffic)
+    assert drawn >= 0.9 * len(frame.vehicles)  # a few may lie under the ego or a goal label
+
+
+def test_evaluate_video_on_sumo_shows_a_drive_that_changes(tmp_path, capsys):
+    brain, gif = brain_of(tmp_path, "sumo_grid_default"), tmp_path / "drive.gif"
+    assert main(["evaluate", brain, "--ticks", "60", "--frame-every", "4", "--video",
+                 str(gif)]) == 0
+    assert "on sumo:grid" in capsys.readouterr().out
+    frames = [np.asarray(f.convert("RGB")) for f in ImageSequence.Iterator(Image.open(gif))]
+    # Pillow merges a frame equal to the one before into it: 15 frames means none repeated
+    assert len(frames) == 15
+    assert not any(np.array_equal(frames[i], frames[i + 1]) for i in range(14))
+    for picture in frames:
+        colours = {tuple(c) for c in picture.reshape(-1, 3).tolist()}
+        assert {CAR, TRAFFIC} <= colours
 
 
 def test_sumo_gui_shows_the_ego_in_its_colour_followed_in_real_time(display, tmp_path):
