@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 import torch
 from gymnasium.envs.registration import register, registry
+from PIL import Image
 from torchrl.modules import MLP
 
 from traffic_dqn import backends
@@ -28,6 +29,7 @@ from traffic_dqn.training import recipe as recipe_module
 from traffic_dqn.training.brain import BrainError, load, load_brain, save_brain
 from traffic_dqn.training.evaluate import GreedyPolicy
 from traffic_dqn.training.metrics import read_csv
+from traffic_dqn.training.pictures import write_drive_picture
 from traffic_dqn.training.recipe import load_recipe
 from traffic_dqn.training.trainer import Learner, Progress
 
@@ -236,7 +238,7 @@ def test_greedy_policy_acts_as_the_module_for_every_activation(activation):
 
 def test_greedy_policy_refuses_a_layer_it_cannot_run():
     qnet = MLP(in_features=5, out_features=3, num_cells=[8], activation_class=torch.nn.SiLU)
-    with pytest.raises(TypeError, match="cannot run a SiLU layer"):
+    with pytest.raises(BrainError, match="has a SiLU layer.*knows only Linear and ReLU, Tanh"):
         GreedyPolicy(qnet)
 
 
@@ -259,6 +261,31 @@ def test_every_backend_declares_what_training_reads():
         assert backend.reward_terms[backend.obstacle_index] == "obstacle"
     assert SandEnv.seconds_per_tick == 1 / 60 and not SandEnv.reports_collisions
     assert BACKENDS["sumo"].one_per_process and BACKENDS["sumo"].heading_choice == "heading_to"
+    assert BACKENDS["sumo"].gui_key == "sumo_gui" and BACKENDS["sand"].gui_key is None
+    assert [name for name in BACKENDS if BACKENDS[name].map_picture] == ["sand", "sumo"]
+
+
+class _SandDrawnElsewhere(SandEnv):
+    """A backend only this test knows: a sand world that declares no map picture."""
+
+    map_picture = False
+
+
+def test_the_drive_picture_follows_the_backends_declaration(brain_path, tmp_path, monkeypatch):
+    if "test/SandDrawnElsewhere-v0" not in registry:
+        register(id="test/SandDrawnElsewhere-v0", entry_point=_SandDrawnElsewhere)
+    monkeypatch.setitem(backends.BACKENDS, "sand_elsewhere", Backend(
+        "sand_elsewhere", "test/SandDrawnElsewhere-v0", transfer_recipe="task1_default"))
+    brain = load_brain(brain_path)
+    brain["recipe"]["env"]["backend"] = "sand_elsewhere"
+    elsewhere = save_brain(tmp_path / "elsewhere.pt", brain)
+    assert write_drive_picture(elsewhere, tmp_path / "none.png", ticks=30) is None
+    assert not (tmp_path / "none.png").exists()  # it has a sand map, but declares no picture
+    for backend, world, size in (("sand", "task1", (800, 600)), ("sumo", "grid", (1424, 1424))):
+        brain["recipe"]["env"] = {"backend": backend, BACKENDS[backend].world_key: world}
+        path = save_brain(tmp_path / f"{backend}.pt", brain)
+        picture = write_drive_picture(path, tmp_path / f"{backend}.png", ticks=30)
+        assert picture == tmp_path / f"{backend}.png" and Image.open(picture).size == size
 
 
 class _SlowClockSand(SandEnv):

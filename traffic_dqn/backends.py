@@ -25,6 +25,8 @@ batch_world           ``"module:Class"`` of a native batch world that steps N ca
                       where the class itself declares it, since a subclass may change the rules
 gui_key               the env key that shows the world in the backend's own GUI while it runs
                       (``sumo_gui``: sumo-gui); ``None``: it has none (watch rendered frames)
+map_picture           its whole world is one top-down picture of a fixed map (``frame(
+                      whole_world=True)``), over which a run's ``drive.png`` draws the car's trace
 ====================  ===========================================================================
 
 Adding a backend is one line in :data:`BACKENDS` (its name, Gymnasium id and the recipe a transfer
@@ -99,6 +101,10 @@ class Backend:
     @property
     def gui_key(self) -> str | None:
         return self.env_class.gui_key
+
+    @property
+    def map_picture(self) -> bool:
+        return self.env_class.map_picture
 
     @property
     def batch_world_class(self) -> type | None:

@@ -194,6 +194,7 @@ class DrivingEnv(gym.Env):
     heading_choice: ClassVar[str | None] = None
     batch_world: ClassVar[str | None] = None
     gui_key: ClassVar[str | None] = None
+    map_picture: ClassVar[bool] = False
     seconds_per_tick: float
 
     driving: DrivingConfig

@@ -109,6 +109,7 @@ class SumoEnv(DrivingEnv):
     reports_collisions = True
     heading_choice = "heading_to"
     gui_key = "sumo_gui"
+    map_picture = True  # the network's road raster
 
     def __init__(
         self,

@@ -17,6 +17,7 @@ import torch
 
 from traffic_dqn.backends import EnvSpec
 from traffic_dqn.config import ConfigError
+from traffic_dqn.training.brain import BrainError
 
 PASS_MIN_GOALS = 10
 PASS_MAX_BAD_SHARE = 0.02
@@ -31,7 +32,7 @@ NUMPY_ACTIVATIONS = {
 
 class GreedyPolicy:
     """argmax Q of the Q-network, in numpy: its layers, read from the module in order (Linear,
-    and the activations of :data:`NUMPY_ACTIVATIONS`; anything else is refused)."""
+    and the activations of :data:`NUMPY_ACTIVATIONS`; anything else is a BrainError)."""
 
     def __init__(self, qnet: torch.nn.Module) -> None:
         self.layers: list = []
@@ -44,8 +45,11 @@ class GreedyPolicy:
                 self.layers.append(NUMPY_ACTIVATIONS[type(module)])
             elif len(list(module.children())) == 0:
                 known = ", ".join(a.__name__ for a in NUMPY_ACTIVATIONS)
-                raise TypeError(f"GreedyPolicy cannot run a {type(module).__name__} layer; "
-                                f"it knows Linear and {known}")
+                raise BrainError(
+                    f"the brain's Q-network has a {type(module).__name__} layer, and greedy "
+                    f"evaluation (which runs the network in numpy) knows only Linear and {known}: "
+                    "use a network of those layers (agent.hidden), or teach it the layer in "
+                    "traffic_dqn.training.evaluate.NUMPY_ACTIVATIONS")
 
     def __call__(self, obs: np.ndarray) -> int:
         h = obs.astype(np.float64)

@@ -30,13 +30,14 @@ def qnet_from_brain(path: str | os.PathLike, env: str | None = None):
 
 def write_drive_picture(brain_path: str | os.PathLike, out: str | os.PathLike,
                         ticks: int = 3000, seed: int = 0) -> Path | None:
-    """Drive the brain greedily and save the map with the car's trace (sand-like worlds only)."""
+    """Drive the brain greedily and save the map with the car's trace; None (nothing written)
+    where its backend declares no map picture (``map_picture``, :mod:`traffic_dqn.backends`)."""
     qnet, _, spec = qnet_from_brain(brain_path)
+    if not spec.declared.map_picture:
+        return None
     env = spec.make_gym()
     try:
         world = env.unwrapped
-        if not hasattr(world, "sand"):
-            return None
         from traffic_dqn.render import FrameRenderer, save_frame
 
         result = greedy_rollout(qnet, spec, ticks=ticks, seed=seed, env=env, trace=True)
