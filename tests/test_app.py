@@ -14,6 +14,9 @@ from traffic_dqn.app.view import CURVE
 from traffic_dqn.cli import main
 from traffic_dqn.sand_env import maps
 from traffic_dqn.training.brain import load_brain
+from traffic_dqn.training.recipe import load_recipe
+from traffic_dqn.training.run_folder import RunFolder, RunFolderInUse, is_in_use
+from traffic_dqn.training.trainer import train
 
 
 @pytest.fixture
@@ -306,6 +309,31 @@ def test_the_model_runs_without_a_window(tmp_path):
         assert model.load() and env.sand.sum() > 0
     finally:
         model.close(save_run=False)
+
+
+def test_the_app_and_a_training_run_never_write_one_folder_at_once(tmp_path):
+    run_dir, save_dir = tmp_path / "run", tmp_path / "saved"
+    with RunFolder(run_dir):  # as a training run holds its folder for its life
+        with pytest.raises(RunFolderInUse, match="in use by another traffic-dqn run"):
+            AppModel(map_spec="task1", run_dir=run_dir, save_dir=save_dir)
+    model = AppModel(map_spec="task1", run_dir=run_dir, save_dir=save_dir)
+    try:
+        assert is_in_use(run_dir)  # the app's session holds its own run folder
+        recipe = load_recipe("task1_faithful", ["total_ticks=10", "logger.progress=false"])
+        with pytest.raises(RunFolderInUse):
+            train(recipe, run_dir, resume=True)
+        model.tick()
+        with RunFolder(save_dir):  # a training run writes the save folder: the save waits
+            assert model.save(wait=True)
+            assert model.status[1] and "--save-dir" in model.status[0]
+            assert not (save_dir / "brain.pt").exists()
+        assert model.save(wait=True) and not model.status[1]
+        assert (save_dir / "brain.pt").is_file() and not is_in_use(save_dir)
+        model.save_dir = run_dir  # saving into its own run folder: it holds that lock already
+        assert model.save(wait=True) and not model.status[1]
+    finally:
+        model.close(save_run=False)
+    assert not is_in_use(run_dir)
 
 
 def test_a_failed_background_save_is_reported_once():

@@ -8,6 +8,7 @@ module. Nothing here imports pygame.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import os
 import sys
@@ -24,6 +25,7 @@ from traffic_dqn.config import ConfigError
 from traffic_dqn.sand_env import maps
 from traffic_dqn.training.brain import BrainError, load
 from traffic_dqn.training.recipe import Recipe
+from traffic_dqn.training.run_folder import RunFolder, RunFolderInUse
 from traffic_dqn.training.trainer import Learner
 
 FAST_FRAME_SECONDS = 1 / 30  # "as fast as it goes": train this long, then draw a frame
@@ -75,7 +77,9 @@ class AppModel:
     ``recipe`` (a name in ``train/`` or a file) with ``map_spec`` (a built-in map or any file
     ``load_map`` reads, at its own size) and ``overrides``; see :func:`session.app_recipe` for what
     the app changes. ``brain`` starts from a saved brain. ``run_dir`` receives the run; it must not
-    hold a run yet. Save and load use ``save_dir/brain.pt`` and ``save_dir/map.png``.
+    hold a run yet, and the app holds its lock (:class:`~traffic_dqn.training.run_folder.
+    RunFolder`) until :meth:`close`. Save and load use ``save_dir/brain.pt`` and
+    ``save_dir/map.png``; a save takes the save folder's lock while it writes.
     """
 
     def __init__(
@@ -91,7 +95,13 @@ class AppModel:
         recipe_obj, sand = session.app_recipe(recipe, map_spec, overrides)
         if brain is not None:  # a bad brain fails before the run folder is made
             read_brain(brain, recipe_obj)
-        self.learner = Learner(recipe_obj, run_dir)
+        # locked as a training run locks its folder, until close(): no run can write it meanwhile
+        self._run_folder = RunFolder(run_dir).__enter__()
+        try:
+            self.learner = Learner(recipe_obj, run_dir)
+        except BaseException as err:
+            self._run_folder.__exit__(type(err), err, err.__traceback__)
+            raise
         self.env = self.learner.driven_env
         self.save_dir = Path(save_dir)
         self.run_dir = Path(run_dir)
@@ -110,8 +120,9 @@ class AppModel:
             if brain is not None:
                 self._apply_brain(Path(brain))
                 self.say(f"started from {brain}")
-        except BaseException:
+        except BaseException as err:
             self.learner.collector.shutdown()
+            self._run_folder.__exit__(type(err), err, err.__traceback__)
             raise
 
     def say(self, text: str, error: bool = False) -> None:
@@ -199,9 +210,18 @@ class AppModel:
         brain = copy.deepcopy(self.learner.brain())
         sand = self.env.sand.copy()
         folder, tick = self.save_dir, self.learner.progress.tick
+        # the save folder is locked while the save writes it, as a training run locks its own;
+        # this session's run folder is locked already
+        own = folder.resolve() == self.run_dir.resolve()
 
         def write() -> str:
-            brain_path, map_path = session.write_save(folder, brain, sand)
+            try:
+                with contextlib.nullcontext() if own else RunFolder(folder):
+                    brain_path, map_path = session.write_save(folder, brain, sand)
+            except RunFolderInUse:
+                raise RunFolderInUse(
+                    f"{folder} is in use by a traffic-dqn run (it holds the folder's lock): "
+                    "save when that run has ended, or into another folder (--save-dir)") from None
             return f"saved {brain_path} and {map_path} (tick {tick:,})"
 
         self._saver.start(write)
@@ -270,8 +290,11 @@ class AppModel:
     def close(self, save_run: bool = True) -> None:
         """Finish a pending save; write the run (brain, map, metrics, curve) or just stop."""
         self.wait_for_save()
-        if save_run:
-            maps.save_map(self.env.sand, self.run_dir / session.SAVE_MAP)
-            self.learner.close()
-        else:
-            self.learner.collector.shutdown()
+        try:
+            if save_run:
+                maps.save_map(self.env.sand, self.run_dir / session.SAVE_MAP)
+                self.learner.close()
+            else:
+                self.learner.collector.shutdown()
+        finally:
+            self._run_folder.__exit__(None, None, None)
