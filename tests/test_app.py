@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import torch
@@ -195,7 +197,9 @@ def test_pause_stops_ticks_and_painting_still_works(make_app):
     click(app, "Resume")
     assert not app.model.paused and app.tick() == 1 and app.model.learner.progress.tick == tick + 1
     click(app, "Speed")
+    app.model.frame_seconds = math.inf  # the limit alone ends the frame, however loaded the CPU
     assert app.model.fast and app.tick(limit=7) == 7
+    assert app.model.learner.progress.tick == tick + 8
 
 
 def test_the_screenshot_shows_the_car_and_the_score_curve(make_app, tmp_path):

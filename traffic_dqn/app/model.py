@@ -107,6 +107,7 @@ class AppModel:
         self.run_dir = Path(run_dir)
         self.map_name = str(map_spec if map_spec is not None else recipe_obj.env["map"])
         self.fast = fast
+        self.frame_seconds = FAST_FRAME_SECONDS  # how long a fast frame learns
         self.paused = False
         self.brush = maps.BRUSH
         self.curve = ScoreCurve()
@@ -173,7 +174,7 @@ class AppModel:
 
     # --- learning ----------------------------------------------------------------------------
     def tick(self, limit: int | None = None) -> int:
-        """Learn: one tick in real time, or as many as fit in :data:`FAST_FRAME_SECONDS` (at most
+        """Learn: one tick in real time, or as many as fit in :attr:`frame_seconds` (at most
         ``limit``); none while paused. The sensors see the painting from the first tick on."""
         self._poll_save()
         if self.paused or (limit is not None and limit <= 0):
@@ -186,7 +187,7 @@ class AppModel:
             self.curve.add(learner.progress.tick, learner.window.score())
             if not self.fast or (limit is not None and steps >= limit):
                 break
-            if time.perf_counter() - started >= FAST_FRAME_SECONDS:
+            if time.perf_counter() - started >= self.frame_seconds:
                 break
         now = time.perf_counter()
         then, tick = self._rate_mark
