@@ -7,8 +7,11 @@ from __future__ import annotations
 
 import os
 import shutil
+import socket
 import subprocess
+import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -177,3 +180,43 @@ def test_no_sumo_gui_program_is_one_clear_error(tmp_path, monkeypatch, capsys):
     brain = brain_of(tmp_path, "sumo_grid_default")
     assert main(["evaluate", brain, "--gui"]) == 2
     assert "needs the sumo-gui program" in capsys.readouterr().err
+
+
+def test_a_display_where_no_x_server_answers_is_one_clear_error(monkeypatch):
+    free = next(n for n in range(990, 1000) if not Path(f"/tmp/.X11-unix/X{n}").exists())
+    monkeypatch.setenv("DISPLAY", f":{free}")
+    with pytest.raises(SumoError, match=f"no X server answers at DISPLAY=:{free}"):
+        SumoEnv("grid", sumo_gui=True)
+
+
+def test_sumo_gui_that_cannot_open_its_display_fails_at_once(monkeypatch):
+    """Something answers where DISPLAY points but closes at once: sumo-gui exits, and the reset
+    fails at once with a SumoError (traci alone would start sumo-gui 60 times, a minute)."""
+    listener = None
+    for number in range(50, 100):
+        try:
+            listener = socket.create_server(("127.0.0.1", 6000 + number))
+            break
+        except OSError:
+            continue
+    assert listener is not None, "no free port in 6050..6099"
+
+    def hang_up() -> None:
+        while True:
+            try:
+                connection, _ = listener.accept()
+            except OSError:  # closed: the test is over
+                return
+            connection.close()
+
+    threading.Thread(target=hang_up, daemon=True).start()
+    monkeypatch.setenv("DISPLAY", f"127.0.0.1:{number}")
+    env = SumoEnv("grid", sumo_gui=True, **LIGHT_TRAFFIC)
+    started = time.monotonic()
+    try:
+        with pytest.raises(SumoError, match="failed starting sumo-gui"):
+            env.reset(seed=0)
+    finally:
+        env.close()
+        listener.close()
+    assert time.monotonic() - started < 30

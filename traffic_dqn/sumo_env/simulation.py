@@ -58,6 +58,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import socket
 import tempfile
 import time
 import weakref
@@ -105,12 +106,38 @@ def check_gui(scenario: str) -> None:
             "found (in $SUMO_HOME/bin, the eclipse-sumo package or on PATH): pip install "
             "eclipse-sumo (the version of libsumo), or set GUISIM_BINARY to its path"
         )
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        raise SumoError(
-            f"scenario {scenario!r}: sumo_gui=True needs a display, and DISPLAY is not set "
-            "here: run on a desktop or under xvfb-run, or watch rendered frames instead "
-            "(render_mode='rgb_array'; traffic-dqn evaluate --video drive.gif)"
-        )
+    instead = ("run on a desktop or under xvfb-run, or watch rendered frames instead "
+               "(render_mode='rgb_array'; traffic-dqn evaluate --video drive.gif)")
+    display = os.environ.get("DISPLAY")
+    if not (display or os.environ.get("WAYLAND_DISPLAY")):
+        raise SumoError(f"scenario {scenario!r}: sumo_gui=True needs a display, and DISPLAY "
+                        f"is not set here: {instead}")
+    if display and not _x_server_answers(display):
+        raise SumoError(f"scenario {scenario!r}: sumo_gui=True needs a display, and no X "
+                        f"server answers at DISPLAY={display}: {instead}")
+
+
+def _x_server_answers(display: str) -> bool:
+    """Whether something listens where ``display`` (``:N``, ``unix:N``, ``HOST:N``, each with
+    an optional ``.SCREEN``) puts its X server; a form not known here counts as answering."""
+    host, _, rest = display.rpartition(":")
+    number = rest.split(".")[0]
+    if not number.isdigit() or "/" in host:
+        return True
+    if host in ("", "unix"):
+        path = f"/tmp/.X11-unix/X{number}"
+        addresses = [(socket.AF_UNIX, path), (socket.AF_UNIX, "\0" + path)]  # file, abstract
+    else:
+        addresses = [(socket.AF_INET, (host, 6000 + int(number)))]
+    for family, address in addresses:
+        with socket.socket(family, socket.SOCK_STREAM) as probe:
+            probe.settimeout(2.0)
+            try:
+                probe.connect(address)
+            except OSError:
+                continue
+            return True
+    return False
 
 
 @dataclass(frozen=True)
@@ -188,14 +215,20 @@ class Simulation:
 
     def _load(self, seed: int) -> None:
         """A fresh simulation of the network: ``load`` if SUMO runs, else ``start``."""
-        with self._failing("starting the simulation"):
+        what = "starting sumo-gui (its own message, if any, is above)" if self.gui else (
+            "starting the simulation")
+        with self._failing(what):
             if self.running:
                 self.sumo.load(self._options(seed))
             else:
                 import sumolib
+                from sumolib.miscutils import getFreeSocketPort
 
                 binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
-                self.sumo.start([binary, *self._options(seed)])
+                # traci on a port of its choosing starts sumo-gui again and again (60 times) when
+                # it exits at once (a display it cannot open); on a given port it fails at once
+                port = {"port": getFreeSocketPort()} if self.gui else {}
+                self.sumo.start([binary, *self._options(seed)], **port)
                 self.running = True
         self._present.clear()
 
