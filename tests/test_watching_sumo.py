@@ -22,7 +22,7 @@ from PIL import Image, ImageSequence
 from traffic_dqn.cli import main
 from traffic_dqn.render import CAR, TRAFFIC, Box, FrameRenderer
 from traffic_dqn.sumo_env.env import SumoEnv, SumoError
-from traffic_dqn.sumo_env.simulation import EGO_GUI_COLOUR
+from traffic_dqn.sumo_env.gui import EGO_GUI_COLOUR
 from traffic_dqn.training.agent import make_qnet
 from traffic_dqn.training.brain import save_brain
 from traffic_dqn.training.recipe import load_recipe

@@ -63,7 +63,7 @@ libsumo runs one simulation per process: a second SumoEnv in one process raises
 :class:`SumoError` (use worker processes: TorchRL's MultiSyncCollector or ParallelEnv).
 SUMO failing mid-episode raises :class:`SumoError` naming the scenario and the tick; the next
 ``reset()`` starts SUMO afresh. ``sumo_gui=True`` runs the simulation in ``sumo-gui`` (through
-traci, in real time, the car magenta and followed; see :mod:`traffic_dqn.sumo_env.simulation`)
+traci, in real time, the car magenta and followed; see :mod:`traffic_dqn.sumo_env.gui`)
 where a display exists; ``traffic-dqn evaluate BRAIN --env sumo:grid --gui`` drives a brain so.
 """
 
@@ -86,6 +86,7 @@ from traffic_dqn.driving import (
 )
 from traffic_dqn.render import TRAFFIC, Box, Frame
 from traffic_dqn.sumo_env.geometry import footprint_mask, rectangles_touch
+from traffic_dqn.sumo_env.gui import check_gui
 from traffic_dqn.sumo_env.roadmap import load_roadmap
 from traffic_dqn.sumo_env.route import RouteGuide
 from traffic_dqn.sumo_env.scenario import (
@@ -95,7 +96,7 @@ from traffic_dqn.sumo_env.scenario import (
     load_scenario,
     networks_dir,
 )
-from traffic_dqn.sumo_env.simulation import EGO, Simulation, check_gui
+from traffic_dqn.sumo_env.simulation import EGO, Simulation
 
 
 class SumoEnv(DrivingEnv):

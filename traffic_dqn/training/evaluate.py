@@ -17,7 +17,6 @@ import torch
 
 from traffic_dqn.backends import EnvSpec
 from traffic_dqn.config import ConfigError
-from traffic_dqn.training.brain import BrainError
 
 PASS_MIN_GOALS = 10
 PASS_MAX_BAD_SHARE = 0.02
@@ -44,6 +43,8 @@ class GreedyPolicy:
             elif type(module) in NUMPY_ACTIVATIONS:
                 self.layers.append(NUMPY_ACTIVATIONS[type(module)])
             elif len(list(module.children())) == 0:
+                from traffic_dqn.training.brain import BrainError  # (it imports TorchRL)
+
                 known = ", ".join(a.__name__ for a in NUMPY_ACTIVATIONS)
                 raise BrainError(
                     f"the brain's Q-network has a {type(module).__name__} layer, and greedy "
