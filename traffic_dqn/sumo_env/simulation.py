@@ -52,6 +52,8 @@ In ``sumo-gui``
 
 from __future__ import annotations
 
+import contextlib
+import io
 import shutil
 import tempfile
 import time
@@ -174,7 +176,9 @@ class Simulation:
                 # traci on a port of its choosing starts sumo-gui again and again (60 times) when
                 # it exits at once (a display it cannot open); on a given port it fails at once
                 port = {"port": getFreeSocketPort()} if self.gui else {}
-                self.sumo.start([binary, *self._options(seed)], **port)
+                # traci prints " Retrying in 1 seconds" while sumo-gui opens its window
+                with contextlib.redirect_stdout(io.StringIO()):
+                    self.sumo.start([binary, *self._options(seed)], **port)
                 self.running = True
         self._present.clear()
 
