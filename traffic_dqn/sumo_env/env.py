@@ -105,6 +105,7 @@ class SumoEnv(DrivingEnv):
     world_key = "scenario"
     config_class = SumoConfig
     one_per_process = True  # libsumo: one simulation per process
+    batch_world = "traffic_dqn.sumo_env.multi:SumoBatch"  # K cars share one simulation
     reports_collisions = True
     heading_choice = "heading_to"
 

@@ -110,10 +110,10 @@ class Simulation:
             raise SumoError(
                 f"scenario {scenario!r}: libsumo runs one simulation per process, and a SumoEnv "
                 f"of scenario {holder.scenario!r} is still open in this process. close() it "
-                "first, drive K cars in one simulation (traffic_dqn.sumo_env.multi.SumoBatch), "
-                "or give each env its own worker process (TorchRL's MultiSyncCollector "
-                "or ParallelEnv, Gymnasium's AsyncVectorEnv; in a recipe collector.envs = 1 "
-                "and collector.workers = N)"
+                "first, drive K cars in one simulation (traffic_dqn.sumo_env.multi.SumoBatch; "
+                "in a recipe collector.envs = K with env.random_start = true), or give each "
+                "env its own worker process (TorchRL's MultiSyncCollector or ParallelEnv, "
+                "Gymnasium's AsyncVectorEnv; in a recipe collector.workers = N)"
             )
         self.sumo = _sumo_module(gui)
         self.errors = (self.sumo.TraCIException, self.sumo.FatalTraCIError)

@@ -137,6 +137,7 @@ class DrivingBatchEnv(EnvBase):
         super().__init__(batch_size=torch.Size([n_envs]))
         self.spec_ = spec
         self.world = world
+        self.is_closed = False  # EnvBase starts "closed", and a collector then never closes it
         self._first_seed = seed
         self._seeded = False
         obs_space = world.observation_space

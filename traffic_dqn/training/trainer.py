@@ -37,6 +37,7 @@ from traffic_dqn.io import atomic_write_text
 from traffic_dqn.training import brain as brains
 from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_exploring_policy, make_qnet
 from traffic_dqn.training.envs import DrivingBatchEnv, EnvFactory
+from traffic_dqn.training.eval_process import EvaluationProcess
 from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
 from traffic_dqn.training.metrics import (
     EVAL_COLUMNS,
@@ -220,6 +221,12 @@ class Learner:
                             experiment_name=recipe.name)
         )
         self.collector = make_collector(recipe, spec, policy, self.env)
+        # libsumo runs one simulation per process, which the training cars may hold: such a
+        # backend evaluates in a process of its own (started at the first evaluation)
+        self._evaluation_process = (
+            EvaluationProcess(spec.for_evaluation(), recipe.logger.eval_ticks, recipe.seed)
+            if spec.declared.one_per_process else None
+        )
         self._batches = iter(self.collector)
         self._cars = recipe.collector.envs * recipe.collector.workers
         self._obstacle_index = spec.declared.obstacle_index
@@ -321,13 +328,11 @@ class Learner:
                     self.logger.log_scalar(name, value, step=progress.tick)
 
     def evaluate(self) -> EvalResult:
-        shared_env = _shared_gym_env(self.env)
-        result = greedy_rollout(self.qnet, self.spec.for_evaluation(),
-                                self.recipe.logger.eval_ticks,
-                                seed=self.recipe.seed, env=shared_env)
-        if shared_env is not None:
-            self.collector.reset()  # the evaluation drove the collector's own car
-            self.n_step_returns = self._make_n_step_returns()  # its ticks now end there
+        if self._evaluation_process is not None:
+            result = self._evaluation_process.evaluate(self.qnet)
+        else:
+            result = greedy_rollout(self.qnet, self.spec.for_evaluation(),
+                                    self.recipe.logger.eval_ticks, seed=self.recipe.seed)
         row = result.row(self.progress.tick)
         self.evals.append(row)
         if self.logger is not None:
@@ -400,15 +405,19 @@ class Learner:
                            hidden=self.recipe.agent.hidden)
 
     def close(self) -> Path:
-        """Log the last partial interval, save, and stop the collector (even if saving fails:
-        its worker processes would keep this one from exiting)."""
+        """Log the last partial interval, save, and stop the collector and the evaluation
+        process (even if saving fails: worker processes would keep this one from exiting)."""
         try:
             last_row = self.metrics.rows[-1]["tick"] if self.metrics.rows else 0
             if self.progress.tick > last_row:
                 self.log_row()
             return self.save()
         finally:
-            self.collector.shutdown()
+            try:
+                self.collector.shutdown()
+            finally:
+                if self._evaluation_process is not None:
+                    self._evaluation_process.close()
 
 
 def train(
@@ -471,13 +480,6 @@ def _loss_state(state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
                 key = new + key[len(old):]
         renamed[key] = tensor
     return renamed
-
-
-def _shared_gym_env(first_env: DrivingBatchEnv | None):
-    """The Gymnasium env to evaluate in: the collector's own one for one-per-process backends."""
-    if first_env is not None and first_env.spec_.declared.one_per_process:
-        return first_env.world.envs[0]
-    return None
 
 
 def _progress_bar(recipe: Recipe, start: int):
