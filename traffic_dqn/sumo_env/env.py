@@ -159,6 +159,7 @@ class SumoEnv(DrivingEnv):
         self._vehicle_half = (0.0, 0.0)
         self._egos: list[tuple[float, float, float]] = []  # other egos near the car (a batch's)
         self._touching = False
+        self._touch_pose: tuple[float, float, float] | None = None  # where _touching holds
         self._collisions = 0
         self._speed = 0.0
 
@@ -213,6 +214,7 @@ class SumoEnv(DrivingEnv):
         self._vehicle_half = (length / 2 / cfg.cell_size, width / 2 / cfg.cell_size)
         self._vehicles, self._egos = [], []
         self._touching, self._collisions, self._speed = False, 0, 0.0
+        self._touch_pose = None
         self.guide.reset()
         if options.get("random_start", cfg.random_start):
             return self.roadmap.random_pose(rng)
@@ -228,13 +230,17 @@ class SumoEnv(DrivingEnv):
 
     def _place(self) -> None:
         """Hand the car's pose to SUMO (it moves the vehicle there on its next step)."""
+        self.sim.place(*self.sumo_pose(), self.car.tick)
+
+    def sumo_pose(self) -> tuple[str, float, float, float]:
+        """(vehicle id, front bumper x, y in metres, SUMO angle) of the car: where SUMO puts it."""
         car = self.car
         rad = math.radians(car.heading)
         # SUMO places a vehicle by its front bumper; the car's reference point is its centre.
         half = self._car_half[0]
         front = car.x + half * math.cos(rad), car.y + half * math.sin(rad)
         x_m, y_m = self.roadmap.to_metres(*front)
-        self.sim.place(self.ego, x_m, y_m, (90.0 - car.heading) % 360.0, car.tick)
+        return self.ego, x_m, y_m, (90.0 - car.heading) % 360.0
 
     def _see(self, vehicles: list[tuple[float, float, float]],
              egos: list[tuple[float, float, float]] = ()) -> None:
@@ -243,6 +249,7 @@ class SumoEnv(DrivingEnv):
         car, cfg = self.car, self.config
         self._vehicles, self._egos = vehicles, egos
         touching = self._touches_vehicle(car.x, car.y, car.heading)
+        self._touch_pose = (car.x, car.y, car.heading)  # _obstacle_at asks for it again
         if touching and not self._touching:
             self._collisions += 1
         self._touching = touching
@@ -250,14 +257,16 @@ class SumoEnv(DrivingEnv):
         self._speed = moved * cfg.cell_size / cfg.step_length
 
     def _vehicle_footprints(self, nearby: dict) -> list[tuple[float, float, float]]:
+        return [self.footprint(values) for values in nearby.values()]
+
+    def footprint(self, values: dict) -> tuple[float, float, float]:
+        """A vehicle as SUMO reports it (front bumper in metres, SUMO angle) as the centre x, y
+        (cells) and heading (radians) of its footprint."""
         tc = self.sim.sumo.constants
-        to_cells, half = self.roadmap.to_cells, self._vehicle_half[0]
-        rows = []
-        for values in nearby.values():
-            heading = math.radians(90.0 - values[tc.VAR_ANGLE])
-            fx, fy = to_cells(*values[tc.VAR_POSITION])
-            rows.append((fx - half * math.cos(heading), fy - half * math.sin(heading), heading))
-        return rows
+        heading = math.radians(90.0 - values[tc.VAR_ANGLE])
+        fx, fy = self.roadmap.to_cells(*values[tc.VAR_POSITION])
+        half = self._vehicle_half[0]
+        return fx - half * math.cos(heading), fy - half * math.sin(heading), heading
 
     def _vehicles_within(self, x: float, y: float, reach: float):
         return [v for v in self._vehicles if math.hypot(v[0] - x, v[1] - y) <= reach]
@@ -272,7 +281,12 @@ class SumoEnv(DrivingEnv):
                 or any(rectangles_touch(car, (ex, ey, eh, cl, cw)) for ex, ey, eh in self._egos))
 
     def _obstacle_at(self, x: float, y: float) -> bool:
-        return self.roadmap.off_road(x, y) or self._touches_vehicle(x, y, self.car.heading)
+        if self.roadmap.off_road(x, y):
+            return True
+        heading = self.car.heading
+        if (x, y, heading) == self._touch_pose:
+            return self._touching
+        return self._touches_vehicle(x, y, heading)
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window

@@ -134,6 +134,7 @@ class SumoBatch:
                               "gymnasium.make('traffic_dqn/Sumo-v0', render_mode=...)")
         self.n_cars = n_cars = int(n_cars)
         ids = tuple(f"ego{i}" for i in range(n_cars))
+        self._ego_names = frozenset(ids)
         first = SumoEgo(ids[0], ids, None, scenario, **config)
         self.egos = [first]
         try:
@@ -216,8 +217,9 @@ class SumoBatch:
         with self._failing():
             for ego, action in zip(self.egos, actions, strict=True):
                 ego._move(action)
-                ego._after_move()
-            self.sim.step(self.egos[0].car.tick)
+            tick = self.egos[0].car.tick
+            self.sim.place_all([ego.sumo_pose() for ego in self.egos], tick)
+            self.sim.step(tick)
             everyone = list(range(self.n_cars))
             self._see(everyone)
             self._record(everyone, [ego._finish_step() for ego in self.egos])
@@ -271,9 +273,18 @@ class SumoBatch:
             for k, j in _within(centres[chosen], centres, reach):
                 if j != chosen[k]:
                     near[k].append(poses[j])
+        nearby = self.sim.nearby_all()  # one read for all egos
+        egos = self._ego_names
+        footprints: dict[str, tuple] = {}  # each vehicle's once, however many egos see it
         for k, i in enumerate(chosen):
             ego = self.egos[i]
-            ego._see(ego._vehicle_footprints(self.sim.nearby(ego.ego)), near[k])
+            seen = []
+            for vehicle, values in nearby.get(ego.ego, {}).items():
+                if vehicle in footprints:
+                    seen.append(footprints[vehicle])
+                elif vehicle not in egos:  # egos are seen from their agents' poses
+                    seen.append(footprints.setdefault(vehicle, ego.footprint(values)))
+            ego._see(seen, near[k])
 
     def _record(self, chosen: list[int] | slice, results: list[tuple]) -> None:
         """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays."""

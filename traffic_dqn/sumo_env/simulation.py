@@ -282,18 +282,22 @@ class Simulation:
     def place(self, ego: str, x: float, y: float, angle: float, tick: int) -> None:
         """Put ``ego``'s front bumper at ``(x, y)`` facing ``angle``: SUMO moves it there on
         its next step (adding it again first if SUMO dropped it)."""
-        sumo = self.sumo
-        if ego not in self._present:
-            self._add_ego(ego)
+        self.place_all(((ego, x, y, angle),), tick)
+
+    def place_all(self, placements, tick: int) -> None:
+        """:meth:`place` of every ``(ego, x, y, angle)`` in ``placements``."""
+        move, match = self.sumo.vehicle.moveToXY, self.roadmap.widest_lane_m
         with self._failing(f"at tick {tick} of the episode"):
-            # SUMO searches lanes within matchThreshold (default 100 m: 20 times slower); one
-            # lane width is enough, the ego is on a lane only when its front is on it
-            match = self.roadmap.widest_lane_m
-            try:
-                sumo.vehicle.moveToXY(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
-            except self.errors:  # SUMO dropped the ego since the last tick: add it again
-                self._add_ego(ego)
-                sumo.vehicle.moveToXY(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
+            for ego, x, y, angle in placements:
+                if ego not in self._present:
+                    self._add_ego(ego)
+                # SUMO searches lanes within matchThreshold (default 100 m: 20 times slower);
+                # one lane width is enough, the ego is on a lane only when its front is on it
+                try:
+                    move(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
+                except self.errors:  # SUMO dropped the ego since the last tick: add it again
+                    self._add_ego(ego)
+                    move(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
 
     def step(self, tick: int) -> None:
         """:meth:`step_traffic`, a failure named by the episode's ``tick``."""
@@ -309,6 +313,13 @@ class Simulation:
             nearby = self.sumo.vehicle.getContextSubscriptionResults(ego)
         egos = self._ego_set
         return {vehicle: values for vehicle, values in nearby.items() if vehicle not in egos}
+
+    def nearby_all(self) -> dict:
+        """What :meth:`nearby` reads, for every ego at once (one libsumo call), egos included:
+        ``{ego: {id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}}``; an ego SUMO dropped is
+        missing."""
+        with self._failing("reading the vehicles near the egos"):
+            return self.sumo.vehicle.getAllContextSubscriptionResults()
 
     def advance(self, ego: str, x: float, y: float, angle: float, tick: int) -> dict:
         """:meth:`place`, :meth:`step` and :meth:`nearby`: one tick of a single ego."""
