@@ -34,3 +34,14 @@ def test_overhead_benchmark_prints_the_ratio():
     assert lines[header].split()[-1] == "ratio"
     for row, cars in zip(lines[header + 1:header + 3], ("1", "4"), strict=True):
         assert row.split()[0] == cars and float(row.split()[-1]) > 0
+
+
+def test_sumo_training_benchmark_prints_training_beside_env_only():
+    out = _run("bench/sumo_training.py", "--ticks", "1024", "--repeats", "1",
+               *(arg for key in ("env.vehicles=20", "env.warmup_s=5", "collector.envs=8",
+                                 "collector.frames_per_batch=32", "buffer.learning_starts=100",
+                                 "logger.eval_ticks=50") for arg in ("--set", key)))
+    rates = {line.split()[0]: line for line in out.splitlines()
+             if line.split()[:1] in (["env"], ["training"])}
+    assert "car-steps/s" in rates["env"] and "of env only" in rates["training"]
+    assert out.count("evaluation of 50 ticks") == 3
