@@ -11,6 +11,10 @@ point, and medians over seeds with how many passed within the budget.
     python bench/wall_to_pass.py --recipes task3_fast --seeds 5 --budget-seconds 120 --jobs 2
     python bench/wall_to_pass.py --recipes task1_default --set collector.envs=8 \
         --set collector.frames_per_batch=8
+    python bench/wall_to_pass.py --recipes task3_fast --init 'runs/zero_shot/seed{seed}/brain.pt'
+
+``--init`` starts each seed's run from a brain (``{seed}`` in the path is the seed): fine-tuning;
+the seconds printed are the fine-tuning's only (add the brain's own training time).
 """
 
 from __future__ import annotations
@@ -22,14 +26,14 @@ import tempfile
 from pathlib import Path
 
 
-def run_one(job: tuple[str, int, float, int, list[str]]) -> dict:
+def run_one(job: tuple[str, int, float, int, list[str], str | None]) -> dict:
     import torch
 
     from traffic_dqn.training.recipe import load_recipe
     from traffic_dqn.training.sweep import PassStreak
     from traffic_dqn.training.trainer import Learner
 
-    name, seed, budget_s, budget_ticks, extra = job
+    name, seed, budget_s, budget_ticks, extra, init = job
     torch.set_num_threads(1)
     overrides = [f"seed={seed}", "logger.progress=false", "logger.save_every=1000000000",
                  "logger.eval_ticks=5000", f"total_ticks={budget_ticks}", *extra]
@@ -43,7 +47,8 @@ def run_one(job: tuple[str, int, float, int, list[str]]) -> dict:
         def on_eval(tick, result) -> bool:
             return streak.see(tick, result, learner.progress.wall_seconds)
 
-        learner = Learner(recipe, Path(tmp) / "run", on_eval=on_eval)
+        learner = Learner(recipe, Path(tmp) / "run", on_eval=on_eval,
+                          init_brain=init and init.format(seed=seed))
         while not learner.done and learner.progress.wall_seconds < budget_s:
             learner.step()
         learner.close()
@@ -68,8 +73,9 @@ def main() -> None:
     parser.add_argument("--budget-ticks", type=int, default=10_000_000)
     parser.add_argument("--jobs", type=int, default=1, help="runs in parallel (processes)")
     parser.add_argument("--set", action="append", default=[], help="recipe override, all runs")
+    parser.add_argument("--init", help="start from this brain ({seed}: the run's seed)")
     args = parser.parse_args()
-    jobs = [(r, s, args.budget_seconds, args.budget_ticks, args.set)
+    jobs = [(r, s, args.budget_seconds, args.budget_ticks, args.set, args.init)
             for r in args.recipes for s in range(args.seeds)]
     with mp.get_context("spawn").Pool(args.jobs) as pool:
         results = []
@@ -80,7 +86,8 @@ def main() -> None:
                   f"({r['ticks']:,} ticks in {r['wall_s']:.1f} s, {r['ticks_per_s']:,.0f} "
                   f"ticks/s, {r['evals']} evaluations)", flush=True)
     print(f"\n{args.seeds} seeds, budget {args.budget_seconds:g} s of training; "
-          f"{args.jobs} runs in parallel; overrides {args.set or 'none'}")
+          f"{args.jobs} runs in parallel; overrides {args.set or 'none'}"
+          + (f"; from {args.init}" if args.init else ""))
     print(f"{'recipe':16s} {'passed':>7s} {'ticks to pass':>14s} {'train s to pass':>16s} "
           f"{'ticks/s':>9s}")
     for name in args.recipes:

@@ -34,3 +34,18 @@ def test_overhead_benchmark_prints_the_ratio():
     assert lines[header].split()[-1] == "ratio"
     for row, cars in zip(lines[header + 1:header + 3], ("1", "4"), strict=True):
         assert row.split()[0] == cars and float(row.split()[-1]) > 0
+
+
+def test_zero_shot_brain_fine_tunes_in_wall_to_pass(tmp_path):
+    out = _run("bench/zero_shot.py", "--seeds", "1", "--maps", "task1", "task3",
+               "--set", "total_ticks=2048", "--set", "collector.envs=64",
+               "--set", "collector.frames_per_batch=64", "--check-every", "1024",
+               "--keep", str(tmp_path))
+    rows = {line.split()[0]: line.split() for line in out.splitlines()[-2:]}
+    assert set(rows) == {"task1", "task3"} and rows["task3"][2] == "/"  # "0 / 1" or "1 / 1"
+    brain = tmp_path / "seed0" / "brain.pt"
+    assert brain.is_file()
+    out = _run("bench/wall_to_pass.py", "--recipes", "task3_fast", "--seeds", "1",
+               "--budget-ticks", "4096", "--init", str(tmp_path / "seed{seed}" / "brain.pt"),
+               "--set", "collector.envs=64", "--set", "collector.frames_per_batch=64")
+    assert f"from {tmp_path}" in out and "task3_fast" in out.splitlines()[-1]
