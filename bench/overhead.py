@@ -236,7 +236,7 @@ def parts(recipe: Recipe) -> None:
         rows = per_car.reshape(-1, per_car.shape[-1])
         transitions = (learner.n_step_returns.inv(rows) if learner.n_step_returns else rows)
         transitions = transitions.reshape(-1).select(*keys)
-        sample = learner.memory.sample()
+        sample = learner.memory.sample(recipe.buffer.batch_size)
 
         def update():
             loss = learner.loss_module(sample)
@@ -250,7 +250,7 @@ def parts(recipe: Recipe) -> None:
             pieces["n-step returns (MultiStepTransform.inv)"] = \
                 lambda: learner.n_step_returns.inv(rows)
         pieces |= {"remember it (replay buffer extend)": lambda: learner.memory.extend(transitions),
-                   "sample a batch": learner.memory.sample,
+                   "sample a batch": lambda: learner.memory.sample(recipe.buffer.batch_size),
                    "gradient step (LeanDQNLoss, backward, Adam)": update}
         print(f"\n{recipe.name}, {recipe.collector.envs} cars, batch {recipe.buffer.batch_size}: "
               f"ms per call")

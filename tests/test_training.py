@@ -19,7 +19,14 @@ from traffic_dqn.training.envs import DrivingBatchEnv
 from traffic_dqn.training.evaluate import greedy_rollout
 from traffic_dqn.training.metrics import read_csv
 from traffic_dqn.training.recipe import RECIPE_DIR, load_recipe
-from traffic_dqn.training.trainer import DistinctSampler, Learner, make_buffer, train
+from traffic_dqn.training.trainer import (
+    SAMPLE_ROWS,
+    DistinctSampler,
+    Learner,
+    draw_batches,
+    make_buffer,
+    train,
+)
 
 QUIET = ["logger.progress=false"]
 
@@ -161,8 +168,23 @@ def test_distinct_sampler_never_repeats_within_a_batch():
     buffer.extend(TensorDict({"i": torch.arange(150)}, batch_size=[150]))
     assert isinstance(buffer._sampler, DistinctSampler)
     for _ in range(50):
-        batch = buffer.sample()
+        batch = buffer.sample(100)
         assert len(set(batch["i"].tolist())) == 100
+
+
+def test_batches_drawn_together_are_those_drawn_one_by_one():
+    from tensordict import TensorDict
+
+    cfg = recipe_module.BufferConfig(size=500, batch_size=100, distinct=False)
+    buffer = make_buffer(cfg)
+    buffer.extend(TensorDict({"i": torch.arange(300)}, batch_size=[300]))
+    count = SAMPLE_ROWS // cfg.batch_size + 3  # two calls: a full one and a part
+    torch.manual_seed(5)
+    together = [batch["i"] for batch in draw_batches(buffer, cfg, count)]
+    torch.manual_seed(5)
+    one_by_one = [buffer.sample(cfg.batch_size)["i"] for _ in range(count)]
+    assert len(together) == count
+    assert all(torch.equal(a, b) for a, b in zip(together, one_by_one, strict=True))
 
 
 def test_batch_env_specs_and_steps_match_the_gym_env():

@@ -121,17 +121,20 @@ class LeanDQNLoss(torch.nn.Module):
         """After each gradient step."""
         if self.target is None:
             return
-        pairs = list(zip(self.target.parameters(), self.qnet.parameters(), strict=True))
         if self.cfg.target_update == "soft":
-            for target, source in pairs:
+            for target, source in self._target_pairs():
                 target.data.lerp_(source.data, 1 - (1 - self.cfg.tau))  # SoftUpdate's eps
             return
         if self._counter == self.cfg.target_update_interval:
-            for target, source in pairs:
+            for target, source in self._target_pairs():
                 target.data.copy_(source.data)
             self._counter = 0
         else:
             self._counter += 1
+
+    def _target_pairs(self):
+        # built only when the target moves: each step of the counter is then cheap
+        return zip(self.target.parameters(), self.qnet.parameters(), strict=True)
 
     def reset_target(self) -> None:
         """Copy the Q-network into the target network (a loaded brain starts both alike)."""

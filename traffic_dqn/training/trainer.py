@@ -63,6 +63,8 @@ MEMORY_KEYS = (
 )
 #: what n-step returns add: how many ticks ahead ("next", "observation") lies
 N_STEP_KEYS = ("steps_to_next_obs",)
+#: the most transitions drawn from memory in one call (several batches at once)
+SAMPLE_ROWS = 65_536
 
 
 class DistinctSampler(RandomSampler):
@@ -80,14 +82,35 @@ class DistinctSampler(RandomSampler):
 
 
 def make_buffer(cfg: BufferConfig, device: torch.device | str = "cpu") -> TensorDictReplayBuffer:
+    """The replay memory; ``sample(n)`` draws n transitions (the learner draws several batches
+    of ``cfg.batch_size`` at once, so the buffer keeps no batch size of its own)."""
     storage = LazyTensorStorage(cfg.size, device=device)
     if cfg.prioritized:
         return TensorDictPrioritizedReplayBuffer(
-            alpha=cfg.alpha, beta=cfg.beta, storage=storage, batch_size=cfg.batch_size,
-            priority_key="td_error",
+            alpha=cfg.alpha, beta=cfg.beta, storage=storage, priority_key="td_error",
         )
     sampler = DistinctSampler() if cfg.distinct else RandomSampler()
-    return TensorDictReplayBuffer(storage=storage, sampler=sampler, batch_size=cfg.batch_size)
+    return TensorDictReplayBuffer(storage=storage, sampler=sampler)
+
+
+def draw_batches(memory: TensorDictReplayBuffer, cfg: BufferConfig, count: int):
+    """``count`` batches of ``cfg.batch_size`` transitions from ``memory``, one after another.
+
+    Uniform batches with repeats are drawn many at a time, in calls of up to :data:`SAMPLE_ROWS`
+    transitions split into batches: the very transitions of one call per batch (nothing is
+    written in between, and the sampler's one ``randint`` draws the same indices as several),
+    for a fraction of TorchRL's cost per call. Prioritized batches (each gradient step changes
+    the priorities) and distinct ones come one call at a time, as they are needed.
+    """
+    if cfg.prioritized or cfg.distinct:
+        for _ in range(count):
+            yield memory.sample(cfg.batch_size)
+        return
+    per_call = max(1, SAMPLE_ROWS // cfg.batch_size)
+    while count > 0:
+        drawn = min(count, per_call)
+        yield from memory.sample(drawn * cfg.batch_size).split(cfg.batch_size)
+        count -= drawn
 
 
 def resolve_device(name: str) -> torch.device:
@@ -257,7 +280,9 @@ class Learner:
         if self.n_step_returns is None:
             self.memory.extend(batch.select(*MEMORY_KEYS))
         else:  # each car's ticks in time order; the last n_steps wait for their future
-            remembered = self.n_step_returns.inv(per_car.reshape(-1, per_car.shape[-1]))
+            # only the kept keys go through: the transform gathers every "next" entry it is given
+            ticks = per_car.reshape(-1, per_car.shape[-1]).select(*MEMORY_KEYS)
+            remembered = self.n_step_returns.inv(ticks)
             if remembered is not None:
                 self.memory.extend(remembered.reshape(-1).select(*MEMORY_KEYS, *N_STEP_KEYS))
         if self.egreedy is not None:
@@ -268,8 +293,7 @@ class Learner:
             self._updates_owed += batch.numel() * recipe.optim.replay_ratio
             updates = int(self._updates_owed + 1e-9)  # 1e-9: 0.1 * 10 ticks is one step
             self._updates_owed -= updates
-            for _ in range(updates):
-                sample = self.memory.sample()
+            for sample in draw_batches(self.memory, recipe.buffer, updates):
                 loss = self.loss_module(sample)
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
