@@ -157,7 +157,7 @@ def test_docs_tables_match_the_code():
     tables = re.findall(r"^(\w+)\s{2,}\S", recipe_module.__doc__, re.M)
     sections = [t for t in tables if t != "table"]
     fields = [f for f in recipe_module.Recipe.__dataclass_fields__
-              if f not in ("name", "total_ticks", "preset", "seed", "device")]
+              if f not in ("name", "total_ticks", "preset", "seed", "device", "threads")]
     assert sections == fields
 
 

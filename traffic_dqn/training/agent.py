@@ -76,8 +76,8 @@ class LeanDQNLoss(torch.nn.Module):
 
     The target is TorchRL's TD(0) return (its functional ``td0_return_estimate``, with gamma
     raised to ``steps_to_next_obs`` for n-step returns) and the loss its ``distance_loss``, mean
-    over the batch (weighted by ``priority_weight`` under prioritized replay, which reads
-    ``td_error``).
+    over the batch (weighted by ``priority_weight`` under prioritized replay, which then reads
+    the ``td_error`` the loss writes into the sample).
     What is left out is ``DQNLoss``'s swapping of parameters into the network and its TensorDict
     plumbing: 0.7 ms a call on this machine, more than a whole plain update of a batch of 1,024
     (``bench/overhead.py --losses``). The target network, when there is one, is a copy of the
@@ -109,11 +109,11 @@ class LeanDQNLoss(torch.nn.Module):
             gamma = self.gamma if steps is None else self.gamma ** steps.view_as(reward)
             target = td0_return_estimate(gamma, next_q.gather(-1, best), reward,
                                          nxt["terminated"]).squeeze(-1)
-            sample.set("td_error", (q - target).pow(2).unsqueeze(-1))
         loss = distance_loss(q, target, self.cfg.loss_function)
         weights = sample.get("priority_weight", None)
-        if weights is None:
+        if weights is None:  # uniform replay: nothing reads td_error
             return loss.mean()
+        sample.set("td_error", (q.detach() - target).pow(2).unsqueeze(-1))
         weights = weights.view_as(loss)
         return (loss * weights).sum() / weights.sum()
 

@@ -1,8 +1,11 @@
 """Training recipes: one TOML file per experiment, grouped by component.
 
-A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``, ``device``) and one
-table per component. ``device`` (``cpu``, ``cuda``, ``auto``: a GPU where one is visible) holds the
-Q-network, the replay memory and the loss; the cars always step on the CPU. Every key is checked:
+A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``, ``device``,
+``threads``) and one table per component. ``device`` (``cpu``, ``cuda``, ``auto``: a GPU where one
+is visible) holds the Q-network, the replay memory and the loss; the cars always step on the CPU.
+``threads`` is torch's CPU threads in the training process: 1, because the network's small
+matrices gain nothing from a second thread, and on shared cores one thread waiting for another
+made a gradient step 5-20 times slower (``bench/overhead.py --threads``). Every key is checked:
 an unknown one is an error that lists the valid ones, and a number outside the range written
 beside its key (``ranged(...)`` below) is an error naming the key and the range, all before any
 run folder is made or env built. ``--set section.key=value`` overrides are parsed as TOML values
@@ -182,6 +185,7 @@ class Recipe:
     preset: str = "custom"
     seed: int = ranged(0, ge=0, le=MAX_SEED)
     device: Literal["cpu", "cuda", "auto"] = "cpu"
+    threads: int = ranged(1, ge=1)
     agent: AgentConfig = field(default_factory=AgentConfig)
     collector: CollectorConfig = field(default_factory=CollectorConfig)
     buffer: BufferConfig = field(default_factory=BufferConfig)

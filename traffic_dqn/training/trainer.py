@@ -194,6 +194,7 @@ class Learner:
         self.on_eval = on_eval
         self.origin = origin
         self.spec = spec = parse_env_table(recipe.env)
+        torch.set_num_threads(recipe.threads)
         torch.manual_seed(recipe.seed)
         random.seed(recipe.seed)
         np.random.seed(recipe.seed)
