@@ -6,13 +6,15 @@ size, loss, target network, n-step returns and softmax exploration. The plain lo
 memory in preallocated numpy arrays and steps the batch world directly; ours is
 ``traffic_dqn.training.trainer.Learner`` (TorchRL collector, replay buffer, ``MultiStepTransform``,
 ``LeanDQNLoss``). It prints training car-ticks per second of each (evaluation excluded: the
-recipe's are switched off) and their ratio, for 1, 16, 256 and 1,024 cars (goals: >= 50,000
-car-ticks/s, ratio >= 0.8).
+recipe's are switched off; each loop trains ``--seconds`` once learning has started, best of
+``--repeats``) and their ratio, for 1, 16, 256 and 1,024 cars, then for the recipe as it is,
+with the goals (>= 50,000 car-ticks/s, ratio >= 0.8) met or not.
 
-    python bench/overhead.py                         # task1_fast with 1, 16, 256, 1,024 cars
+    python bench/overhead.py                         # task1_fast: 1, 16, 256, 1,024 cars; as it is
     python bench/overhead.py --recipe task1_faithful --cars 1
     python bench/overhead.py --cars 256 --set optim.replay_ratio=0.25
     python bench/overhead.py --losses                # DQNLoss, LeanDQNLoss, plain: ms per update
+    python bench/overhead.py --threads               # a gradient step with 1 and 2 threads
     python bench/overhead.py --parts                 # where our time goes, piece by piece
 """
 
@@ -34,6 +36,9 @@ from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_qnet
 from traffic_dqn.training.envs import make_batch_world
 from traffic_dqn.training.recipe import Recipe, load_recipe
 from traffic_dqn.training.trainer import MEMORY_KEYS, N_STEP_KEYS, Learner
+
+GOAL_RATE = 50_000  # training car-ticks/s (issue 12)
+GOAL_RATIO = 0.8  # ours / plain
 
 
 class PlainMemory:
@@ -122,8 +127,9 @@ def _plain_actions(recipe: Recipe, qnet, obs: np.ndarray) -> np.ndarray:
             .squeeze(1).numpy()
 
 
-def plain_loop(recipe: Recipe, ticks: int) -> float:
-    """The same DQN in plain PyTorch; returns car-ticks per second after learning has started."""
+def plain_loop(recipe: Recipe, seconds: float) -> float:
+    """The same DQN in plain PyTorch; returns car-ticks per second over ``seconds`` of training
+    from when learning has started."""
     if recipe.agent.exploration != "softmax":
         raise SystemExit("the plain loop explores with softmax(beta Q) only")
     cars = recipe.collector.envs
@@ -135,7 +141,7 @@ def plain_loop(recipe: Recipe, ticks: int) -> float:
     tick = updates = 0
     owed = 0.0
     started = start_tick = None
-    while tick < ticks:
+    while started is None or time.perf_counter() - started < seconds:
         actions = _plain_actions(recipe, qnet, obs)
         next_obs, reward, terminated, truncated, _ = world.step(actions)
         done = terminated | truncated
@@ -160,17 +166,27 @@ def plain_loop(recipe: Recipe, ticks: int) -> float:
     return (tick - start_tick) / (time.perf_counter() - started)
 
 
-def our_loop(recipe: Recipe, ticks: int) -> float:
+def our_loop(recipe: Recipe, seconds: float) -> float:
+    """``Learner.step`` for ``seconds`` from when learning has started; car-ticks per second."""
     with tempfile.TemporaryDirectory() as tmp:
         learner = Learner(recipe, Path(tmp) / "run")
         while len(learner.memory) <= recipe.buffer.learning_starts:
             learner.step()
         start_tick, started = learner.progress.tick, time.perf_counter()
-        while learner.progress.tick < ticks:
+        while time.perf_counter() - started < seconds:
             learner.step()
         rate = (learner.progress.tick - start_tick) / (time.perf_counter() - started)
         learner.collector.shutdown()
     return rate
+
+
+def compare(recipe: Recipe, seconds: float, repeats: int) -> tuple[float, float]:
+    """Best of ``repeats`` of each loop, taken in turn: (ours, plain) car-ticks per second."""
+    ours = plain = 0.0
+    for _ in range(repeats):
+        ours = max(ours, our_loop(recipe, seconds))
+        plain = max(plain, plain_loop(recipe, seconds))
+    return ours, plain
 
 
 def _ms_per_call(fn, calls: int = 50) -> float:
@@ -190,6 +206,16 @@ def _gradient_step(loss_of, optimizer):
     return run
 
 
+def _random_sample(recipe: Recipe, n: int) -> TensorDict:
+    """A batch of ``n`` made-up transitions with the memory's keys."""
+    return TensorDict({
+        "observation": torch.rand(n, 5), "action": torch.randint(3, (n,)),
+        "steps_to_next_obs": torch.full((n, 1), recipe.loss.n_steps),
+        "next": {"observation": torch.rand(n, 5), "reward": torch.randn(n, 1),
+                 "done": torch.zeros(n, 1, dtype=torch.bool),
+                 "terminated": torch.zeros(n, 1, dtype=torch.bool)}}, [n])
+
+
 def losses(recipe: Recipe, batch_sizes: list[int]) -> None:
     """ms per gradient step (loss, backward, Adam) of TorchRL's DQNLoss, LeanDQNLoss, plain."""
     from torchrl.data import Categorical
@@ -199,12 +225,7 @@ def losses(recipe: Recipe, batch_sizes: list[int]) -> None:
     print(f"\nms per gradient step ({cfg.loss_function}, double DQN {cfg.double_dqn}, target "
           f"{cfg.target_update}): {'batch':>6s} {'DQNLoss':>8s} {'lean':>8s} {'plain':>8s}")
     for n in batch_sizes:
-        sample = TensorDict({
-            "observation": torch.rand(n, 5), "action": torch.randint(3, (n,)),
-            "steps_to_next_obs": torch.full((n, 1), cfg.n_steps),
-            "next": {"observation": torch.rand(n, 5), "reward": torch.randn(n, 1),
-                     "done": torch.zeros(n, 1, dtype=torch.bool),
-                     "terminated": torch.zeros(n, 1, dtype=torch.bool)}}, [n])
+        sample = _random_sample(recipe, n)
         qnet, target, optimizer, loss_fn = _plain_nets(recipe)
         torchrl_loss = DQNLoss(make_actor(qnet, Categorical(3)), loss_function=cfg.loss_function,
                                delay_value=cfg.target_update != "none",
@@ -222,6 +243,24 @@ def losses(recipe: Recipe, batch_sizes: list[int]) -> None:
                  _ms_per_call(partial(plain_gradient_step, recipe, qnet, target, optimizer,
                                       loss_fn, plain_batch), 100)]
         print(f"{'':78s} {n:>6d} {timed[0]:>8.3f} {timed[1]:>8.3f} {timed[2]:>8.3f}")
+
+
+def threads(recipe: Recipe, batch_sizes: list[int]) -> None:
+    """ms per gradient step of LeanDQNLoss with 1 and 2 torch threads (the recipe's ``threads``)."""
+    print("\nms per gradient step (LeanDQNLoss, backward, Adam), best of 3: batch, 1 thread, "
+          "2 threads")
+    for n in batch_sizes:
+        sample = _random_sample(recipe, n)
+        qnet, _, optimizer, _ = _plain_nets(recipe)
+        lean = LeanDQNLoss(qnet, recipe.loss)
+        step = _gradient_step(lambda s=sample, m=lean: m(s), optimizer)
+        timed = {1: [], 2: []}
+        for _ in range(3):
+            for count, times in timed.items():
+                torch.set_num_threads(count)
+                times.append(_ms_per_call(step, 100))
+        print(f"  {n:>6d} {min(timed[1]):>8.3f} {min(timed[2]):>8.3f}", flush=True)
+    torch.set_num_threads(1)
 
 
 def parts(recipe: Recipe) -> None:
@@ -263,12 +302,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--recipe", default="task1_fast")
     parser.add_argument("--cars", nargs="+", type=int, default=[1, 16, 256, 1024])
-    parser.add_argument("--seconds", type=float, default=3.0,
-                        help="about how long each loop trains for each car count")
+    parser.add_argument("--seconds", type=float, default=1.0,
+                        help="how long each loop trains for each car count")
     parser.add_argument("--repeats", type=int, default=2, help="best of N, alternating loops")
     parser.add_argument("--set", action="append", default=[], help="recipe override")
     parser.add_argument("--losses", action="store_true",
                         help="also time one gradient step of DQNLoss, LeanDQNLoss and plain")
+    parser.add_argument("--threads", action="store_true",
+                        help="also time one gradient step with 1 and 2 torch threads")
     parser.add_argument("--parts", action="store_true",
                         help="also time each piece of our training step")
     args = parser.parse_args()
@@ -282,15 +323,19 @@ def main() -> None:
     for cars in args.cars:
         recipe = load_recipe(args.recipe, [*quiet, f"collector.envs={cars}",
                                            f"collector.frames_per_batch={cars}", *args.set])
-        warm = recipe.buffer.learning_starts + cars
-        ticks = warm + int(args.seconds * 2000 * cars ** 0.7)  # ~ seconds at the rates seen here
-        ours = plain = 0.0
-        for _ in range(args.repeats):
-            ours = max(ours, our_loop(recipe, ticks))
-            plain = max(plain, plain_loop(recipe, ticks))
+        ours, plain = compare(recipe, args.seconds, args.repeats)
         print(f"{cars:>5d} {ours:>17,.0f} {plain:>18,.0f} {ours / plain:>6.2f}", flush=True)
+    ours, plain = compare(base, args.seconds, args.repeats)
+    goals = [f">= {GOAL_RATE:,} car-ticks/s {'met' if ours >= GOAL_RATE else 'NOT met'}",
+             f"ratio >= {GOAL_RATIO} {'met' if ours / plain >= GOAL_RATIO else 'NOT met'}"]
+    print(f"\n{args.recipe} as it is ({base.collector.envs} cars, "
+          f"{base.collector.frames_per_batch} ticks a batch): ours {ours:,.0f}, plain "
+          f"{plain:,.0f} car-ticks/s, ratio {ours / plain:.2f}; goals: {', '.join(goals)}",
+          flush=True)
     if args.losses:
         losses(base, [100, 1024, 4096])
+    if args.threads:
+        threads(base, [512, 1024, 4096])
     if args.parts:
         for cars in args.cars:
             parts(load_recipe(args.recipe, [*quiet, f"collector.envs={cars}",
