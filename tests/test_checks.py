@@ -73,6 +73,7 @@ def _refused(argv, capsys, where) -> str:
     (["optim.lr=inf"], "optim.lr = inf is not a finite number"),
     (["optim.lr=0"], "optim.lr = 0.0"),
     (["total_ticks=-5"], "total_ticks = -5 is out of range: it must be >= 1"),
+    (["threads=0"], "threads = 0 is out of range: it must be >= 1"),
     (["total_ticks=0"], "total_ticks = 0"),
     (["logger.eval_every=100", "logger.eval_ticks=0"], "logger.eval_ticks = 0"),
     (["agent.hidden=[-3]"], "agent.hidden must list positive layer sizes"),
