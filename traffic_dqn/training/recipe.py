@@ -5,7 +5,7 @@ A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``, ``
 is visible) holds the Q-network, the replay memory and the loss; the cars always step on the CPU.
 ``threads`` is torch's CPU threads in the training process: 1, because the network's small
 matrices gain nothing from a second thread, and on shared cores one thread waiting for another
-made a gradient step 5-20 times slower (``bench/overhead.py --threads``). Every key is checked:
+made a gradient step 4-20 times slower (``bench/overhead.py --threads``). Every key is checked:
 an unknown one is an error that lists the valid ones, and a number outside the range written
 beside its key (``ranged(...)`` below) is an error naming the key and the range, all before any
 run folder is made or env built. ``--set section.key=value`` overrides are parsed as TOML values
