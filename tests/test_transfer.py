@@ -250,18 +250,47 @@ def test_compare_refuses_a_transferred_run_without_metrics(study, tmp_path, caps
 
 
 # --- the study -----------------------------------------------------------------------------------
+TINY_STUDY = """
+name = "tiny_transfer"
+recipes = ["sumo_grid_default"]
+seeds = [0, 1]
+set = ["env.heading_to=goal", "env.vehicles=10", "env.warmup_s=2.0", "logger.progress=false",
+       "logger.save_every=1000000000", "logger.eval_every=1000000000",
+       "buffer.learning_starts=20", "logger.log_every=20", "logger.score_window=50"]
+[score]
+episodes = 2
+ticks = 50
+[arms.scratch]
+set = ["total_ticks=200"]
+[arms.sand]
+world = "sand-map"
+set = ["total_ticks=100"]
+[arms.sand_zero_shot]
+drive = "sand"
+[arms.sand_finetuned]
+start_from = "sand"
+set = ["total_ticks=100"]
+"""
+
+
 @pytest.mark.slow
 def test_the_transfer_study_runs_end_to_end_on_a_tiny_budget(tmp_path):
-    figure = tmp_path / "study.png"
-    tiny = ["sumo.ticks=200", "sand.ticks=200", "finetune_ticks=100", "seeds=[0]",
-            "eval.ticks=100", f"figure='{figure}'"]
+    study = tmp_path / "tiny.toml"
+    study.write_text(TINY_STUDY)
     proc = subprocess.run(
-        [sys.executable, str(ROOT / "bench" / "transfer_study.py"), "--out", str(tmp_path / "out"),
-         *(item for value in tiny for item in ("--set", value))],
-        capture_output=True, text=True, timeout=600, env={**os.environ, "SDL_VIDEODRIVER": "dummy"})
+        [sys.executable, str(ROOT / "bench" / "transfer_study.py"), str(study),
+         "--out", str(tmp_path / "out"), "--docs", str(tmp_path / "docs")],
+        capture_output=True, text=True, timeout=900, env={**os.environ, "SDL_VIDEODRIVER": "dummy"})
     assert proc.returncode == 0, proc.stderr[-2000:]
-    for arm in ("(a) scratch in SUMO", "(b) sand, zero-shot in SUMO",
-                "(c) sand, then fine-tuned in SUMO"):
-        assert arm in proc.stdout
-    assert figure.is_file() and figure.with_suffix(".csv").is_file()
-    assert (tmp_path / "out" / "table.md").read_text().startswith("| arm |")
+    for arm in ("scratch (2) | sumo:grid", "sand (2) | sand:grid_sand.png",
+                "sand_zero_shot (2) | - (drives sand's brain)",
+                "sand_finetuned (2) | sumo:grid, from sand"):
+        assert f"| sumo_grid_default | {arm} |" in proc.stdout, arm
+    for goal in ("scratch plateaus: ", "zero-shot sand_zero_shot: ",
+                 "fine-tuned sand_finetuned: ", "scratch under 5 collisions / 1,000 ticks: ",
+                 "the whole study within 30 min: "):
+        assert goal in proc.stdout, goal
+    assert (tmp_path / "docs" / "tiny_transfer.md").read_text().startswith("| group | arm |")
+    assert (tmp_path / "docs" / "tiny_transfer_sumo_grid_default.png").is_file()
+    rows = list(csv.DictReader((tmp_path / "out" / "summary.csv").open()))
+    assert len(rows) == 8 and all(r["greedy_ticks"] == "100" for r in rows)

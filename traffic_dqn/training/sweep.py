@@ -15,7 +15,30 @@ A study file (TOML, checked like a recipe: an unknown key is an error listing th
     passes_in_a_row = 3                     # greedy evaluations passed in a row
     score_mark = 0.08                       # the paper's score to reach, window full
 
-A *group* is one recipe at one grid point; its members are the seeds. Each run writes its
+A study may also name *arms*: ways of running each recipe, some depending on others (the
+transfer study, ``train/studies/transfer.toml``)::
+
+    [score]                                 # every run's brain is scored at the end: greedy,
+    episodes = 10                           # learning off, this many episodes of up to
+    ticks = 1000                            # ticks each, in a fresh process
+
+    [arms.scratch]                          # the recipe as it is
+    set = ["total_ticks=20000"]             # overrides for this arm's runs
+    [arms.sand]
+    world = "sand-map"                      # the sand map of the recipe's SUMO scenario instead
+    [arms.random]
+    world = "sand:random"                   # or any sand map; the car and reward keys stay
+    [arms.sand_zero_shot]
+    drive = "sand"                          # no training: sand's brain, scored in this env
+    [arms.sand_finetuned]
+    start_from = "sand"                     # trains on from sand's brain, after it
+
+A run of an arm with ``start_from`` or ``drive`` (a *dependent* run) starts once its parent run
+(the same recipe, grid point and seed) has finished, and gets the parent's brain from the
+driver (on Ray too); if the parent failed, so does it. Arms that drive a brain from another
+backend steer by the input it learnt from (:func:`~traffic_dqn.training.transfer.transfer_recipe`).
+
+A *group* is one recipe at one grid point; its members are the seeds (and arms). Each run writes its
 ordinary run folder ``runs/STUDY/RUN/`` plus ``result.json`` (the summary's row), and at the end
 the study writes ``summary.csv``, ``summary.md`` (the learning table) and one ``compare`` figure
 per recipe (``RECIPE.png``: its groups' curves, seeds as a band).
@@ -33,9 +56,12 @@ Summary columns (``summary.csv``, one row per run):
 column                 meaning
 =====================  =========================================================================
 group                  the recipe and its grid point, e.g. ``task1_default optim.lr=0.0003``
+arm                    the arm (empty in a study without arms)
+env                    where it trained and is scored (``sumo:grid``, ``sand:grid_sand.png``)
 recipe, seed, run      the recipe given, the seed, the run folder's name
 status                 ``passed`` (passed ``passes_in_a_row`` evaluations in a row), ``not
-                       passed``, or ``failed`` (the run raised: see ``error``)
+                       passed``, ``driven`` (an arm that only drives), ``failed`` (the run
+                       raised: see ``error``) or ``missing`` (not run: the sweep was stopped)
 passed_at              training ticks (all cars) when it passed; empty if it did not
 train_seconds_to_pass  training wall seconds (evaluations excluded) when it passed
 score_mark_at          ticks when the paper's score first reached ``score_mark`` (window full)
@@ -44,6 +70,10 @@ ticks                  ticks trained (fewer than the budget when ``stop_when_kno
 train_seconds          training wall seconds, evaluations excluded
 total_seconds          the run's wall seconds, evaluations and pictures included
 last_eval_goals        goals of the last evaluation; ``last_eval_off_road``: its share off road
+greedy_score           with ``[score]``: the brain's mean reward per tick, greedy, learning off
+greedy_goals_per_1k    goals reached per 1,000 of those ticks; ``greedy_collisions_per_1k``:
+                       distinct contacts with other vehicles (0 where the env has none);
+                       ``greedy_ticks``: ticks driven, all episodes
 error                  the exception of a failed run
 =====================  =========================================================================
 """
@@ -51,6 +81,7 @@ error                  the exception of a failed run
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import itertools
 import json
@@ -67,7 +98,7 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePath
 from typing import Any
 
-from traffic_dqn.config import ConfigError, from_dict, read_toml
+from traffic_dqn.config import ConfigError, check_ranges, from_dict, ranged, read_toml
 from traffic_dqn.io import atomic_path, atomic_write_text
 from traffic_dqn.training.recipe import RECIPE_DIR
 
@@ -111,6 +142,32 @@ class PassStreak:
 
 
 @dataclass(frozen=True)
+class Score:
+    """How every run's brain is scored at its end (``[score]``): greedy, learning off, in a
+    fresh process, episode ``i`` seeded with the run's seed + ``i``."""
+
+    episodes: int = ranged(10, ge=1)
+    ticks: int = ranged(1000, ge=1)  # per episode, at most (an episode may end sooner)
+
+    def __post_init__(self) -> None:
+        check_ranges(self, "score")
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One way of running each of a study's recipes (``[arms.NAME]``)."""
+
+    world: str = ""  # "" the recipe's; "sand-map": its SUMO scenario's sand map; "sand:MAP"
+    start_from: str = ""  # another arm: train on from its brain, after it
+    drive: str = ""  # another arm: no training, its brain driven and scored in this arm's env
+    set: tuple[str, ...] = ()  # overrides for this arm's runs, after the study's
+
+    @property
+    def parent(self) -> str:
+        return self.start_from or self.drive
+
+
+@dataclass(frozen=True)
 class Study:
     name: str
     recipes: tuple[str, ...]
@@ -119,6 +176,8 @@ class Study:
     grid: dict[str, Any] = field(default_factory=dict)
     stop_when_known: bool = False
     criterion: Criterion = field(default_factory=Criterion)
+    score: Score | None = None
+    arms: dict[str, Arm] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if not self.recipes:
@@ -131,6 +190,39 @@ class Study:
             if not isinstance(values, list) or not values:
                 raise ConfigError(f"study {self.name!r}: grid.{key} must be a non-empty list "
                                   f"of values, e.g. \"{key}\" = [1, 2]")
+        self._check_arms()
+
+    def _check_arms(self) -> None:
+        from traffic_dqn.training.transfer import SCENARIO_SAND_MAP
+
+        for name, arm in self.arms.items():
+            where = f"study {self.name!r}: arms.{name}"
+            if not re.fullmatch(r"[\w-]+", name):
+                raise ConfigError(f"{where}: an arm's name is part of its runs' folder names: "
+                                  f"use letters, digits, _ and - only")
+            if arm.world not in ("", SCENARIO_SAND_MAP) and not arm.world.startswith("sand:"):
+                raise ConfigError(f"{where}.world = {arm.world!r}: give \"{SCENARIO_SAND_MAP}\" "
+                                  f"(the recipe's SUMO scenario as a sand map), \"sand:MAP\" or "
+                                  f"leave it out (the recipe's own world)")
+            if arm.start_from and arm.drive:
+                raise ConfigError(f"{where}: give start_from (train on from a brain) or drive "
+                                  f"(only drive it), not both")
+            if arm.parent and arm.parent not in self.arms:
+                raise ConfigError(f"{where}: no arm {arm.parent!r} to start from or drive: the "
+                                  f"arms are {', '.join(self.arms)}")
+            if arm.parent and self.arms[arm.parent].drive:
+                raise ConfigError(f"{where}: arm {arm.parent!r} only drives, it makes no brain: "
+                                  f"name an arm that trains")
+            if arm.drive and self.score is None:
+                raise ConfigError(f"{where} only drives a brain: add [score] (episodes, ticks) "
+                                  f"to say how")
+        for name in self.arms:  # no loops: every chain of parents ends in an arm from scratch
+            seen = [name]
+            while self.arms[seen[-1]].parent:
+                seen.append(self.arms[seen[-1]].parent)
+                if seen[-1] in seen[:-1]:
+                    raise ConfigError(f"study {self.name!r}: the arms start from each other in "
+                                      f"a loop: {' -> '.join(seen)}")
 
 
 @dataclass(frozen=True)
@@ -146,6 +238,11 @@ class RunTask:
     stop_when_known: bool
     criterion: Criterion
     cpus: int = 1  # the processes it keeps busy: its local collector workers
+    arm: str = ""
+    world: str = ""  # the arm's world (Arm.world)
+    parent: str = ""  # the run whose brain this one starts from or drives
+    drive_only: bool = False  # drive the parent's brain, no training
+    score: Score | None = None
 
 
 def resolve_study_path(spec: str | Path) -> Path:
@@ -168,6 +265,12 @@ def load_study(spec: str | Path, overrides: list[str] = ()) -> Study:
     data = apply_overrides(read_toml(path, "study"), list(overrides))
     if isinstance(data.get("grid"), dict):  # optim.lr = [...] unquoted is a nested table
         data["grid"] = _dotted(data["grid"])
+    if "arms" in data:
+        if not isinstance(data["arms"], dict) or not all(isinstance(t, dict)
+                                                         for t in data["arms"].values()):
+            raise ConfigError(f"{path.name}: arms must be tables, e.g. [arms.scratch]")
+        data["arms"] = {name: from_dict(Arm, table, f"{path.name} arms.{name}")
+                        for name, table in data["arms"].items()}
     return from_dict(Study, data, path.name)
 
 
@@ -195,7 +298,8 @@ def _name_part(value: Any) -> str:
 
 
 def plan(study: Study) -> list[RunTask]:
-    """Every run of the study, each recipe and grid point checked as a recipe first."""
+    """Every run of the study, each recipe, grid point and arm checked as a recipe first; a
+    dependent run comes after its parent."""
     from traffic_dqn.training.recipe import load_recipe, resolve_recipe_path
 
     points = [dict(zip(study.grid, values, strict=True))
@@ -207,16 +311,21 @@ def plan(study: Study) -> list[RunTask]:
             grid_sets = [f"{key}={_value_text(value)}" for key, value in point.items()]
             suffix = "".join(f"_{key.split('.')[-1]}{_name_part(value)}"
                              for key, value in point.items())
-            # the recipe's name tells grid points apart in compare's figure
-            overrides = (*study.set, *grid_sets, f"name={stem}{suffix}")
-            checked = load_recipe(recipe, list(overrides))  # a bad key fails here, not later
-            collector = checked.collector
-            cpus = collector.workers if collector.backend == "local" else 1
             label = " ".join([stem, *grid_sets])
-            for seed in study.seeds:
-                tasks.append(RunTask(study.name, label, recipe, seed, (*overrides, f"seed={seed}"),
-                                     f"{stem}{suffix}_s{seed}", study.stop_when_known,
-                                     study.criterion, cpus))
+            for arm_name, arm in (study.arms or {"": Arm()}).items():
+                part = f"_{arm_name}" if arm_name else ""
+                # the recipe's name tells grid points and arms apart in compare's figure
+                overrides = (*study.set, *grid_sets, *arm.set, f"name={stem}{suffix}{part}")
+                checked = load_recipe(recipe, list(overrides))  # a bad key fails here
+                collector = checked.collector
+                cpus = collector.workers if collector.backend == "local" else 1
+                for seed in study.seeds:
+                    parent = f"{stem}{suffix}_{arm.parent}_s{seed}" if arm.parent else ""
+                    tasks.append(RunTask(
+                        study.name, label, recipe, seed, (*overrides, f"seed={seed}"),
+                        f"{stem}{suffix}{part}_s{seed}", study.stop_when_known, study.criterion,
+                        1 if arm.drive or arm.world else cpus, arm_name, arm.world, parent,
+                        bool(arm.drive), study.score))
     names = [t.run_name for t in tasks]
     if len(set(names)) != len(names):
         raise ConfigError(f"study {study.name!r}: two runs would share a folder name: list each "
@@ -226,8 +335,10 @@ def plan(study: Study) -> list[RunTask]:
 
 # --- one run, in a worker process ---------------------------------------------------------------
 
-def run_task(task: RunTask) -> dict[str, Any]:
-    """Train one run in a temporary folder; return its summary row and its files as bytes.
+def run_task(task: RunTask, parent_brain: bytes | None = None) -> dict[str, Any]:
+    """Train (or, for an arm that only drives, drive) one run in a temporary folder; return its
+    summary row and its files as bytes. ``parent_brain``: the ``brain.pt`` of the run it
+    starts from or drives.
 
     A run that raises returns a failed row with the error (the sweep goes on); only a dying
     worker loses the run, and the driver retries it.
@@ -236,12 +347,18 @@ def run_task(task: RunTask) -> dict[str, Any]:
 
     torch.set_num_threads(1)  # one core per run: the study's parallelism is across runs
     started = time.perf_counter()
-    row: dict[str, Any] = {"group": task.group, "recipe": task.recipe, "seed": task.seed,
-                           "run": task.run_name}
+    row: dict[str, Any] = {"group": task.group, "arm": task.arm, "recipe": task.recipe,
+                           "seed": task.seed, "run": task.run_name}
     with tempfile.TemporaryDirectory(prefix="traffic_dqn_sweep_") as tmp:
         run_dir = Path(tmp) / task.run_name
+        parent = None
+        if parent_brain is not None:
+            parent = Path(tmp) / "parent" / "brain.pt"
+            parent.parent.mkdir()
+            parent.write_bytes(parent_brain)
         try:
-            row |= _train(task, run_dir)
+            row |= _drive(task, run_dir, parent) if task.drive_only else _train(task, run_dir,
+                                                                                  parent)
         except Exception as err:  # recorded in the summary; the other runs go on
             row |= {"status": "failed", "error": f"{type(err).__name__}: {err}",
                     "traceback": traceback.format_exc()}
@@ -252,12 +369,68 @@ def run_task(task: RunTask) -> dict[str, Any]:
     return {"row": row, "files": files}
 
 
-def _train(task: RunTask, run_dir: Path) -> dict[str, Any]:
-    from traffic_dqn.training.pictures import write_drive_picture
+def _recipe(task: RunTask, run_dir: Path, parent: Path | None):
+    """The run's recipe: the study's with the arm's world; one that starts from or drives a
+    brain from another backend steers by the input that brain learnt from."""
+    from traffic_dqn.backends import get_backend, parse_env_table
+    from traffic_dqn.training.brain import load_brain
     from traffic_dqn.training.recipe import load_recipe
-    from traffic_dqn.training.trainer import Learner
+    from traffic_dqn.training.transfer import arm_world_recipe, transfer_recipe
 
-    recipe = load_recipe(task.recipe, list(task.overrides))
+    recipe = arm_world_recipe(load_recipe(task.recipe, list(task.overrides)), task.world,
+                              run_dir)
+    if parent is None or task.world:  # a sand world: no heading to choose
+        return recipe
+    spec = parse_env_table(recipe.env)
+    target = f"{spec.backend}:{recipe.env[get_backend(spec.backend).world_key]}"
+    return dataclasses.replace(transfer_recipe(load_brain(parent), target, task.recipe,
+                                               list(task.overrides)), name=recipe.name)
+
+
+def _scored(task: RunTask, brain: Path, recipe, fresh: bool = True) -> dict[str, Any]:
+    """The study's ``[score]`` of a brain in ``recipe``'s env (nothing without one); in a fresh
+    process unless ``fresh`` is False (this process has run no simulation)."""
+    if task.score is None:
+        return {}
+    from traffic_dqn.training.transfer import evaluate_fresh, evaluate_run
+
+    result = (evaluate_fresh if fresh else evaluate_run)(
+        brain, recipe, ticks=task.score.ticks, episodes=task.score.episodes, seed=task.seed)
+    per_1k = 1000 / max(result.ticks, 1)
+    return {"greedy_score": result.mean_reward, "greedy_ticks": result.ticks,
+            "greedy_goals_per_1k": result.goals_reached * per_1k,
+            "greedy_collisions_per_1k": result.collisions * per_1k}
+
+
+def _drive(task: RunTask, run_dir: Path, parent: Path | None) -> dict[str, Any]:
+    """An arm that only drives: the parent's brain scored in this arm's env."""
+    from traffic_dqn.io import atomic_write_text
+    from traffic_dqn.training.recipe import to_toml
+
+    if parent is None:
+        raise ConfigError(f"{task.run_name} drives the brain of {task.parent}, which was not "
+                          f"sent with it")
+    recipe = _recipe(task, run_dir, parent)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(run_dir / "config.toml", to_toml(recipe.to_dict()))
+    return {"status": "driven", "env": _env_label(recipe), "ticks": 0, "train_seconds": 0.0,
+            **_scored(task, parent, recipe, fresh=False)}
+
+
+def _env_label(recipe) -> str:
+    from traffic_dqn.backends import parse_env_table
+    from traffic_dqn.training.transfer import short_label
+
+    return short_label(parse_env_table(recipe.env).label)
+
+
+def _train(task: RunTask, run_dir: Path, parent: Path | None = None) -> dict[str, Any]:
+    from traffic_dqn.training.brain import load_brain
+    from traffic_dqn.training.pictures import write_drive_picture
+    from traffic_dqn.training.trainer import Learner
+    from traffic_dqn.training.transfer import origin_of
+
+    recipe = _recipe(task, run_dir, parent)
     criterion = task.criterion
     streak = PassStreak(criterion)
     score_at = None
@@ -266,7 +439,9 @@ def _train(task: RunTask, run_dir: Path) -> dict[str, Any]:
         streak.see(tick, result, learner.progress.wall_seconds)
         return False
 
-    learner = Learner(recipe, run_dir, on_eval=on_eval)
+    origin = None if parent is None else origin_of(load_brain(parent),
+                                                   f"{task.study}/{task.parent}")
+    learner = Learner(recipe, run_dir, on_eval=on_eval, origin=origin, init_brain=parent)
     try:
         while not learner.done:
             learner.step()
@@ -281,6 +456,11 @@ def _train(task: RunTask, run_dir: Path) -> dict[str, Any]:
     write_drive_picture(brain, run_dir / "drive.png")
     last, final = streak.last, learner.metrics.rows[-1]
     return {
+        **_scored(task, brain, recipe),
+        "env": _env_label(recipe),
+        "score_window": recipe.logger.score_window,
+        # the training score over ticks, for the arms' table (plateau, ticks to a score)
+        "curve": [[int(r["tick"]), r["reward/score"]] for r in learner.metrics.rows],
         "status": "passed" if streak.passed_at is not None else "not passed",
         "passed_at": streak.passed_at,
         "train_seconds_to_pass": streak.seconds_to_pass,
@@ -293,9 +473,9 @@ def _train(task: RunTask, run_dir: Path) -> dict[str, Any]:
     }
 
 
-def _worker_main(conn, task: RunTask) -> None:
+def _worker_main(conn, task: RunTask, parent_brain: bytes | None) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's to handle
-    conn.send(run_task(task))
+    conn.send(run_task(task, parent_brain))
     conn.close()
 
 
@@ -304,22 +484,58 @@ def _worker_main(conn, task: RunTask) -> None:
 Finished = tuple[RunTask, dict[str, Any]]
 
 
-def run_local(tasks: list[RunTask], jobs: int, retries: int = 2) -> Iterator[Finished]:
-    """Each run in a fresh process, ``jobs`` at once; yields runs as they finish. A process
-    that dies without an answer has its run started again, up to ``retries`` times."""
+class Schedule:
+    """Which runs may start, in order: a dependent run waits until its parent's brain is in.
+    ``brains``: the brains of runs finished before (``--resume``), by run name."""
+
+    def __init__(self, tasks: list[RunTask], brains: dict[str, bytes]) -> None:
+        self.waiting = list(tasks)
+        self.brains = dict(brains)
+
+    def take(self) -> tuple[RunTask, bytes | None] | None:
+        """The first waiting run that may start, with its parent's brain; None if none may."""
+        for i, task in enumerate(self.waiting):
+            if not task.parent or task.parent in self.brains:
+                del self.waiting[i]
+                return task, self.brains.get(task.parent)
+        return None
+
+    def put_back(self, task: RunTask) -> None:
+        self.waiting.insert(0, task)
+
+    def finished(self, task: RunTask, answer: dict[str, Any]) -> list[Finished]:
+        """Record a finished run; the runs that depended on it when it made no brain, failed."""
+        brain = answer["files"].get("brain.pt")
+        if brain is not None and answer["row"].get("status") != "failed":
+            self.brains[task.run_name] = brain
+            return []
+        orphans = [t for t in self.waiting if t.parent == task.run_name]
+        self.waiting = [t for t in self.waiting if t.parent != task.run_name]
+        out = []
+        for orphan in orphans:
+            answer = _died(orphan, f"the run it starts from, {task.run_name}, failed")
+            out += [(orphan, answer), *self.finished(orphan, answer)]
+        return out
+
+
+def run_local(tasks: list[RunTask], jobs: int, brains: dict[str, bytes] | None = None,
+              retries: int = 2) -> Iterator[Finished]:
+    """Each run in a fresh process, ``jobs`` at once, a dependent run once its parent is in;
+    yields runs as they finish. A process that dies without an answer has its run started
+    again, up to ``retries`` times."""
     import multiprocessing as mp
     from multiprocessing.connection import wait
 
     context = mp.get_context("spawn")
-    waiting = list(tasks)
+    schedule = Schedule(tasks, brains or {})
     tries = {t.run_name: 0 for t in tasks}
     running: dict[Any, tuple[Any, Any, RunTask]] = {}  # sentinel -> (process, pipe, task)
     try:
-        while waiting or running:
-            while waiting and len(running) < jobs:
-                task = waiting.pop(0)
+        while schedule.waiting or running:
+            while len(running) < jobs and (ready := schedule.take()) is not None:
+                task, parent_brain = ready
                 receiver, sender = context.Pipe(duplex=False)
-                proc = context.Process(target=_worker_main, args=(sender, task),
+                proc = context.Process(target=_worker_main, args=(sender, task, parent_brain),
                                        name=f"sweep:{task.run_name}")
                 proc.start()
                 sender.close()
@@ -333,16 +549,17 @@ def run_local(tasks: list[RunTask], jobs: int, retries: int = 2) -> Iterator[Fin
                     proc.join()
                     pipe.close()
                     del running[sentinel]
-                    if answer is not None:
-                        yield task, answer
-                    elif tries[task.run_name] < retries:
+                    if answer is None and tries[task.run_name] < retries:
                         tries[task.run_name] += 1
                         print(f"sweep: the worker of {task.run_name} died (exit code "
                               f"{proc.exitcode}); retrying it", file=sys.stderr, flush=True)
-                        waiting.insert(0, task)
-                    else:
-                        yield task, _died(task, f"its worker died {retries + 1} times (last "
-                                                f"exit code {proc.exitcode})")
+                        schedule.put_back(task)
+                        continue
+                    if answer is None:
+                        answer = _died(task, f"its worker died {retries + 1} times (last "
+                                             f"exit code {proc.exitcode})")
+                    yield task, answer
+                    yield from schedule.finished(task, answer)
     finally:
         for proc, pipe, _ in running.values():  # Ctrl-C or an error in the driver
             proc.kill()
@@ -358,16 +575,18 @@ def _receive(pipe) -> dict[str, Any] | None:
 
 
 def _died(task: RunTask, why: str) -> dict[str, Any]:
-    return {"row": {"group": task.group, "recipe": task.recipe, "seed": task.seed,
-                    "run": task.run_name, "status": "failed", "error": why}, "files": {}}
+    return {"row": {"group": task.group, "arm": task.arm, "recipe": task.recipe,
+                    "seed": task.seed, "run": task.run_name, "status": "failed", "error": why},
+            "files": {}}
 
 
 def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
-            retries: int = 2) -> Iterator[Finished]:
+            brains: dict[str, bytes] | None = None, retries: int = 2) -> Iterator[Finished]:
     """Each run a Ray task in a fresh worker process (``max_calls=1``: libsumo allows one
     simulation per process); Ray retries a task whose worker dies. With no ``address`` a local
     Ray with ``jobs`` CPUs is started (and stopped at the end); else the cluster there is used
-    (its nodes need traffic_dqn installed, no shared disk)."""
+    (its nodes need traffic_dqn installed, no shared disk). A dependent run is submitted once
+    its parent's answer is back, with the parent's brain from the driver."""
     from traffic_dqn.training.distributed import import_ray
 
     ray = import_ray()
@@ -381,9 +600,17 @@ def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
     remote = ray.remote(max_calls=1, max_retries=retries)(run_task)
     # a run reserves the CPUs of its collector workers, never more than the cluster has
     most = max(1, int(ray.cluster_resources().get("CPU", 1)))
-    pending = {remote.options(num_cpus=min(task.cpus, most)).remote(task): task
-               for task in tasks}
+    schedule = Schedule(tasks, brains or {})
+    pending: dict[Any, RunTask] = {}
+
+    def submit_ready() -> None:
+        while (ready := schedule.take()) is not None:
+            task, parent_brain = ready
+            ref = remote.options(num_cpus=min(task.cpus, most)).remote(task, parent_brain)
+            pending[ref] = task
+
     try:
+        submit_ready()
         while pending:
             done, _ = ray.wait(list(pending), num_returns=1)
             for ref in done:
@@ -393,6 +620,8 @@ def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
                 except ray.exceptions.RayError as err:  # died more than `retries` times
                     answer = _died(task, f"{type(err).__name__}: {str(err).splitlines()[0]}")
                 yield task, answer
+                yield from schedule.finished(task, answer)
+            submit_ready()
     finally:
         for ref in pending:
             ray.cancel(ref, force=True)
@@ -431,9 +660,11 @@ def store(out: Path, task: RunTask, answer: dict[str, Any]) -> dict[str, Any]:
 def sweep(study: Study, out: Path, jobs: int = 2, ray_address: str | None = None,
           use_ray: bool = False, resume: bool = False,
           report: Callable[[dict[str, Any]], None] | None = None) -> dict[str, Any]:
-    """Run the study into ``out``; returns ``{"rows", "summary", "figures", "interrupted"}``.
+    """Run the study into ``out``; returns ``{"rows", "summary", "figures", "interrupted",
+    "missing", "missing_runs"}`` (how many runs, and which, did not finish).
 
-    Ctrl-C stops the runs in flight; every finished run is kept and the summary covers them.
+    Ctrl-C stops the runs in flight; every finished run is kept, and the summary covers them and
+    lists the missing ones.
     """
     if jobs < 1:
         raise ConfigError(f"--jobs must be at least 1, not {jobs}")
@@ -452,8 +683,16 @@ def sweep(study: Study, out: Path, jobs: int = 2, ray_address: str | None = None
     elif any(finished_row(run_dir_of(out, t)) for t in tasks):
         raise ConfigError(f"{out} already holds runs of this study: run only what is missing "
                           f"with --resume, or move the folder away")
+    brains = {}
+    for task in tasks:  # a dependent run still to do needs its finished parent's brain
+        if task.run_name not in rows and task.parent in rows:
+            try:
+                brains[task.parent] = (out / task.parent / "brain.pt").read_bytes()
+            except OSError:
+                del rows[task.parent]  # its brain is gone: run the parent again
     missing = [t for t in tasks if t.run_name not in rows]
-    results = run_ray(missing, ray_address, jobs) if use_ray else run_local(missing, jobs)
+    results = (run_ray(missing, ray_address, jobs, brains) if use_ray
+               else run_local(missing, jobs, brains))
     interrupted = False
     try:
         for task, answer in results:
@@ -465,18 +704,20 @@ def sweep(study: Study, out: Path, jobs: int = 2, ray_address: str | None = None
     finally:
         results.close()
     ordered = [rows[t.run_name] for t in tasks if t.run_name in rows]
-    summary = write_summary(ordered, out, study)
+    absent = [t.run_name for t in tasks if t.run_name not in rows]
+    summary = write_summary(ordered, out, study, absent)
     figures = write_figures(tasks, rows, out)
     return {"rows": ordered, "summary": summary, "figures": figures,
-            "interrupted": interrupted, "missing": len(tasks) - len(ordered)}
+            "interrupted": interrupted, "missing": len(absent), "missing_runs": absent}
 
 
 # --- the summary -----------------------------------------------------------------------------
 
-SUMMARY_COLUMNS = ("group", "recipe", "seed", "run", "status", "passed_at",
+SUMMARY_COLUMNS = ("group", "arm", "env", "recipe", "seed", "run", "status", "passed_at",
                    "train_seconds_to_pass", "score_mark_at", "final_score", "ticks",
                    "train_seconds", "total_seconds", "last_eval_goals", "last_eval_off_road",
-                   "error")
+                   "greedy_score", "greedy_goals_per_1k", "greedy_collisions_per_1k",
+                   "greedy_ticks", "error")
 
 
 def _median_of(values: list, runs: int, fmt: str) -> str:
@@ -514,8 +755,25 @@ def table_rows(rows: list[dict[str, Any]], criterion: Criterion) -> list[dict[st
     return lines
 
 
-def format_table(rows: list[dict[str, Any]], study: Study) -> str:
-    """The table as Markdown, with what its columns mean and the failed runs' errors."""
+def format_table(rows: list[dict[str, Any]], study: Study, missing: list[str] = ()) -> str:
+    """The table as Markdown, with what its columns mean, the failed runs' errors and the runs
+    not run. A study with arms gets the arms' table
+    (:func:`~traffic_dqn.training.transfer.arms_table`)."""
+    text = [_learning_table(rows, study) if not study.arms else _arms_table(rows, study)]
+    text += [f"\nfailed: {r['run']}: {r['error']}" for r in rows if r["status"] == "failed"]
+    if missing:
+        text.append(f"\nmissing (not run: the sweep was stopped): {', '.join(missing)}; run "
+                    f"them with traffic-dqn sweep {study.name} --resume")
+    return "\n".join(text)
+
+
+def _arms_table(rows: list[dict[str, Any]], study: Study) -> str:
+    from traffic_dqn.training.transfer import arms_table
+
+    return arms_table(rows, study)
+
+
+def _learning_table(rows: list[dict[str, Any]], study: Study) -> str:
     lines = table_rows(rows, study.criterion)
     head = list(lines[0]) if lines else ["group"]
     text = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 1)]
@@ -525,7 +783,6 @@ def format_table(rows: list[dict[str, Any]], study: Study) -> str:
         "Training seconds and ticks/s exclude evaluations; total seconds: the wall time of all "
         "the group's runs, evaluations included. A score: the mean of the last 1,000 rewards, "
         "counted once the window is full.")
-    text += [f"\nfailed: {r['run']}: {r['error']}" for r in rows if r["status"] == "failed"]
     return "\n".join(text)
 
 
@@ -533,36 +790,44 @@ def run_line(row: dict[str, Any]) -> str:
     """One finished run in a line, as the sweep reports it when it comes in."""
     if row["status"] == "failed":
         return f"  {row['run']}: failed: {row['error']}"
+    greedy = ("" if row.get("greedy_score") is None else
+              f"  greedy: score {row['greedy_score']:+.3f}, {row['greedy_goals_per_1k']:.2f} "
+              f"goals and {row['greedy_collisions_per_1k']:.2f} collisions / 1,000 ticks")
+    if row["status"] == "driven":
+        return f"  {row['run']}: driven{greedy}"
     last = ("no evaluation" if row.get("last_eval_goals") is None else
             f"{row['last_eval_goals']} goals, {row['last_eval_off_road']:.1%} off the road")
     return (f"  {row['run']}: {row['status']}  pass@ {row['passed_at']}  score@ "
             f"{row['score_mark_at']}  final {row['final_score']:+.3f}  "
             f"{row['ticks'] / max(row['train_seconds'], 1e-9):,.0f} ticks/s  "
-            f"last evaluation: {last}")
+            f"last evaluation: {last}{greedy}")
 
 
-def write_summary(rows: list[dict[str, Any]], out: Path, study: Study) -> Path:
+def write_summary(rows: list[dict[str, Any]], out: Path, study: Study,
+                  missing: list[str] = ()) -> Path:
+    """``summary.csv`` (a row per run; the runs not run as ``missing``) and ``summary.md``."""
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=SUMMARY_COLUMNS, extrasaction="ignore",
                             lineterminator="\n")
     writer.writeheader()
-    for row in rows:
+    for row in [*rows, *({"run": name, "status": "missing"} for name in missing)]:
         writer.writerow({k: ("" if row.get(k) is None else row[k]) for k in SUMMARY_COLUMNS})
     path = out / "summary.csv"
     atomic_write_text(path, buffer.getvalue())
-    atomic_write_text(out / "summary.md", format_table(rows, study) + "\n")
+    atomic_write_text(out / "summary.md", format_table(rows, study, missing) + "\n")
     return path
 
 
 def write_figures(tasks: list[RunTask], rows: dict[str, dict[str, Any]], out: Path) -> list[Path]:
-    """One ``compare`` figure per recipe: its grid points' curves, each a band over seeds."""
+    """One ``compare`` figure per recipe: its grid points' (and arms') curves, each a band over
+    seeds; arms that only drive have no curve."""
     from traffic_dqn.training.compare import compare_runs
 
     figures = []
     for recipe in dict.fromkeys(t.recipe for t in tasks):
         runs = [run_dir_of(out, t) for t in tasks
-                if t.recipe == recipe and rows.get(t.run_name, {}).get("status") not in
-                (None, "failed")]
+                if t.recipe == recipe and not t.drive_only
+                and rows.get(t.run_name, {}).get("status") not in (None, "failed")]
         if runs:
             figures.append(compare_runs(runs, out / f"{Path(recipe).stem}.png")[0])
     return figures
