@@ -235,3 +235,74 @@ def test_a_short_sumo_run_collects_through_two_ray_actors_and_saves(cluster, mon
     assert brain["recipe"]["collector"]["backend"] == "ray"
     rows = read_csv(tmp_path / "run" / "metrics.csv")
     assert rows[-1]["tick"] == brain["tick"] and rows[-1]["time/sim_seconds"] > 0
+
+
+def _descendants(pid: int) -> set[int]:
+    """Every process below ``pid`` now (children of children: Ray's gcs, raylet and workers)."""
+    found, todo = set(), [pid]
+    while todo:
+        parent = todo.pop()
+        for task in Path(f"/proc/{parent}/task").glob("*"):
+            try:
+                children = [int(c) for c in (task / "children").read_text().split()]
+            except OSError:
+                continue
+            todo += [c for c in children if c not in found]
+            found.update(children)
+    return found
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split(") ")[1][0] != "Z"
+    except (OSError, IndexError):
+        return False
+
+
+def test_ctrl_c_on_a_ray_sweep_keeps_finished_runs_lists_the_missing_and_stops_ray(tmp_path):
+    from traffic_dqn.training.recipe import to_toml
+
+    study = tmp_path / "study.toml"
+    study.write_text(to_toml({"name": "stop", "recipes": ["task1_faithful"], "seeds": [0, 1, 2],
+                              "set": [*TINY, "total_ticks=800"]}))
+    runs = tmp_path / "runs"
+    env = {k: v for k, v in os.environ.items() if k != "RAY_ADDRESS"}  # a local Ray, ours
+    command = [sys.executable, "-m", "traffic_dqn.cli", "sweep", str(study), "--ray",
+               "--jobs", "1", "--runs-dir", str(runs)]
+    proc = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=env)
+    try:
+        deadline = time.monotonic() + 300
+        while not (runs / "stop" / "task1_faithful_s0" / "result.json").is_file():
+            assert time.monotonic() < deadline and proc.poll() is None, "no run finished"
+            time.sleep(0.2)
+        ray_processes = _descendants(proc.pid)
+        assert ray_processes, "the local Ray runs no process under the sweep"
+        proc.send_signal(signal.SIGINT)
+        interrupted = time.monotonic()
+        out, err = proc.communicate(timeout=120)
+        stop_seconds = time.monotonic() - interrupted
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, err
+    assert stop_seconds < 60  # the sweep and its Ray stop promptly, not after the runs
+    deadline = time.monotonic() + 30  # Ray's own processes exit as the driver shuts it down
+    while any(_alive(p) for p in ray_processes) and time.monotonic() < deadline:
+        time.sleep(0.5)
+    assert not [p for p in ray_processes if _alive(p)], "Ray processes outlived the sweep"
+
+    with open(runs / "stop" / "summary.csv", newline="") as f:
+        rows = {r["run"]: r["status"] for r in csv.DictReader(f)}
+    assert list(rows) == [f"task1_faithful_s{s}" for s in range(3)]
+    assert rows["task1_faithful_s0"] != "missing" and "missing" in rows.values()
+    missing = [run for run, status in rows.items() if status == "missing"]
+    assert f"missing (not run: the sweep was stopped): {', '.join(missing)}" in (
+        runs / "stop" / "summary.md").read_text()
+    first = (runs / "stop" / "task1_faithful_s0" / "result.json").read_text()
+
+    proc = subprocess.run([*command, "--resume"], cwd=ROOT, capture_output=True, text=True,
+                          env=env, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    with open(runs / "stop" / "summary.csv", newline="") as f:
+        assert [r["status"] != "missing" for r in csv.DictReader(f)] == [True] * 3
+    assert (runs / "stop" / "task1_faithful_s0" / "result.json").read_text() == first
