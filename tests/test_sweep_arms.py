@@ -61,14 +61,14 @@ def test_a_plan_of_arms_names_each_run_by_arm_and_its_parent_by_seed(tmp_path):
         "on_sand": {"world": "sand:task2"}, "tuned": {"start_from": "on_sand"},
         "shot": {"drive": "on_sand"}}, seeds=[0, 1]))
     tasks = {t.run_name: t for t in plan(study)}
-    assert list(tasks) == [f"task1_faithful_{arm}_s{s}" for arm in ("on_sand", "tuned", "shot")
-                           for s in (0, 1)]
+    assert list(tasks) == [f"task1_faithful_{arm}_s{s}" for s in (0, 1)
+                           for arm in ("on_sand", "tuned", "shot")]  # whole seeds first
     assert tasks["task1_faithful_tuned_s1"].parent == "task1_faithful_on_sand_s1"
     assert tasks["task1_faithful_shot_s0"].drive_only
     assert tasks["task1_faithful_on_sand_s0"].world == "sand:task2"
     schedule = Schedule(list(tasks.values()), {})
     first = [schedule.take()[0].run_name for _ in range(2)]
-    assert first == ["task1_faithful_on_sand_s0", "task1_faithful_on_sand_s1"]
+    assert first == ["task1_faithful_on_sand_s0", "task1_faithful_on_sand_s1"]  # no brain yet
     assert schedule.take() is None  # the rest wait for a brain
 
 

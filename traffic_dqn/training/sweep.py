@@ -326,6 +326,8 @@ def plan(study: Study) -> list[RunTask]:
                         f"{stem}{suffix}{part}_s{seed}", study.stop_when_known, study.criterion,
                         1 if arm.drive or arm.world else cpus, arm_name, arm.world, parent,
                         bool(arm.drive), study.score))
+    if study.arms:  # seed by seed: a study stopped early has whole seeds, every arm in each
+        tasks.sort(key=lambda t: t.seed)
     names = [t.run_name for t in tasks]
     if len(set(names)) != len(names):
         raise ConfigError(f"study {study.name!r}: two runs would share a folder name: list each "
