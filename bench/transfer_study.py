@@ -21,6 +21,7 @@ intervals) and, per scenario, the goals of issue 13 as met or not:
     python bench/transfer_study.py --resume             # only the runs not finished
     python bench/transfer_study.py --docs docs          # also copy the table and figures there
     python bench/transfer_study.py STUDY.toml --out /tmp/study   # another study file
+    python bench/transfer_study.py --table --docs docs  # table and figures of the runs there
 """
 
 from __future__ import annotations
@@ -71,9 +72,9 @@ def verdicts(rows: list[dict], study) -> list[str]:
                     entry["greedy_collisions_per_1k"])
                 ok = g >= 0.5 * goals and c <= 1.5 * hits
                 lines.append(f"  zero-shot {name}: {'met' if ok else 'NOT met'} (goals "
-                             f"{g:.2f} vs scratch {goals:.2f} / 1,000 ticks: "
-                             f"{g / goals if goals else float('inf'):.0%}; collisions {c:.2f} vs "
-                             f"{hits:.2f}: {c / hits if hits else float('inf'):.2f}x)")
+                             f"{g:.2f} vs scratch {goals:.2f} / 1,000 ticks"
+                             + (f": {g / goals:.0%}" if goals else "") + f"; collisions {c:.2f} "
+                             f"vs {hits:.2f}" + (f": {c / hits:.2f}x)" if hits else ")"))
             if arm.start_from and entry["reference_final"] is not None:
                 at, limit = entry["reached_at"], 0.25 * entry["reference_ticks"]
                 ok = at is not None and at <= limit
@@ -97,7 +98,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, help="folder for the runs (default runs/<name>)")
     parser.add_argument("--resume", action="store_true", help="run only the missing runs")
     parser.add_argument("--docs", type=Path, help="copy the table and figures to this folder")
+    parser.add_argument("--table", action="store_true",
+                        help="the table and figures of the runs finished in --out; run nothing")
     args = parser.parse_args(argv)
+    if args.table:
+        return print_table(args)
 
     started = time.perf_counter()
     try:
@@ -116,17 +121,41 @@ def main(argv: list[str] | None = None) -> int:
              f"{'met' if minutes <= BUDGET_MINUTES else 'NOT met'} ({minutes:.1f} min"
              f"{', resumed: earlier runs not counted' if args.resume else ''}; {os.cpu_count()} "
              f"cores, load average {os.getloadavg()[0]:.1f} at the end)")
+    publish(text, done["figures"], out, study.name, args.docs)
+    return 130 if done["interrupted"] else 0
+
+
+def print_table(args: argparse.Namespace) -> int:
+    """The table, goals and figures of the runs finished in ``--out``, and which are missing."""
+    from traffic_dqn.training.sweep import finished_row, plan, write_figures
+
+    try:
+        study = load_study(args.study, args.set)
+        out = args.out or ROOT / "runs" / study.name
+        tasks = plan(study)
+    except ConfigError as err:
+        print(f"transfer_study: error: {err}", file=sys.stderr)
+        return 2
+    found = {t.run_name: finished_row(out / t.run_name) for t in tasks}
+    rows = [row for row in found.values() if row is not None]
+    missing = [name for name, row in found.items() if row is None]
+    text = format_table(rows, study, missing) + "\n\n" + "\n".join(verdicts(rows, study))
+    figures = write_figures(tasks, {r["run"]: r for r in rows}, out)
+    publish(text, figures, out, study.name, args.docs)
+    return 0
+
+
+def publish(text: str, figures: list[Path], out: Path, name: str, docs: Path | None) -> None:
+    """Print the table, write it to ``out/table.md`` and copy it and the figures to ``docs``."""
     table = out / "table.md"
     table.write_text(text + "\n")
-    print("\n" + text + f"\n\ntable: {table}\nfigures: "
-          + ", ".join(str(f) for f in done["figures"]))
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        shutil.copy(table, args.docs / f"{study.name}.md")
-        for figure in done["figures"]:
+    print("\n" + text + f"\n\ntable: {table}\nfigures: " + ", ".join(str(f) for f in figures))
+    if docs:
+        docs.mkdir(parents=True, exist_ok=True)
+        shutil.copy(table, docs / f"{name}.md")
+        for figure in figures:
             for source in (figure, figure.with_suffix(".csv")):
-                shutil.copy(source, args.docs / f"{study.name}_{source.name}")
-    return 130 if done["interrupted"] else 0
+                shutil.copy(source, docs / f"{name}_{source.name}")
 
 
 if __name__ == "__main__":

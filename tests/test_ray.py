@@ -306,3 +306,26 @@ def test_ctrl_c_on_a_ray_sweep_keeps_finished_runs_lists_the_missing_and_stops_r
     with open(runs / "stop" / "summary.csv", newline="") as f:
         assert [r["status"] != "missing" for r in csv.DictReader(f)] == [True] * 3
     assert (runs / "stop" / "task1_faithful_s0" / "result.json").read_text() == first
+
+
+def test_dependent_arms_on_ray_get_their_parents_brain_from_the_driver(tmp_path):
+    """A study with arms on a local Ray gives the local pool's figures: the fine-tuned and the
+    driven runs got the parent's brain as bytes from the driver."""
+    from traffic_dqn.training.recipe import to_toml
+
+    path = tmp_path / "arms.toml"
+    path.write_text(to_toml({
+        "name": "arms", "recipes": ["task1_faithful"], "seeds": [0],
+        "set": [*TINY, "total_ticks=300", "logger.eval_every=1000000"],
+        "score": {"episodes": 2, "ticks": 100},
+        "arms": {"scratch": {}, "tuned": {"start_from": "scratch", "world": "sand:task2",
+                                          "set": ["total_ticks=200"]},
+                 "shot": {"drive": "tuned"}}}))
+    study = load_study(path)
+    local = sweep(study, tmp_path / "local", jobs=2)
+    on_ray = sweep(study, tmp_path / "ray", jobs=2, use_ray=True)
+    keys = ("run", "status", "ticks", "final_score", "greedy_score", "greedy_goals_per_1k")
+    assert [[r.get(k) for k in keys] for r in on_ray["rows"]] == [
+        [r.get(k) for k in keys] for r in local["rows"]]
+    assert {r["arm"]: r["status"] for r in on_ray["rows"]} == {
+        "scratch": "not passed", "tuned": "not passed", "shot": "driven"}

@@ -368,8 +368,9 @@ def arms_table(rows: list[dict[str, Any]], study) -> str:
            f"to {score.ticks:,} ticks (episode i seeded with the run's seed + i), in a fresh "
            f"process, in the env of its arm; collisions: distinct contacts with other vehicles. "
            if score else "")
-        + "Training score: the paper's score (mean of the last 1,000 rewards while training, "
-        "exploration on), the figure's curves; its change over the last 20 % of the ticks is "
+        + "Training score: the paper's score (the mean of the last logger.score_window rewards "
+        "while training, exploration on), the figure's curves; its change over the last 20 % "
+        "of the ticks is "
         "a least-squares line's (a plateau: an interval around 0). The last column: the first "
         "tick at which a fine-tuned arm's mean training score reached the reference arm's "
         "final one (the first arm trained from scratch in the recipe's own world).")
