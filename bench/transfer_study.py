@@ -133,6 +133,9 @@ def print_table(args: argparse.Namespace) -> int:
         study = load_study(args.study, args.set)
         out = args.out or ROOT / "runs" / study.name
         tasks = plan(study)
+        if not out.is_dir():
+            raise ConfigError(f"--table: {out} holds no runs of the study: run it first "
+                              f"(without --table), or give its folder with --out")
     except ConfigError as err:
         print(f"transfer_study: error: {err}", file=sys.stderr)
         return 2
