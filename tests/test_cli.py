@@ -90,6 +90,17 @@ def test_compare_overlays_runs_and_writes_the_numbers(runs, tmp_path):
     assert {row["x_axis"] for row in rows} == {"tick", "time/sim_seconds"}
 
 
+def test_compare_names_the_score_window_the_runs_used(runs, tmp_path):
+    from traffic_dqn.training.compare import _score_label
+
+    both = [runs / "faithful-s0", runs / "task2_default"]
+    assert _score_label(both) == "score: mean of the last 1,000 rewards"
+    assert main(["train", "task1_faithful", *TINY, "--set", "logger.score_window=50",
+                 "--name", "window-50", "--runs-dir", str(tmp_path)]) == 0
+    assert _score_label([tmp_path / "window-50"]) == "score: mean of the last 50 rewards"
+    assert "each run's" in _score_label([*both, tmp_path / "window-50"])
+
+
 def test_compare_refuses_a_run_without_metrics(runs, tmp_path, capsys):
     empty = tmp_path / "empty"
     empty.mkdir()

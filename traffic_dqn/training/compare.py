@@ -41,6 +41,14 @@ def _load_run(run_dir: Path) -> tuple[str, list[dict[str, float]]]:
     return f"{recipe.name} [{short_label(spec.label)}, {recipe.preset}{_origin(run_dir)}]", rows
 
 
+def _score_label(runs: list[Path]) -> str:
+    """The y axis: the score is the mean of each run's last ``logger.score_window`` rewards."""
+    windows = {recipe_of_run(run).logger.score_window for run in runs}
+    if len(windows) == 1:
+        return f"score: mean of the last {windows.pop():,} rewards"
+    return "score: mean of each run's last logger.score_window rewards"
+
+
 def _origin(run_dir: Path) -> str:
     """``, from ENV after N ticks`` for a run that started from another brain, else ``""``."""
     from traffic_dqn.training.brain import load_brain
@@ -103,7 +111,7 @@ def compare_runs(runs: list[Path], figure_path: Path) -> tuple[Path, Path]:
         ax.axhline(0.1, color="grey", lw=0.8, ls="--")
         ax.set_xlabel(x_label)
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("score: mean of the last 1,000 rewards")
+    axes[0].set_ylabel(_score_label(runs))
     # under the panels: labels that name an origin are long, and no corner of a panel is free
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
