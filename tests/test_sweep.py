@@ -177,8 +177,10 @@ def test_ctrl_c_keeps_finished_runs_and_resume_runs_the_rest(tmp_path):
         proc.kill()
     assert proc.returncode == 130, err
     assert "--resume" in err
-    finished = [r["run"] for r in summary_rows(runs / "tiny")]
+    status = {r["run"]: r["status"] for r in summary_rows(runs / "tiny")}
+    finished = [run for run, state in status.items() if state != "missing"]
     assert "task1_faithful_s0" in finished and len(finished) < 3
+    assert sorted(status) == [f"task1_faithful_s{s}" for s in range(3)]  # the rest: "missing"
     first = json.loads((runs / "tiny" / "task1_faithful_s0" / "result.json").read_text())
 
     proc = _sweep_process(study, runs, "--jobs", "1", "--resume")
