@@ -88,16 +88,13 @@ def test_a_batch_of_egos_drives_alike_in_fresh_processes_and_after_sumo_v0():
     assert batch_rollout(3) != first
 
 
-def _train(runs_dir, name: str) -> list[dict[str, str]]:
-    # One car in the training process. With collector.workers > 1 a run does not reproduce,
-    # and not because of SUMO: TorchRL's MultiSyncCollector lets the workers collect the next
-    # batch while the trainer learns, so which weights chose an action depends on timing.
-    one_car = ["collector.workers=1", "collector.frames_per_batch=1", "optim.replay_ratio=1"]
+def train_in_subprocess(runs_dir: Path, recipe: str, name: str, *settings: str
+                        ) -> list[dict[str, str]]:
+    """``traffic-dqn train RECIPE --seed 3`` in a fresh process; its metrics.csv rows."""
     proc = subprocess.run(
-        [sys.executable, "-m", "traffic_dqn.cli", "train", "sumo_grid_default", "--name", name,
-         "--seed", "3", "--set", "total_ticks=600", "--set", "logger.progress=false",
-         "--set", "env.vehicles=40", "--set", "env.warmup_s=10", "--runs-dir", str(runs_dir),
-         *(arg for key in one_car for arg in ("--set", key))],
+        [sys.executable, "-m", "traffic_dqn.cli", "train", recipe, "--name", name,
+         "--seed", "3", "--runs-dir", str(runs_dir),
+         *(arg for key in ("logger.progress=false", *settings) for arg in ("--set", key))],
         capture_output=True, text=True, timeout=600, check=False,
         env={**os.environ, "SDL_VIDEODRIVER": "dummy"},
     )
@@ -106,12 +103,28 @@ def _train(runs_dir, name: str) -> list[dict[str, str]]:
         return list(csv.DictReader(file))
 
 
-@pytest.mark.slow
-def test_a_seeded_sumo_training_run_reproduces_its_metrics(tmp_path):
-    first, second = _train(tmp_path, "a"), _train(tmp_path, "b")
+def assert_same_but_the_clock(first: list[dict[str, str]], second: list[dict[str, str]]) -> None:
+    """Two runs' metrics rows agree in every column but the wall-clock ones."""
     clock = {"time/wall_seconds", "time/ticks_per_second"}
-    assert len(first) == len(second) == 6
-    assert int(first[-1]["task/ticks_on_obstacle"]) > 0  # it drove, and not only straight
+    assert len(first) == len(second)
     for row_a, row_b in zip(first, second, strict=True):
         assert {k: v for k, v in row_a.items() if k not in clock} == \
             {k: v for k, v in row_b.items() if k not in clock}
+
+
+def _train(runs_dir, name: str) -> list[dict[str, str]]:
+    # One car in the training process. With collector.workers > 1 a run does not reproduce,
+    # and not because of SUMO: TorchRL's MultiSyncCollector lets the workers collect the next
+    # batch while the trainer learns, so which weights chose an action depends on timing.
+    return train_in_subprocess(
+        runs_dir, "sumo_grid_default", name, "total_ticks=600", "env.vehicles=40",
+        "env.warmup_s=10", "collector.workers=1", "collector.frames_per_batch=1",
+        "optim.replay_ratio=1")
+
+
+@pytest.mark.slow
+def test_a_seeded_sumo_training_run_reproduces_its_metrics(tmp_path):
+    first, second = _train(tmp_path, "a"), _train(tmp_path, "b")
+    assert len(first) == 6
+    assert int(first[-1]["task/ticks_on_obstacle"]) > 0  # it drove, and not only straight
+    assert_same_but_the_clock(first, second)

@@ -4,13 +4,9 @@ process of its own and means what it always meant, and a seeded run reproduces i
 
 from __future__ import annotations
 
-import csv
-import os
-import subprocess
-import sys
-
 import pytest
 
+from tests.test_sumo_reproducible import assert_same_but_the_clock, train_in_subprocess
 from traffic_dqn.config import ConfigError
 from traffic_dqn.sumo_env.multi import SumoBatch
 from traffic_dqn.training.evaluate import greedy_rollout
@@ -59,16 +55,7 @@ def test_several_egos_need_random_starts(tmp_path):
 
 
 def _train(runs_dir, name: str, *settings: str) -> list[dict[str, str]]:
-    proc = subprocess.run(
-        [sys.executable, "-m", "traffic_dqn.cli", "train", "sumo_grid_fast", "--name", name,
-         "--seed", "3", "--runs-dir", str(runs_dir),
-         *(arg for key in (*LIGHT, *settings) for arg in ("--set", key))],
-        capture_output=True, text=True, timeout=600, check=False,
-        env={**os.environ, "SDL_VIDEODRIVER": "dummy"},
-    )
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    with open(runs_dir / name / "metrics.csv", newline="") as file:
-        return list(csv.DictReader(file))
+    return train_in_subprocess(runs_dir, "sumo_grid_fast", name, *LIGHT, *settings)
 
 
 @pytest.mark.slow
@@ -78,12 +65,9 @@ def test_a_seeded_sumo_batch_training_run_reproduces_its_metrics(tmp_path):
                 "buffer.learning_starts=500", "logger.log_every=1024",
                 "logger.eval_every=3200", "logger.eval_ticks=100")
     first, second = _train(tmp_path, "a", *settings), _train(tmp_path, "b", *settings)
-    clock = {"time/wall_seconds", "time/ticks_per_second"}
-    assert len(first) == len(second) == 7
+    assert len(first) == 7
     assert int(first[-1]["task/ticks_on_obstacle"]) > 0
-    for row_a, row_b in zip(first, second, strict=True):
-        assert {k: v for k, v in row_a.items() if k not in clock} == \
-            {k: v for k, v in row_b.items() if k not in clock}
+    assert_same_but_the_clock(first, second)
     assert (tmp_path / "a" / "eval.csv").read_text() == (tmp_path / "b" / "eval.csv").read_text()
 
 
