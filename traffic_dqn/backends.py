@@ -23,6 +23,9 @@ seconds_per_tick      simulated seconds one tick lasts (an instance attribute wh
 batch_world           ``"module:Class"`` of a native batch world that steps N cars of exactly
                       this class's rules at once (``None``: N scalar envs in turn); read only
                       where the class itself declares it, since a subclass may change the rules
+batch_greedy_drive    its batch world drives greedy evaluations itself (``drive_greedy``, compiled:
+                      the counts a rollout of the Gymnasium env gives); read only where the class
+                      itself declares it, as ``batch_world``
 gui_key               the env key that shows the world in the backend's own GUI while it runs
                       (``sumo_gui``: sumo-gui); ``None``: it has none (watch rendered frames)
 map_picture           its whole world is one top-down picture of a fixed map (``frame(
@@ -111,6 +114,11 @@ class Backend:
         """The env class's own native batch world (None: N scalar envs in turn)."""
         entry = vars(self.env_class).get("batch_world")
         return None if entry is None else load_env_creator(entry)
+
+    @property
+    def batch_greedy_drive(self) -> bool:
+        """Greedy evaluations drive in the batch world (``drive_greedy``), not the Gymnasium env."""
+        return bool(vars(self.env_class).get("batch_greedy_drive", False))
 
 
 BACKENDS: dict[str, Backend] = {

@@ -105,7 +105,12 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from traffic_dqn.training.evaluate import check_video_path, greedy_rollout, write_video
+    from traffic_dqn.training.evaluate import (
+        GreedyDriver,
+        check_video_path,
+        greedy_rollout,
+        write_video,
+    )
     from traffic_dqn.training.pictures import qnet_from_brain
 
     if args.video:
@@ -113,8 +118,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     qnet, brain, spec = qnet_from_brain(args.brain, args.env)
     if args.gui:
         spec = spec.with_gui()
-    result = greedy_rollout(qnet, spec, ticks=args.ticks, episodes=args.episodes, seed=args.seed,
-                            record_every=args.frame_every if args.video else 0)
+    if args.video or args.gui:  # frames to record, or a GUI to drive: the Gymnasium env
+        result = greedy_rollout(qnet, spec, ticks=args.ticks, episodes=args.episodes,
+                                seed=args.seed, record_every=args.frame_every if args.video else 0)
+    else:
+        result = GreedyDriver(spec, args.episodes).drive(qnet, args.ticks, seed=args.seed)
     print(f"brain {args.brain} (trained {brain['tick']:,} ticks on {brain.get('env', '?')}) "
           f"on {spec.label}, greedy, {args.episodes} episode(s) of up to {args.ticks:,} ticks:")
     print("\n".join(result.report_lines()))

@@ -193,6 +193,7 @@ class DrivingEnv(gym.Env):
     obstacle_term: ClassVar[str] = "obstacle"
     heading_choice: ClassVar[str | None] = None
     batch_world: ClassVar[str | None] = None
+    batch_greedy_drive: ClassVar[bool] = False
     gui_key: ClassVar[str | None] = None
     map_picture: ClassVar[bool] = False
     seconds_per_tick: float

@@ -25,6 +25,12 @@ the same float64 values, so positions, sensors, rewards and observations agree b
 is sqrt(dx**2 + dy**2)). The first call compiles the kernels (seconds); numba caches them in
 ``__pycache__`` for the next process.
 
+Greedy evaluation drives here too: :meth:`SandBatch.drive_greedy` resets the cars and drives
+them for T ticks choosing argmax Q of an MLP (Linear, ReLU, Tanh; float64 weights) at every
+tick, all in one compiled call that steps them with :func:`_step_cars`, and returns what
+``traffic_dqn.training.evaluate.EvalResult`` counts; ``tests/test_greedy_drive.py`` compares it
+with Sand-v0 rollouts.
+
 Memory: each map's sensor table (sand count of the window at every low corner, ``uint16``) and
 its cells (``uint8``), about 1.4 MB for 800 x 600; with ``map = "random"`` each car draws one of
 ``random_maps`` generated maps at reset (as Sand-v0 does), and a map of that pool is painted the
@@ -33,6 +39,7 @@ first time a car draws it.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
@@ -240,6 +247,110 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
         goal_x[i], goal_y[i] = gx, gy
 
 
+# --- greedy evaluation: a Q-network drives the cars, compiled --------------------------------
+#: layer kinds of a network the greedy drive runs, as its op codes (see :func:`pack_network`)
+NETWORK_LAYERS = {"linear": 0, "relu": 1, "tanh": 2}
+
+
+def pack_network(layers) -> tuple[np.ndarray, np.ndarray]:
+    """``layers`` in order, each ``("linear", w, b)`` (w of shape (n_in, n_out), as ``h @ w + b``
+    computes it) or ``("relu",)`` / ``("tanh",)``, as the kernel reads them: ``ops`` (one row
+    per layer: code, offset of its numbers in ``params``, outputs) and ``params`` (float64:
+    each Linear's weights output by output, then its bias)."""
+    ops, params, offset = [], [], 0
+    for kind, *arrays in layers:
+        if kind not in NETWORK_LAYERS:
+            raise ValueError(f"layer {kind!r}: the greedy drive runs {', '.join(NETWORK_LAYERS)}")
+        n_out = size = 0
+        if kind == "linear":
+            w, b = (np.asarray(a, dtype=np.float64) for a in arrays)
+            params += [w.T.ravel(), b.ravel()]
+            n_out, size = w.shape[1], w.size + b.size
+        ops.append((NETWORK_LAYERS[kind], offset, n_out))
+        offset += size
+    return (np.array(ops, dtype=np.int64).reshape(-1, 3),
+            np.concatenate(params) if params else np.zeros(0))
+
+
+@numba.njit(cache=True, nogil=True)
+def _greedy_action(obs, ops, params, h, g):
+    """argmax Q(obs) of the packed network in float64, ties and NaN as numpy's argmax (the
+    first maximum; the first NaN)."""
+    n = obs.shape[0]
+    for k in range(n):
+        h[k] = obs[k]
+    for op in range(ops.shape[0]):
+        code, offset, n_out = ops[op, 0], ops[op, 1], ops[op, 2]
+        if code == 0:
+            for j in range(n_out):
+                acc = 0.0
+                for k in range(n):
+                    acc += h[k] * params[offset + j * n + k]
+                g[j] = acc + params[offset + n_out * n + j]
+            h, g = g, h
+            n = n_out
+        elif code == 1:
+            for k in range(n):
+                if h[k] < 0.0:  # np.maximum(h, 0): NaN stays NaN
+                    h[k] = 0.0
+        else:
+            for k in range(n):
+                h[k] = math.tanh(h[k])
+    best = 0
+    for j in range(n):
+        if math.isnan(h[j]):
+            return j
+        if h[j] > h[best]:
+            best = j
+    return best
+
+
+@numba.njit(cache=True, nogil=True)
+def _drive_greedy(n_ticks, ops, params, term_rewards, trace, ticks_on_obstacle,
+                  ticks_at_border, terms, x, y, obs, term, on_obstacle, at_border, step_args):
+    """Every car drives ``n_ticks`` ticks choosing argmax Q at each, stepped by
+    ``_step_cars(actions, *step_args)`` (whose arrays ``x`` ... ``at_border`` are), counting per
+    car its ticks on sand and at a border; ``terms[i, t]`` the reward term of its tick t + 1,
+    ``trace[i, t]`` its position after t ticks (when ``trace`` has room). Returns the reward
+    summed car after car, tick by tick: a rollout's order, so to the last bit."""
+    n = x.shape[0]
+    widest = obs.shape[1]
+    for op in range(ops.shape[0]):
+        widest = max(widest, ops[op, 2])
+    h, g = np.empty(widest), np.empty(widest)
+    actions = np.zeros(n, dtype=np.int64)
+    for i in range(n):
+        if trace.shape[1]:
+            trace[i, 0, 0], trace[i, 0, 1] = x[i], y[i]
+    for t in range(n_ticks):
+        for i in range(n):
+            actions[i] = _greedy_action(obs[i], ops, params, h, g)
+        _step_cars(actions, *step_args)
+        for i in range(n):
+            ticks_on_obstacle[i] += on_obstacle[i]
+            ticks_at_border[i] += at_border[i]
+            terms[i, t] = term[i]
+            if trace.shape[1]:
+                trace[i, t + 1, 0], trace[i, t + 1, 1] = x[i], y[i]
+    total_reward = 0.0
+    for i in range(n):
+        for t in range(n_ticks):
+            total_reward += term_rewards[terms[i, t]]
+    return total_reward
+
+
+@dataclasses.dataclass
+class GreedyDrive:
+    """What :meth:`SandBatch.drive_greedy` counted, one entry per car."""
+
+    ticks: int  # ticks each car drove
+    goals_reached: np.ndarray
+    ticks_on_obstacle: np.ndarray
+    ticks_at_border: np.ndarray
+    total_reward: float  # every car's, car after car, tick by tick
+    trace: np.ndarray | None = dataclasses.field(default=None, repr=False)  # (cars, ticks + 1, 2)
+
+
 class SandBatch:
     """``n_cars`` Sand-v0 cars on one map (or on generated maps), stepped in one compiled loop.
 
@@ -408,6 +519,41 @@ class SandBatch:
         reward = self._term_rewards[self._term]
         return self._obs, reward, np.zeros(n, dtype=bool), truncated, self._info()
 
+    # --- greedy evaluation -------------------------------------------------------------------
+    def drive_greedy(self, layers, ticks: int, seed: int = 0, trace: bool = False) -> GreedyDrive:
+        """Reset every car with ``seed`` (car i: ``seed + i``) and drive it greedily: argmax Q of
+        the network ``layers`` (:func:`pack_network`'s form) at each tick, for ``ticks`` ticks
+        or until ``max_ticks`` truncates, in one compiled call; ``trace``: positions too.
+
+        Car i drives as ``Sand-v0`` reset with ``seed + i`` and stepped with the network's float64
+        argmax (``traffic_dqn.training.evaluate.greedy_rollout``'s episode i).
+        """
+        ops, params = pack_network(layers)
+        max_ticks = self.driving.max_ticks
+        n_ticks = min(int(ticks), max_ticks) if max_ticks > 0 else int(ticks)
+        self.reset(seed=seed)
+        n = self.n_cars
+        positions = np.zeros((n, n_ticks + 1 if trace else 0, 2))
+        on_obstacle, at_border = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        terms = np.zeros((n, n_ticks), dtype=np.int8)
+        term_rewards = np.array([getattr(self.driving, f"reward_{t}") for t in REWARD_TERMS])
+        # the cars end as step() leaves them: fresh arrays for what the last tick said
+        self._obs, self._term = self._obs.copy(), self._term.copy()
+        self._info_arrays = arrays = {key: a.copy() for key, a in self._info_arrays.items()}
+        # _step_cars' arguments after the actions, as step() passes them
+        step_args = (self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
+                     self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
+                     self.goals_reached, self.tick, self._offsets, self._world, self._grid,
+                     self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
+                     self.map_index, self._obs, self._term,
+                     arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
+                     arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
+        reward = _drive_greedy(n_ticks, ops, params, term_rewards, positions, on_obstacle,
+                               at_border, terms, self.x, self.y, self._obs, self._term,
+                               arrays["on_obstacle"], arrays["at_border"], step_args)
+        return GreedyDrive(n_ticks, self.goals_reached.copy(), on_obstacle, at_border, reward,
+                           positions if trace else None)
+
     def _info(self) -> dict[str, Any]:
         term = self._term
         info: dict[str, Any] = {"reward_term": term}
@@ -425,4 +571,4 @@ class SandBatch:
         """Nothing to release (no renderer, no files); here for the batch-world contract."""
 
 
-__all__ = ["SandBatch"]
+__all__ = ["GreedyDrive", "SandBatch", "pack_network"]

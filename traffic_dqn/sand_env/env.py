@@ -91,6 +91,7 @@ class SandEnv(DrivingEnv):
     config_class = SandConfig
     seconds_per_tick = 1 / 60  # the original's clock
     batch_world = "traffic_dqn.sand_env.batch:SandBatch"
+    batch_greedy_drive = True  # SandBatch.drive_greedy
     map_picture = True
 
     def __init__(

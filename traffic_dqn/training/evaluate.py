@@ -1,8 +1,11 @@
 """Greedy evaluation: drive with argmax Q, learning off, and count what happened.
 
-The rollout steps the Gymnasium env directly with the network's weights copied to numpy: an
-evaluation of 5,000 ticks then costs a fraction of a second, where TorchRL's per-call cost
-(about 0.5 ms a tick) would make frequent evaluations dominate a run.
+:func:`greedy_rollout` steps the Gymnasium env directly with the network's weights copied to
+numpy: an evaluation of 5,000 ticks then costs about 55 ms on sand, where TorchRL's per-call
+cost (about 0.5 ms a tick) would make frequent evaluations dominate a run. Where the backend
+declares it (``batch_greedy_drive``: sand), :class:`GreedyDriver` drives the same episodes in
+the batch world's compiled kernel instead (``SandBatch.drive_greedy``, no Python per tick),
+with the counts the rollout gives; other backends keep the rollout.
 """
 
 from __future__ import annotations
@@ -27,6 +30,8 @@ NUMPY_ACTIVATIONS = {
     torch.nn.ReLU: lambda h: np.maximum(h, 0.0, out=h),
     torch.nn.Tanh: lambda h: np.tanh(h, out=h),
 }
+#: the names the compiled greedy drive knows them by (``sand_env.batch.NETWORK_LAYERS``)
+COMPILED_ACTIVATIONS = {torch.nn.ReLU: "relu", torch.nn.Tanh: "tanh"}
 
 
 class GreedyPolicy:
@@ -35,13 +40,18 @@ class GreedyPolicy:
 
     def __init__(self, qnet: torch.nn.Module) -> None:
         self.layers: list = []
+        # the same layers as the compiled drive takes them (sand_env.batch.pack_network); a
+        # name of None: an activation taught to NUMPY_ACTIVATIONS only, which the drive lacks
+        self.network: list[tuple] = []
         for module in qnet.modules():
             if isinstance(module, torch.nn.Linear):
                 w = module.weight.detach().cpu().numpy().T.astype(np.float64)
                 b = module.bias.detach().cpu().numpy().astype(np.float64)
                 self.layers.append(lambda h, w=w, b=b: h @ w + b)
+                self.network.append(("linear", w, b))
             elif type(module) in NUMPY_ACTIVATIONS:
                 self.layers.append(NUMPY_ACTIVATIONS[type(module)])
+                self.network.append((COMPILED_ACTIVATIONS.get(type(module)),))
             elif len(list(module.children())) == 0:
                 from traffic_dqn.training.brain import BrainError  # (it imports TorchRL)
 
@@ -57,6 +67,11 @@ class GreedyPolicy:
         for layer in self.layers:
             h = layer(h)
         return int(h.argmax())
+
+    @property
+    def compiles(self) -> bool:
+        """Whether the compiled greedy drive can run every layer."""
+        return all(layer[0] is not None for layer in self.network)
 
 
 @dataclass
@@ -162,6 +177,42 @@ def greedy_rollout(
         if own_env:
             env.close()
     return result
+
+
+class GreedyDriver:
+    """Greedy evaluations of one network after another in one env spec, ``episodes`` episodes
+    each (episode i reset with ``seed + i``), counted as :func:`greedy_rollout` counts them.
+
+    Where the backend declares ``batch_greedy_drive`` (sand), the episodes are the cars of one
+    batch world, made once here and driven in its compiled kernel; elsewhere (or for a layer
+    only numpy runs) each drive is a :func:`greedy_rollout`, in ``env`` if given.
+    """
+
+    def __init__(self, spec: EnvSpec, episodes: int = 1, env=None) -> None:
+        self.spec, self.episodes, self.env = spec, episodes, env
+        backend = spec.declared
+        self.world = None
+        if backend.batch_greedy_drive:
+            self.world = backend.batch_world_class(episodes, **{backend.world_key: spec.world},
+                                                   **spec.kwargs)
+
+    def drive(self, qnet: torch.nn.Module, ticks: int = 5000, seed: int = 0,
+              trace: bool = False) -> EvalResult:
+        policy = GreedyPolicy(qnet)  # an unknown layer: its BrainError, on every path
+        if self.world is None or not policy.compiles:
+            return greedy_rollout(qnet, self.spec, ticks, self.episodes, seed, env=self.env,
+                                  trace=trace)
+        drive = self.world.drive_greedy(policy.network, ticks, seed, trace=trace)
+        result = EvalResult(
+            ticks=drive.ticks * self.episodes,
+            goals_reached=int(drive.goals_reached.sum()),
+            ticks_on_obstacle=int(drive.ticks_on_obstacle.sum()),
+            ticks_at_border=int(drive.ticks_at_border.sum()),
+            total_reward=drive.total_reward,
+        )
+        if trace:
+            result.trace = [tuple(p) for p in drive.trace.reshape(-1, 2).tolist()]
+        return result
 
 
 def check_video_path(path: str | os.PathLike) -> Path:

@@ -38,7 +38,7 @@ from traffic_dqn.training import brain as brains
 from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_exploring_policy, make_qnet
 from traffic_dqn.training.envs import DrivingBatchEnv, EnvFactory
 from traffic_dqn.training.eval_process import EvaluationProcess
-from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
+from traffic_dqn.training.evaluate import EvalResult, GreedyDriver
 from traffic_dqn.training.metrics import (
     EVAL_COLUMNS,
     METRIC_COLUMNS,
@@ -251,6 +251,8 @@ class Learner:
             EvaluationProcess(spec.for_evaluation(), recipe.logger.eval_ticks, recipe.seed)
             if spec.declared.one_per_process else None
         )
+        self._greedy_driver = (GreedyDriver(spec.for_evaluation())
+                               if self._evaluation_process is None else None)
         self._batches = iter(self.collector)
         self._cars = recipe.collector.envs * recipe.collector.workers
         self._obstacle_index = spec.declared.obstacle_index
@@ -356,8 +358,8 @@ class Learner:
         if self._evaluation_process is not None:
             result = self._evaluation_process.evaluate(self.qnet)
         else:
-            result = greedy_rollout(self.qnet, self.spec.for_evaluation(),
-                                    self.recipe.logger.eval_ticks, seed=self.recipe.seed)
+            result = self._greedy_driver.drive(self.qnet, self.recipe.logger.eval_ticks,
+                                               seed=self.recipe.seed)
         row = result.row(self.progress.tick)
         self.evals.append(row)
         if self.logger is not None:

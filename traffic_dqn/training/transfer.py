@@ -35,7 +35,7 @@ from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import DrivingConfig
 from traffic_dqn.io import atomic_write_text
 from traffic_dqn.training.brain import brain_file, load
-from traffic_dqn.training.evaluate import EvalResult, greedy_rollout
+from traffic_dqn.training.evaluate import EvalResult, GreedyDriver
 from traffic_dqn.training.recipe import Recipe, load_recipe, recipe_from_dict, to_toml
 
 if TYPE_CHECKING:
@@ -119,7 +119,7 @@ def zero_shot(brain_path: str | os.PathLike, recipe: Recipe, ticks: int = 5000,
     try:
         n_inputs, n_actions = env.observation_space.shape[0], int(env.action_space.n)
         qnet, brain = load(path, n_inputs, n_actions, spec.label)
-        result = greedy_rollout(qnet, spec, ticks=ticks, episodes=episodes, seed=seed, env=env)
+        result = GreedyDriver(spec, episodes, env=env).drive(qnet, ticks, seed=seed)
     finally:
         env.close()
     return ZeroShot(path, brain, spec, result)
@@ -133,11 +133,14 @@ def evaluate_run(brain_path: str | os.PathLike, recipe: Recipe, ticks: int = 500
 
 def evaluate_fresh(brain_path: str | os.PathLike, recipe: Recipe, ticks: int = 5000,
                    episodes: int = 1, seed: int = 0) -> EvalResult:
-    """:func:`evaluate_run` in a new process: libsumo allows one simulation per process, and the
-    caller may hold one (a training run's env) or be about to."""
+    """:func:`evaluate_run` in a new process where the env runs one per process (libsumo: one
+    simulation per process, and the caller may hold one, a training run's env, or be about to);
+    here otherwise, where a new process would only add seconds of imports."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
+    if not parse_env_table(recipe.env).declared.one_per_process:
+        return evaluate_run(brain_path, recipe, ticks, episodes, seed)
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(1, mp_context=context) as pool:
         return pool.submit(_evaluate_job, str(brain_path), recipe.to_dict(), ticks, episodes,
