@@ -40,13 +40,14 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
     from stable_baselines3.common.callbacks import BaseCallback
 
     from traffic_dqn.backends import parse_env_table
-    from traffic_dqn.training.evaluate import greedy_rollout
+    from traffic_dqn.training.evaluate import GreedyDriver
     from traffic_dqn.training.recipe import load_recipe
 
     torch.set_num_threads(1)
     spec = parse_env_table(load_recipe(f"{task}_faithful").env)
     env = spec.make_gym()
     streak = PassStreak()
+    evaluation = GreedyDriver(spec.for_evaluation())
 
     class Judge(BaseCallback):
         """Evaluates every EVAL_EVERY ticks; the clock stops while it does."""
@@ -59,8 +60,7 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
                 return True
             self.train_seconds += time.perf_counter() - self.mark
             # the MLP behind SB3's (identity) flatten of the 5 inputs
-            result = greedy_rollout(self.model.q_net.q_net, spec.for_evaluation(), EVAL_TICKS,
-                                    seed=seed)
+            result = evaluation.drive(self.model.q_net.q_net, EVAL_TICKS, seed=seed)
             done = streak.see(self.num_timesteps, result, self.train_seconds)
             self.mark = time.perf_counter()
             return not done

@@ -31,12 +31,12 @@ EVAL_TICKS = 5000
 def drive_maps(qnet, maps: list[str], seed: int) -> dict[str, tuple[bool, int, float]]:
     """map -> (passed, goals, off-road share) of one greedy drive from the centre."""
     from traffic_dqn.backends import parse_env_table
-    from traffic_dqn.training.evaluate import greedy_rollout
+    from traffic_dqn.training.evaluate import GreedyDriver
 
     out = {}
     for name in maps:
         spec = parse_env_table({"backend": "sand", "map": name, "max_ticks": 0})
-        r = greedy_rollout(qnet, spec, EVAL_TICKS, seed=seed)
+        r = GreedyDriver(spec).drive(qnet, EVAL_TICKS, seed=seed)
         out[name] = (r.passed, r.goals_reached, r.share_obstacle + r.share_border)
     return out
 

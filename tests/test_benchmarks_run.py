@@ -60,3 +60,9 @@ def test_zero_shot_brain_fine_tunes_in_wall_to_pass(tmp_path):
                "--budget-ticks", "4096", "--init", str(tmp_path / "seed{seed}" / "brain.pt"),
                "--set", "collector.envs=64", "--set", "collector.frames_per_batch=64")
     assert f"from {tmp_path}" in out and "task3_fast" in out.splitlines()[-1]
+
+
+def test_evaluation_benchmark_prints_old_beside_new():
+    out = _run("bench/evaluation.py", "--runs", "1", "--rounds", "1", "--episodes", "2")
+    assert "eval.csv the same in every run: yes" in out
+    assert out.count("yes") >= 4 and "NO" not in out  # each comparison counted the same
