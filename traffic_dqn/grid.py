@@ -45,6 +45,14 @@ class ObstacleGrid:
         self._stride = h + 1
         self._bytes = self.cells.tobytes()
 
+    def table(self) -> np.ndarray:
+        """The summed-area table :meth:`count` reads, as a read-only ``(width + 1, height + 1)``
+        numpy view without a copy (for compiled readers; take it again after :meth:`refresh`)."""
+        view = np.frombuffer(self._table, dtype=self._table.typecode)
+        view = view.reshape(self.width + 1, self._stride)
+        view.flags.writeable = False
+        return view
+
     def blocked(self, x: float, y: float) -> bool:
         """The cell holding the point ``(x, y)`` is an obstacle; outside the grid counts as one."""
         ix, iy = int(x), int(y)

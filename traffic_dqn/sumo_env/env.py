@@ -85,7 +85,7 @@ from traffic_dqn.driving import (
     split_config,
 )
 from traffic_dqn.render import TRAFFIC, Box, Frame
-from traffic_dqn.sumo_env.geometry import footprint_mask, rectangles_touch
+from traffic_dqn.sumo_env.geometry import footprints, sense, touches
 from traffic_dqn.sumo_env.gui import check_gui
 from traffic_dqn.sumo_env.roadmap import load_roadmap
 from traffic_dqn.sumo_env.route import RouteGuide
@@ -147,6 +147,7 @@ class SumoEnv(DrivingEnv):
         self.seconds_per_tick = cfg.step_length
         self.metadata = {**DrivingEnv.metadata, "render_fps": round(1 / cfg.step_length)}
         self._car_half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
+        self._off_road_table = self.roadmap.grid.table()
         self.sim = self._simulation(net_path, source.name)
         self.guide = RouteGuide(self.roadmap, self.sim, cfg.route_lookahead,
                                 self.driving.flip_distance, self.ego)
@@ -154,11 +155,13 @@ class SumoEnv(DrivingEnv):
         self._traffic_seed: int | None = None
         self._seeded = False
         self._default_start: tuple[float, float, float] | None = None
-        # other vehicles near the car: (centre x, centre y, heading in radians), cells; plain
-        # tuples, since a tick sees a few of them and numpy's per-call cost would dominate
-        self._vehicles: list[tuple[float, float, float]] = []
+        # background vehicles near the car: rows of centre x, y (cells), heading (radians)
+        self._vehicles = np.empty((0, 3))
         self._vehicle_half = (0.0, 0.0)
-        self._egos: list[tuple[float, float, float]] = []  # other egos near the car (a batch's)
+        # every car of the simulation (a batch's egos) as such rows, and which row is this car
+        self._cars, self._row = np.empty((0, 3)), 0
+        self._signals: tuple[float, float, float] = (0.0, 0.0, 0.0)  # sensed after SUMO's step
+        self._sensor_points: list[tuple[float, float]] = []
         self._touching = False
         self._touch_pose: tuple[float, float, float] | None = None  # where _touching holds
         self._collisions = 0
@@ -213,7 +216,7 @@ class SumoEnv(DrivingEnv):
         cfg, rng = self.config, self.np_random
         length, width = self.sim.background_size_m
         self._vehicle_half = (length / 2 / cfg.cell_size, width / 2 / cfg.cell_size)
-        self._vehicles, self._egos = [], []
+        self._vehicles, self._cars, self._row = np.empty((0, 3)), np.empty((0, 3)), 0
         self._touching, self._collisions, self._speed = False, 0, 0.0
         self._touch_pose = None
         self.guide.reset()
@@ -227,7 +230,7 @@ class SumoEnv(DrivingEnv):
     def _after_move(self) -> None:
         self._place()
         self.sim.step(self.car.tick)
-        self._see(self._vehicle_footprints(self.sim.nearby(self.ego)))
+        sense_cars([self], [0])
 
     def _place(self) -> None:
         """Hand the car's pose to SUMO (it moves the vehicle there on its next step)."""
@@ -243,13 +246,15 @@ class SumoEnv(DrivingEnv):
         x_m, y_m = self.roadmap.to_metres(*front)
         return self.ego, x_m, y_m, (90.0 - car.heading) % 360.0
 
-    def _see(self, vehicles: list[tuple[float, float, float]],
-             egos: list[tuple[float, float, float]] = ()) -> None:
-        """After SUMO's step: the background ``vehicles`` and other ``egos`` near the car
-        (centre x, y in cells, heading in radians), then contact and speed."""
+    def _sensed(self, signals: np.ndarray, points: np.ndarray, touching: bool,
+                vehicles: np.ndarray, cars: np.ndarray, row: int) -> None:
+        """After SUMO's step, what :func:`sense_cars` found: the sensors' ``signals`` at
+        ``points``, whether the car ``touching`` another vehicle, the background ``vehicles``
+        near it and every car of the simulation (``cars``, this one in ``row``); then contact
+        and speed."""
         car, cfg = self.car, self.config
-        self._vehicles, self._egos = vehicles, egos
-        touching = self._touches_vehicle(car.x, car.y, car.heading)
+        self._signals, self._sensor_points = tuple(signals.tolist()), points.tolist()
+        self._vehicles, self._cars, self._row = vehicles, cars, row
         self._touch_pose = (car.x, car.y, car.heading)  # _obstacle_at asks for it again
         if touching and not self._touching:
             self._collisions += 1
@@ -257,29 +262,14 @@ class SumoEnv(DrivingEnv):
         moved = math.hypot(car.vx, car.vy) if car.tick else 0.0  # reset places, it does not move
         self._speed = moved * cfg.cell_size / cfg.step_length
 
-    def _vehicle_footprints(self, nearby: dict) -> list[tuple[float, float, float]]:
-        return [self.footprint(values) for values in nearby.values()]
-
-    def footprint(self, values: dict) -> tuple[float, float, float]:
-        """A vehicle as SUMO reports it (front bumper in metres, SUMO angle) as the centre x, y
-        (cells) and heading (radians) of its footprint."""
-        tc = self.sim.sumo.constants
-        heading = math.radians(90.0 - values[tc.VAR_ANGLE])
-        fx, fy = self.roadmap.to_cells(*values[tc.VAR_POSITION])
-        half = self._vehicle_half[0]
-        return fx - half * math.cos(heading), fy - half * math.sin(heading), heading
-
-    def _vehicles_within(self, x: float, y: float, reach: float):
-        return [v for v in self._vehicles if math.hypot(v[0] - x, v[1] - y) <= reach]
+    def _read_sensors(self) -> None:
+        # sensed already, after SUMO's step (sense_cars: one compiled call for every car)
+        self.car.signals, self.car.sensor_points = self._signals, self._sensor_points
 
     def _touches_vehicle(self, x: float, y: float, heading_degrees: float) -> bool:
-        if not self._vehicles and not self._egos:
-            return False
-        (cl, cw), (vl, vw) = self._car_half, self._vehicle_half
-        car = (x, y, math.radians(heading_degrees), cl, cw)
-        close = self._vehicles_within(x, y, math.hypot(cl, cw) + math.hypot(vl, vw))
-        return (any(rectangles_touch(car, (vx, vy, vh, vl, vw)) for vx, vy, vh in close)
-                or any(rectangles_touch(car, (ex, ey, eh, cl, cw)) for ex, ey, eh in self._egos))
+        others = np.delete(self._cars, self._row, axis=0)
+        return bool(touches(x, y, math.radians(heading_degrees), self._vehicles,
+                            self._vehicle_half, others, self._car_half))
 
     def _obstacle_at(self, x: float, y: float) -> bool:
         if self.roadmap.off_road(x, y):
@@ -288,26 +278,6 @@ class SumoEnv(DrivingEnv):
         if (x, y, heading) == self._touch_pose:
             return self._touching
         return self._touches_vehicle(x, y, heading)
-
-    def _signal(self, x: float, y: float) -> float:
-        window = self.driving.sensor_window
-        half = window // 2
-        x0, y0 = int(x) - half, int(y) - half
-        count = self.roadmap.off_road_count(x0, y0, window)
-        if self._vehicles or self._egos:
-            (vl, vw), (cl, cw) = self._vehicle_half, self._car_half
-            close = self._vehicles_within(x, y, window / math.sqrt(2) + math.hypot(vl, vw))
-            reach = window / math.sqrt(2) + math.hypot(cl, cw)
-            egos = [e for e in self._egos if math.hypot(e[0] - x, e[1] - y) <= reach]
-            if close or egos:
-                cells = np.arange(window) + 0.5
-                xs, ys = x0 + cells, y0 + cells
-                covered = footprint_mask(xs, ys, close, vl, vw)
-                if egos:
-                    covered |= footprint_mask(xs, ys, egos, cl, cw)
-                # cells already off the road are counted once
-                count += int((covered & self.roadmap.road[x0:x0 + window, y0:y0 + window]).sum())
-        return count / (window * window)
 
     def _heading_target(self) -> tuple[float, float]:
         car = self.car
@@ -349,14 +319,41 @@ class SumoEnv(DrivingEnv):
         """Other vehicles as rows of centre x, y (cells) and heading (radians), and their half
         length and half width in cells: those near the car, as the sensors saw them this tick,
         or with ``everywhere`` all of them (read from SUMO: for pictures)."""
-        if everywhere:
-            return self._vehicle_footprints(self.sim.all_vehicles()), self._vehicle_half
-        return self._vehicles, self._vehicle_half
+        vehicles = self._footprints(self.sim.all_vehicles()) if everywhere else self._vehicles
+        return [tuple(v) for v in vehicles.tolist()], self._vehicle_half
+
+    def _footprints(self, rows: np.ndarray) -> np.ndarray:
+        """Footprints of vehicles as SUMO reports them (:meth:`Simulation.nearby_rows`)."""
+        return footprints(rows, *self.roadmap.origin, self.roadmap.cell_size,
+                          self._vehicle_half[0])
 
     def close(self) -> None:
         super().close()
         if hasattr(self, "sim"):
             self.sim.close()
+
+
+def sense_cars(cars: list[SumoEnv], chosen: list[int], ego_reach: float = 0.0) -> None:
+    """After SUMO's step: the sensors and contact of ``cars[i]`` for each i in ``chosen``, in one
+    call of the compiled kernel (:func:`traffic_dqn.sumo_env.geometry.sense`). The cars share one
+    simulation (``Sumo-v0``'s one car, a ``SumoBatch``'s egos); each sees the background
+    vehicles SUMO reports near it and the other cars whose centres lie within ``ego_reach``
+    cells of its own (from their agents' poses, at their own size)."""
+    first = cars[0]
+    d = first.driving
+    rows, starts, seen = first.sim.nearby_rows([cars[i].ego for i in chosen])
+    vehicles = first._footprints(rows)
+    poses = np.array([(c.car.x, c.car.y, math.radians(c.car.heading)) for c in cars])
+    n = len(chosen)
+    signals, points = np.empty((n, 3)), np.empty((n, 3, 2))
+    touching = np.empty(n, dtype=bool)
+    sense(poses, np.array(chosen, dtype=np.int64), vehicles, starts, seen, float(ego_reach),
+          np.array(first._sensor_offsets), float(d.sensor_distance), int(d.sensor_window),
+          int(first.world_width), int(first.world_height), first._off_road_table,
+          first.roadmap.road, first._vehicle_half, first._car_half, signals, points, touching)
+    for k, i in enumerate(chosen):
+        cars[i]._sensed(signals[k], points[k], bool(touching[k]),
+                        vehicles[seen[starts[k]:starts[k + 1]]], poses, i)
 
 
 __all__ = ["SumoEnv", "SumoConfig", "SumoError", "DrivingConfig"]

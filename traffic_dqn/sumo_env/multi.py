@@ -60,7 +60,7 @@ import numpy as np
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH, REWARD_TERMS
-from traffic_dqn.sumo_env.env import SumoEnv
+from traffic_dqn.sumo_env.env import SumoEnv, sense_cars
 from traffic_dqn.sumo_env.geometry import rectangles_touch
 from traffic_dqn.sumo_env.scenario import SumoError
 from traffic_dqn.sumo_env.simulation import Simulation
@@ -261,30 +261,12 @@ class SumoBatch:
         return actions.tolist()
 
     def _see(self, chosen: list[int]) -> None:
-        """Hand each chosen ego the background vehicles SUMO sees near it and the other egos
-        near it (from their own poses)."""
+        """Let each chosen ego sense the background vehicles SUMO sees near it and the other
+        egos near it (from their own poses), all in one compiled call."""
         car_size = math.hypot(*self.egos[0]._car_half)
         # an ego is sensed within a window's reach of the car, touched within both sizes
         reach = max(self._window_reach, car_size) + car_size + 1.0
-        poses = [(e.car.x, e.car.y, math.radians(e.car.heading)) for e in self.egos]
-        near: list[list] = [[] for _ in chosen]
-        if self.n_cars > 1:
-            centres = np.array(poses)[:, :2]
-            for k, j in _within(centres[chosen], centres, reach):
-                if j != chosen[k]:
-                    near[k].append(poses[j])
-        nearby = self.sim.nearby_all()  # one read for all egos
-        egos = self._ego_names
-        footprints: dict[str, tuple] = {}  # each vehicle's once, however many egos see it
-        for k, i in enumerate(chosen):
-            ego = self.egos[i]
-            seen = []
-            for vehicle, values in nearby.get(ego.ego, {}).items():
-                if vehicle in footprints:
-                    seen.append(footprints[vehicle])
-                elif vehicle not in egos:  # egos are seen from their agents' poses
-                    seen.append(footprints.setdefault(vehicle, ego.footprint(values)))
-            ego._see(seen, near[k])
+        sense_cars(self.egos, chosen, reach)
 
     def _record(self, chosen: list[int] | slice, results: list[tuple]) -> None:
         """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays."""
@@ -306,11 +288,3 @@ class SumoBatch:
         info = {key: value.copy() for key, value in self._info.items()}
         info["rewards"] = {term: value.copy() for term, value in self._rewards.items()}
         return info
-
-
-def _within(points: np.ndarray, others: np.ndarray, reach: float) -> list[tuple[int, int]]:
-    """Pairs (k, j): ``others[j]`` lies within ``reach`` of ``points[k]``, in order of k, j."""
-    distance = np.hypot(others[None, :, 0] - points[:, None, 0],
-                        others[None, :, 1] - points[:, None, 1])
-    rows, cols = np.nonzero(distance <= reach)
-    return list(zip(rows.tolist(), cols.tolist(), strict=True))

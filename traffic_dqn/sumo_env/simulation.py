@@ -337,36 +337,39 @@ class Simulation:
         with self._failing(f"at tick {tick} of the episode"):
             self.step_traffic()
 
-    def nearby(self, ego: str) -> dict:
-        """The background vehicles near ``ego`` after the step (no egos):
-        ``{id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}``."""
-        if ego not in self._present:
-            return {}
-        with self._failing(f"reading the vehicles near {ego!r}"):
-            nearby = self.sumo.vehicle.getContextSubscriptionResults(ego)
-        egos = self._ego_set
-        return {vehicle: values for vehicle, values in nearby.items() if vehicle not in egos}
-
-    def nearby_all(self) -> dict:
-        """What :meth:`nearby` reads, for every ego at once (one libsumo call), egos included:
-        ``{ego: {id: {VAR_POSITION: (x, y), VAR_ANGLE: angle}}}``; an ego SUMO dropped is
-        missing."""
+    def nearby_rows(self, egos: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The background vehicles SUMO reports near each of ``egos`` after the step (one
+        libsumo call; other egos left out, an ego SUMO dropped sees none) as arrays for the
+        sensing kernel: ``rows`` ``(n, 3)``, front bumper x, y in metres and SUMO angle, one
+        row per vehicle however many egos see it; ego k sees ``rows[seen[starts[k]:starts[k +
+        1]]]``."""
         with self._failing("reading the vehicles near the egos"):
-            return self.sumo.vehicle.getAllContextSubscriptionResults()
+            nearby = self.sumo.vehicle.getAllContextSubscriptionResults()
+        position, angle = self.sumo.constants.VAR_POSITION, self.sumo.constants.VAR_ANGLE
+        skip = self._ego_set
+        index: dict[str, int] = {}
+        rows: list[tuple[float, float, float]] = []
+        seen: list[int] = []
+        starts = [0]
+        for ego in egos:
+            for vehicle, values in nearby.get(ego, {}).items():
+                row = index.get(vehicle)
+                if row is None:
+                    if vehicle in skip:
+                        continue
+                    row = index[vehicle] = len(rows)
+                    rows.append((*values[position], values[angle]))
+                seen.append(row)
+            starts.append(len(seen))
+        return (np.array(rows, dtype=np.float64).reshape(-1, 3),
+                np.array(starts, dtype=np.int64), np.array(seen, dtype=np.int64))
 
-    def advance(self, ego: str, x: float, y: float, angle: float, tick: int) -> dict:
-        """:meth:`place`, :meth:`step` and :meth:`nearby`: one tick of a single ego."""
-        self.place(ego, x, y, angle, tick)
-        self.step(tick)
-        return self.nearby(ego)
-
-    def all_vehicles(self) -> dict:
-        """Every background vehicle, in :meth:`nearby`'s format (for pictures: slower)."""
-        vehicle, tc = self.sumo.vehicle, self.sumo.constants
-        return {
-            v: {tc.VAR_POSITION: vehicle.getPosition(v), tc.VAR_ANGLE: vehicle.getAngle(v)}
-            for v in vehicle.getIDList() if v not in self._ego_set
-        }
+    def all_vehicles(self) -> np.ndarray:
+        """Every background vehicle, as :meth:`nearby_rows`'s ``rows`` (for pictures: slower)."""
+        vehicle = self.sumo.vehicle
+        rows = [(*vehicle.getPosition(v), vehicle.getAngle(v))
+                for v in vehicle.getIDList() if v not in self._ego_set]
+        return np.array(rows, dtype=np.float64).reshape(-1, 3)
 
     def ego_edge(self, ego: str) -> str:
         """The normal edge SUMO maps ``ego`` to (the one it enters when on a junction), or ''
