@@ -155,10 +155,11 @@ class SumoEnv(DrivingEnv):
         self._traffic_seed: int | None = None
         self._seeded = False
         self._default_start: tuple[float, float, float] | None = None
-        # background vehicles near the car: rows of centre x, y (cells), heading (radians)
-        self._vehicles = np.empty((0, 3))
+        # background vehicles near the car: rows ``seen`` of ``vehicles`` (centre x, y in
+        # cells, heading in radians); every car of the simulation (a batch's egos) as such
+        # rows, and which row is this car
+        self._vehicles, self._seen = np.empty((0, 3)), np.empty(0, dtype=np.int64)
         self._vehicle_half = (0.0, 0.0)
-        # every car of the simulation (a batch's egos) as such rows, and which row is this car
         self._cars, self._row = np.empty((0, 3)), 0
         self._signals: tuple[float, float, float] = (0.0, 0.0, 0.0)  # sensed after SUMO's step
         self._sensor_points: list[tuple[float, float]] = []
@@ -216,7 +217,7 @@ class SumoEnv(DrivingEnv):
         cfg, rng = self.config, self.np_random
         length, width = self.sim.background_size_m
         self._vehicle_half = (length / 2 / cfg.cell_size, width / 2 / cfg.cell_size)
-        self._vehicles, self._cars, self._row = np.empty((0, 3)), np.empty((0, 3)), 0
+        self._seen, self._cars, self._row = np.empty(0, dtype=np.int64), np.empty((0, 3)), 0
         self._touching, self._collisions, self._speed = False, 0, 0.0
         self._touch_pose = None
         self.guide.reset()
@@ -246,15 +247,15 @@ class SumoEnv(DrivingEnv):
         x_m, y_m = self.roadmap.to_metres(*front)
         return self.ego, x_m, y_m, (90.0 - car.heading) % 360.0
 
-    def _sensed(self, signals: np.ndarray, points: np.ndarray, touching: bool,
-                vehicles: np.ndarray, cars: np.ndarray, row: int) -> None:
+    def _sensed(self, signals: list[float], points: list[list[float]], touching: bool,
+                vehicles: np.ndarray, seen: np.ndarray, cars: np.ndarray, row: int) -> None:
         """After SUMO's step, what :func:`sense_cars` found: the sensors' ``signals`` at
-        ``points``, whether the car ``touching`` another vehicle, the background ``vehicles``
-        near it and every car of the simulation (``cars``, this one in ``row``); then contact
-        and speed."""
+        ``points``, whether the car is ``touching`` another vehicle, the background vehicles
+        near it (rows ``seen`` of ``vehicles``) and every car of the simulation (``cars``, this
+        one in ``row``); then contact and speed."""
         car, cfg = self.car, self.config
-        self._signals, self._sensor_points = tuple(signals.tolist()), points.tolist()
-        self._vehicles, self._cars, self._row = vehicles, cars, row
+        self._signals, self._sensor_points = tuple(signals), [tuple(p) for p in points]
+        self._vehicles, self._seen, self._cars, self._row = vehicles, seen, cars, row
         self._touch_pose = (car.x, car.y, car.heading)  # _obstacle_at asks for it again
         if touching and not self._touching:
             self._collisions += 1
@@ -268,7 +269,7 @@ class SumoEnv(DrivingEnv):
 
     def _touches_vehicle(self, x: float, y: float, heading_degrees: float) -> bool:
         others = np.delete(self._cars, self._row, axis=0)
-        return bool(touches(x, y, math.radians(heading_degrees), self._vehicles,
+        return bool(touches(x, y, math.radians(heading_degrees), self._vehicles[self._seen],
                             self._vehicle_half, others, self._car_half))
 
     def _obstacle_at(self, x: float, y: float) -> bool:
@@ -319,7 +320,8 @@ class SumoEnv(DrivingEnv):
         """Other vehicles as rows of centre x, y (cells) and heading (radians), and their half
         length and half width in cells: those near the car, as the sensors saw them this tick,
         or with ``everywhere`` all of them (read from SUMO: for pictures)."""
-        vehicles = self._footprints(self.sim.all_vehicles()) if everywhere else self._vehicles
+        vehicles = (self._footprints(self.sim.all_vehicles()) if everywhere
+                    else self._vehicles[self._seen])
         return [tuple(v) for v in vehicles.tolist()], self._vehicle_half
 
     def _footprints(self, rows: np.ndarray) -> np.ndarray:
@@ -351,9 +353,10 @@ def sense_cars(cars: list[SumoEnv], chosen: list[int], ego_reach: float = 0.0) -
           np.array(first._sensor_offsets), float(d.sensor_distance), int(d.sensor_window),
           int(first.world_width), int(first.world_height), first._off_road_table,
           first.roadmap.road, first._vehicle_half, first._car_half, signals, points, touching)
-    for k, i in enumerate(chosen):
-        cars[i]._sensed(signals[k], points[k], bool(touching[k]),
-                        vehicles[seen[starts[k]:starts[k + 1]]], poses, i)
+    starts, signals, points = starts.tolist(), signals.tolist(), points.tolist()
+    for k, (i, touches_one) in enumerate(zip(chosen, touching.tolist(), strict=True)):
+        cars[i]._sensed(signals[k], points[k], touches_one, vehicles,
+                        seen[starts[k]:starts[k + 1]], poses, i)
 
 
 __all__ = ["SumoEnv", "SumoConfig", "SumoError", "DrivingConfig"]
