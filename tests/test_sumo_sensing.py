@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from traffic_dqn.grid import ObstacleGrid
-from traffic_dqn.sumo_env.geometry import _hypot, sense
+from traffic_dqn.sumo_env.geometry import cpython_hypot, sense
 from traffic_dqn.sumo_env.multi import SumoBatch
 
 REFERENCE = Path(__file__).parent / "data" / "sumo_batch_traces.json"
@@ -28,14 +28,14 @@ REFERENCE = Path(__file__).parent / "data" / "sumo_batch_traces.json"
 TRACES = ((8, 300), (32, 200))
 
 
-def test_hypot_is_cpythons_to_the_last_bit():
+def testcpython_hypot_is_cpythons_to_the_last_bit():
     rng = np.random.default_rng(0)
     for scale in (1e-300, 1e-3, 1.0, 50.0, 3000.0, 1e300):
         xs, ys = rng.normal(0, scale, 20_000), rng.normal(0, scale, 20_000)
         xs[:100] = 0.0
-        assert all(_hypot(x, y) == math.hypot(x, y) for x, y in zip(xs, ys, strict=True))
+        assert all(cpython_hypot(x, y) == math.hypot(x, y) for x, y in zip(xs, ys, strict=True))
     for x, y in ((0.0, 0.0), (math.inf, math.nan), (-3.0, 4.0), (math.nan, 1.0)):
-        assert _hypot(x, y) == math.hypot(x, y) or math.isnan(math.hypot(x, y))
+        assert cpython_hypot(x, y) == math.hypot(x, y) or math.isnan(math.hypot(x, y))
 
 
 def brute_share(road: np.ndarray, px: float, py: float, window: int, vehicles, vehicle_half,
@@ -86,8 +86,8 @@ def test_sensor_windows_count_off_road_and_covered_road_cells():
         starts, seen = np.array([0, 3, 6, 6]), np.arange(6)  # car 2 sees no vehicle
         signals, points = np.empty((3, 3)), np.empty((3, 3, 2))
         touching = np.empty(3, dtype=bool)
-        sense(poses, np.arange(3), vehicles, starts, seen, 1e9, offsets, 30.0, window, width,
-              height, table, road, vehicle_half, car_half, signals, points, touching)
+        sense(poses, np.arange(3), vehicles, starts, seen, vehicle_half, 1e9, offsets, 30.0,
+              window, width, height, table, road, car_half, signals, points, touching)
         for k in range(3):
             others = np.delete(poses, k, axis=0)
             for s in range(3):

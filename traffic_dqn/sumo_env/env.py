@@ -147,7 +147,6 @@ class SumoEnv(DrivingEnv):
         self.seconds_per_tick = cfg.step_length
         self.metadata = {**DrivingEnv.metadata, "render_fps": round(1 / cfg.step_length)}
         self._car_half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
-        self._off_road_table = self.roadmap.grid.table()
         self.sim = self._simulation(net_path, source.name)
         self.guide = RouteGuide(self.roadmap, self.sim, cfg.route_lookahead,
                                 self.driving.flip_distance, self.ego)
@@ -161,6 +160,7 @@ class SumoEnv(DrivingEnv):
         self._vehicles, self._seen = np.empty((0, 3)), np.empty(0, dtype=np.int64)
         self._vehicle_half = (0.0, 0.0)
         self._cars, self._row = np.empty((0, 3)), 0
+        self._sensors: CarSensors | None = None  # made at the first step (a batch has its own)
         self._signals: tuple[float, float, float] = (0.0, 0.0, 0.0)  # sensed after SUMO's step
         self._sensor_points: list[tuple[float, float]] = []
         self._touching = False
@@ -231,7 +231,9 @@ class SumoEnv(DrivingEnv):
     def _after_move(self) -> None:
         self._place()
         self.sim.step(self.car.tick)
-        sense_cars([self], [0])
+        if self._sensors is None:
+            self._sensors = CarSensors([self])
+        self._sensors.sense()
 
     def _place(self) -> None:
         """Hand the car's pose to SUMO (it moves the vehicle there on its next step)."""
@@ -249,7 +251,7 @@ class SumoEnv(DrivingEnv):
 
     def _sensed(self, signals: list[float], points: list[list[float]], touching: bool,
                 vehicles: np.ndarray, seen: np.ndarray, cars: np.ndarray, row: int) -> None:
-        """After SUMO's step, what :func:`sense_cars` found: the sensors' ``signals`` at
+        """After SUMO's step, what :class:`CarSensors` found: the sensors' ``signals`` at
         ``points``, whether the car is ``touching`` another vehicle, the background vehicles
         near it (rows ``seen`` of ``vehicles``) and every car of the simulation (``cars``, this
         one in ``row``); then contact and speed."""
@@ -264,7 +266,7 @@ class SumoEnv(DrivingEnv):
         self._speed = moved * cfg.cell_size / cfg.step_length
 
     def _read_sensors(self) -> None:
-        # sensed already, after SUMO's step (sense_cars: one compiled call for every car)
+        # sensed already, after SUMO's step (CarSensors: one compiled call for every car)
         self.car.signals, self.car.sensor_points = self._signals, self._sensor_points
 
     def _touches_vehicle(self, x: float, y: float, heading_degrees: float) -> bool:
@@ -335,28 +337,39 @@ class SumoEnv(DrivingEnv):
             self.sim.close()
 
 
-def sense_cars(cars: list[SumoEnv], chosen: list[int], ego_reach: float = 0.0) -> None:
-    """After SUMO's step: the sensors and contact of ``cars[i]`` for each i in ``chosen``, in one
-    call of the compiled kernel (:func:`traffic_dqn.sumo_env.geometry.sense`). The cars share one
-    simulation (``Sumo-v0``'s one car, a ``SumoBatch``'s egos); each sees the background
+class CarSensors:
+    """The sensors and contact of the cars of one simulation (``Sumo-v0``'s one car, a
+    ``SumoBatch``'s egos) after each SUMO step, in one call of the compiled kernel
+    (:func:`traffic_dqn.sumo_env.geometry.sense`) for all of them. Each car sees the background
     vehicles SUMO reports near it and the other cars whose centres lie within ``ego_reach``
     cells of its own (from their agents' poses, at their own size)."""
-    first = cars[0]
-    d = first.driving
-    rows, starts, seen = first.sim.nearby_rows([cars[i].ego for i in chosen])
-    vehicles = first._footprints(rows)
-    poses = np.array([(c.car.x, c.car.y, math.radians(c.car.heading)) for c in cars])
-    n = len(chosen)
-    signals, points = np.empty((n, 3)), np.empty((n, 3, 2))
-    touching = np.empty(n, dtype=bool)
-    sense(poses, np.array(chosen, dtype=np.int64), vehicles, starts, seen, float(ego_reach),
-          np.array(first._sensor_offsets), float(d.sensor_distance), int(d.sensor_window),
-          int(first.world_width), int(first.world_height), first._off_road_table,
-          first.roadmap.road, first._vehicle_half, first._car_half, signals, points, touching)
-    starts, signals, points = starts.tolist(), signals.tolist(), points.tolist()
-    for k, (i, touches_one) in enumerate(zip(chosen, touching.tolist(), strict=True)):
-        cars[i]._sensed(signals[k], points[k], touches_one, vehicles,
-                        seen[starts[k]:starts[k + 1]], poses, i)
+
+    def __init__(self, cars: list[SumoEnv], ego_reach: float = 0.0) -> None:
+        self.cars = cars
+        first = cars[0]
+        d = first.driving
+        self._fixed = (float(ego_reach), np.array(first._sensor_offsets), float(d.sensor_distance),
+                       int(d.sensor_window), int(first.world_width), int(first.world_height),
+                       first.roadmap.grid.table(), first.roadmap.road, first._car_half)
+        n = len(cars)
+        self._out = (np.empty((n, 3)), np.empty((n, 3, 2)), np.empty(n, dtype=bool))
+        self._every = (list(range(n)), np.arange(n))
+
+    def sense(self, chosen: list[int] | None = None) -> None:
+        """Sense for the cars ``chosen`` (indices into ``cars``; None: every car)."""
+        cars = self.cars
+        first = cars[0]
+        chosen, index = self._every if chosen is None else (chosen, np.array(chosen))
+        rows, starts, seen = first.sim.nearby_rows([cars[i].ego for i in chosen])
+        vehicles = first._footprints(rows)
+        poses = np.array([(c.car.x, c.car.y, math.radians(c.car.heading)) for c in cars])
+        sense(poses, index, vehicles, starts, seen, first._vehicle_half, *self._fixed,
+              *self._out)
+        signals, points, touching = (out.tolist() for out in self._out)
+        starts = starts.tolist()
+        for k, i in enumerate(chosen):
+            cars[i]._sensed(signals[k], points[k], touching[k], vehicles,
+                            seen[starts[k]:starts[k + 1]], poses, i)
 
 
 __all__ = ["SumoEnv", "SumoConfig", "SumoError", "DrivingConfig"]

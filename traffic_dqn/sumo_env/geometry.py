@@ -11,9 +11,9 @@ car and per window in Python it was most of a batch tick's cost.
 
 Exact, to the last bit, as the Python it replaced: the same float64 operations in the same
 order, with the C library's ``cos`` and ``sin`` (as CPython's ``math`` calls them) and CPython's
-own ``math.hypot`` algorithm (:func:`_hypot`; the C library's ``hypot`` differs from it in the
-last bit for about 0.6 % of inputs, and the distances decide which vehicles a window and a
-contact test look at). The first call compiles the kernels (seconds); numba caches them in
+own ``math.hypot`` algorithm (:func:`cpython_hypot`; the C library's ``hypot`` differs from it
+in the last bit for about 0.6 % of inputs, and the distances decide which vehicles a window and
+a contact test look at). The first call compiles the kernels (seconds); numba caches them in
 ``__pycache__`` for the next process.
 """
 
@@ -41,7 +41,7 @@ def _square(x):
 
 
 @numba.njit(cache=True, nogil=True)
-def _hypot(x, y):
+def cpython_hypot(x, y):
     """CPython 3.11's ``math.hypot(x, y)`` (its ``vector_norm``), bit for bit (tested); for a
     subnormal ``max(|x|, |y|)`` (below 2**-1022, never a distance in cells) it may differ in
     the last bit."""
@@ -119,10 +119,11 @@ def touches(x, y, heading, vehicles, vehicle_half, egos, car_half):
     ``(n, 3)`` of half size ``vehicle_half``) or of ``egos`` (of the car's own half size)."""
     cl, cw = car_half
     vl, vw = vehicle_half
-    near = _hypot(cl, cw) + _hypot(vl, vw)  # farther apart, they cannot touch
+    near = cpython_hypot(cl, cw) + cpython_hypot(vl, vw)  # farther apart, they cannot touch
     for v in range(vehicles.shape[0]):
         vx, vy, vh = vehicles[v, 0], vehicles[v, 1], vehicles[v, 2]
-        if _hypot(vx - x, vy - y) <= near and _touch(x, y, heading, cl, cw, vx, vy, vh, vl, vw):
+        if (cpython_hypot(vx - x, vy - y) <= near
+                and _touch(x, y, heading, cl, cw, vx, vy, vh, vl, vw)):
             return True
     for e in range(egos.shape[0]):
         if _touch(x, y, heading, cl, cw, egos[e, 0], egos[e, 1], egos[e, 2], cl, cw):
@@ -161,18 +162,18 @@ def _window_share(px, py, window, width, height, table, road, vehicles, vehicle_
     count = table[x1, y1] - table[x0, y1] - table[x1, y0] + table[x0, y0]  # off-road cells
     if vehicles.shape[0] or egos.shape[0]:
         corner = window / math.sqrt(2)
-        reach = corner + _hypot(vehicle_half[0], vehicle_half[1])
+        reach = corner + cpython_hypot(vehicle_half[0], vehicle_half[1])
         close = np.empty((vehicles.shape[0], 3))
         n = 0
         for v in range(vehicles.shape[0]):
-            if _hypot(vehicles[v, 0] - px, vehicles[v, 1] - py) <= reach:
+            if cpython_hypot(vehicles[v, 0] - px, vehicles[v, 1] - py) <= reach:
                 close[n] = vehicles[v]
                 n += 1
-        reach = corner + _hypot(car_half[0], car_half[1])
+        reach = corner + cpython_hypot(car_half[0], car_half[1])
         close_egos = np.empty((egos.shape[0], 3))
         m = 0
         for e in range(egos.shape[0]):
-            if _hypot(egos[e, 0] - px, egos[e, 1] - py) <= reach:
+            if cpython_hypot(egos[e, 0] - px, egos[e, 1] - py) <= reach:
                 close_egos[m] = egos[e]
                 m += 1
         if n or m:
@@ -186,8 +187,8 @@ def _window_share(px, py, window, width, height, table, road, vehicles, vehicle_
 
 
 @numba.njit(cache=True, nogil=True)
-def sense(poses, chosen, vehicles, starts, seen, ego_reach, offsets, distance, window, width,
-          height, table, road, vehicle_half, car_half, signals, points, touching):
+def sense(poses, chosen, vehicles, starts, seen, vehicle_half, ego_reach, offsets, distance,
+          window, width, height, table, road, car_half, signals, points, touching):
     """The sensors and contact of the cars ``chosen`` (indices into ``poses``: footprints of
     every car in the simulation, at the cars' own half size), written into row k of ``signals``
     ``(k, 3)``, ``points`` ``(k, 3, 2)`` (the sensor points) and ``touching`` ``(k,)``.

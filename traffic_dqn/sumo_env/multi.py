@@ -60,7 +60,7 @@ import numpy as np
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH, REWARD_TERMS
-from traffic_dqn.sumo_env.env import SumoEnv, sense_cars
+from traffic_dqn.sumo_env.env import CarSensors, SumoEnv
 from traffic_dqn.sumo_env.geometry import rectangles_touch
 from traffic_dqn.sumo_env.scenario import SumoError
 from traffic_dqn.sumo_env.simulation import Simulation
@@ -150,9 +150,12 @@ class SumoBatch:
         self.observation_space = first.observation_space
         self.action_space = first.action_space
         d = first.driving
-        # how far from an ego's centre a sensor window reaches (SumoEnv's own filters then
-        # pick, among the egos handed over, exactly those they need)
-        self._window_reach = d.sensor_distance + d.sensor_window / math.sqrt(2)
+        # how far from an ego's centre a sensor window reaches, and a car; an ego is sensed
+        # within a window's reach of the car, touched within both sizes (the kernel's own
+        # filters then pick, among the egos within this reach, exactly those they need)
+        window_reach = d.sensor_distance + d.sensor_window / math.sqrt(2)
+        car_size = math.hypot(*first._car_half)
+        self._sensors = CarSensors(self.egos, max(window_reach, car_size) + car_size + 1.0)
         self._started = False
         self._obs = np.zeros((n_cars, 5), dtype=np.float32)
         self._reward = np.zeros(n_cars, dtype=np.float32)
@@ -203,7 +206,7 @@ class SumoBatch:
             if every:
                 self.sim.step(0)  # Sumo-v0's reset steps SUMO once with the car in place
                 self._started = True
-            self._see(chosen)
+            self._sensors.sense(None if every else chosen)
             self._record(chosen, [(obs, 0.0, False, False, info) for obs, info in
                                   (self.egos[i]._finish_reset() for i in chosen)])
         return self._obs.copy(), self._info_copy()
@@ -220,9 +223,8 @@ class SumoBatch:
             tick = self.egos[0].car.tick
             self.sim.place_all([ego.sumo_pose() for ego in self.egos], tick)
             self.sim.step(tick)
-            everyone = list(range(self.n_cars))
-            self._see(everyone)
-            self._record(everyone, [ego._finish_step() for ego in self.egos])
+            self._sensors.sense()
+            self._record(slice(None), [ego._finish_step() for ego in self.egos])
         return (self._obs.copy(), self._reward.copy(), self._terminated.copy(),
                 self._truncated.copy(), self._info_copy())
 
@@ -260,18 +262,11 @@ class SumoBatch:
                              f"{sorted(set(actions.tolist()) - {0, 1, 2})}")
         return actions.tolist()
 
-    def _see(self, chosen: list[int]) -> None:
-        """Let each chosen ego sense the background vehicles SUMO sees near it and the other
-        egos near it (from their own poses), all in one compiled call."""
-        car_size = math.hypot(*self.egos[0]._car_half)
-        # an ego is sensed within a window's reach of the car, touched within both sizes
-        reach = max(self._window_reach, car_size) + car_size + 1.0
-        sense_cars(self.egos, chosen, reach)
-
     def _record(self, chosen: list[int] | slice, results: list[tuple]) -> None:
-        """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays."""
+        """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays
+        (``slice(None)``: every ego)."""
         obs, reward, terminated, truncated, infos = zip(*results, strict=True)
-        if len(chosen) == self.n_cars:
+        if not isinstance(chosen, slice) and len(chosen) == self.n_cars:
             chosen = slice(None)  # a slice writes faster than an index list
         self._obs[chosen] = obs
         self._reward[chosen] = reward

@@ -5,15 +5,20 @@ edge near the goal that is cheapest to reach, drawn as the edges' middle lanes a
 goal itself. The waypoint lies ``lookahead`` cells further along the route than the point of the
 route nearest the car. The route is planned again when the goal changes or when SUMO maps the car
 onto an edge the rest of the route does not use; off the road the car keeps its route.
+
+Following the route each tick (:func:`_project`, :func:`_waypoint_ahead`) is compiled (numba),
+the same arithmetic in the same order as the Python it replaced, with CPython's hypot
+(:func:`~traffic_dqn.sumo_env.geometry.cpython_hypot`): waypoints agree to the last bit.
 """
 
 from __future__ import annotations
 
-import bisect
 import math
 
+import numba
 import numpy as np
 
+from traffic_dqn.sumo_env.geometry import cpython_hypot
 from traffic_dqn.sumo_env.roadmap import RoadMap
 from traffic_dqn.sumo_env.simulation import Simulation
 
@@ -40,10 +45,8 @@ class RouteGuide:
         self._origin = ""
         self._edges: list[str] = []
         self._edge_index = 0
-        # The route as plain lists: a handful of segments is searched per tick, where Python
-        # beats numpy's per-call cost.
-        self._points: list[tuple[float, float]] = []
-        self._along: list[float] = []
+        self._points = np.empty((0, 2))  # the route's polyline, cells
+        self._along = np.empty(0)  # distance of each point from the first, cells
         self._progress = 0.0
 
     def goal_edges(self, goal: tuple[float, float]) -> list[tuple[float, str, float]]:
@@ -83,8 +86,9 @@ class RouteGuide:
             self._plan(x, y, goal, edge)
         if len(self._points) < 2:
             return goal  # no road route: aim straight at the goal
-        self._progress = self._ahead(x, y)
-        return self._point_at(self._progress + self.lookahead)
+        self._progress, wx, wy = _waypoint_ahead(self._points, self._along, self._progress,
+                                                 self.lookahead, x, y)
+        return wx, wy
 
     def _nearest_edge(self, x: float, y: float) -> str:
         return self.roadmap.nearest_on_edges(x, y, 0.0)[0][1]
@@ -105,43 +109,9 @@ class RouteGuide:
         points = np.concatenate(pieces)
         along = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))))
         self._edges = edges
-        self._points = [(float(px), float(py)) for px, py in points]
-        self._along = along.tolist()
+        self._points, self._along = points, along
         # Where the car is along its first edge (it may be anywhere on it).
-        self._progress = self._project(x, y, 0, len(paths[0].points))
-
-    def _project(self, x: float, y: float, lo: int, hi: int) -> float:
-        """Distance along the route of its point nearest ``(x, y)`` among the segments between
-        points ``lo`` and ``hi``."""
-        points, along = self._points, self._along
-        best, best_along = math.inf, self._progress
-        for i in range(lo, min(hi, len(points) - 1)):
-            (ax, ay), (bx, by) = points[i], points[i + 1]
-            dx, dy = bx - ax, by - ay
-            span = dx * dx + dy * dy
-            t = 0.0 if span == 0 else min(max(((x - ax) * dx + (y - ay) * dy) / span, 0.0), 1.0)
-            distance = math.hypot(ax + t * dx - x, ay + t * dy - y)
-            if distance < best:
-                best, best_along = distance, along[i] + t * (along[i + 1] - along[i])
-        return best_along
-
-    def _ahead(self, x: float, y: float) -> float:
-        """:meth:`_project` from the current progress to a few lookaheads on, so that a route
-        passing close to itself does not make the car skip ahead."""
-        along = self._along
-        lo = max(bisect.bisect_right(along, self._progress) - 1, 0)
-        hi = bisect.bisect_left(along, self._progress + 4 * self.lookahead) + 1
-        return self._project(x, y, lo, max(hi, lo + 1))
-
-    def _point_at(self, distance: float) -> tuple[float, float]:
-        along, points = self._along, self._points
-        if distance >= along[-1]:
-            return points[-1]
-        i = bisect.bisect_right(along, distance) - 1
-        (ax, ay), (bx, by) = points[i], points[i + 1]
-        span = along[i + 1] - along[i]
-        t = (distance - along[i]) / span if span > 0 else 0.0
-        return ax + t * (bx - ax), ay + t * (by - ay)
+        self._progress = _project(points, along, self._progress, x, y, 0, len(paths[0].points))
 
     def start_pose(self, start: tuple[float, float], goal: tuple[float, float]):
         """``(x, y, heading)`` on the edge near ``start`` from which ``goal`` is cheapest to reach
@@ -160,3 +130,43 @@ class RouteGuide:
             _, edge_id, along = best
         return self.roadmap.pose_on_edge(edge_id, along)
 
+
+@numba.njit(cache=True, nogil=True)
+def _project(points, along, progress, x, y, lo, hi):
+    """Distance along the route (``points``, ``along``) of its point nearest ``(x, y)`` among
+    the segments between points ``lo`` and ``hi``; ``progress`` if there are none."""
+    best, best_along = math.inf, progress
+    for i in range(lo, min(hi, points.shape[0] - 1)):
+        ax, ay, bx, by = points[i, 0], points[i, 1], points[i + 1, 0], points[i + 1, 1]
+        dx, dy = bx - ax, by - ay
+        span = dx * dx + dy * dy
+        t = 0.0
+        if span != 0:
+            t = ((x - ax) * dx + (y - ay) * dy) / span
+            if t < 0.0:  # Python's min(max(t, 0.0), 1.0), a -0.0 kept
+                t = 0.0
+            elif t > 1.0:
+                t = 1.0
+        distance = cpython_hypot(ax + t * dx - x, ay + t * dy - y)
+        if distance < best:
+            best, best_along = distance, along[i] + t * (along[i + 1] - along[i])
+    return best_along
+
+
+@numba.njit(cache=True, nogil=True)
+def _waypoint_ahead(points, along, progress, lookahead, x, y):
+    """``(progress, waypoint x, y)``: the car's new progress, :func:`_project` from the old
+    progress to a few lookaheads on (so that a route passing close to itself does not make the
+    car skip ahead), and the route's point ``lookahead`` cells further on."""
+    lo = max(np.searchsorted(along, progress, side="right") - 1, 0)
+    hi = np.searchsorted(along, progress + 4 * lookahead, side="left") + 1
+    progress = _project(points, along, progress, x, y, lo, max(hi, lo + 1))
+    distance = progress + lookahead
+    last = along.shape[0] - 1
+    if distance >= along[last]:
+        return progress, points[last, 0], points[last, 1]
+    i = np.searchsorted(along, distance, side="right") - 1
+    span = along[i + 1] - along[i]
+    t = (distance - along[i]) / span if span > 0 else 0.0
+    ax, ay = points[i, 0], points[i, 1]
+    return progress, ax + t * (points[i + 1, 0] - ax), ay + t * (points[i + 1, 1] - ay)
