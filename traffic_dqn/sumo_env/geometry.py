@@ -135,12 +135,17 @@ def touches(x, y, heading, vehicles, vehicle_half, egos, car_half):
 def _covered_cells(x0, y0, window, road, vehicles, half_length, half_width, covered):
     """Mark in ``covered`` (window x window) the road cells of the window at ``(x0, y0)`` whose
     centres lie inside one of ``vehicles``' footprints."""
+    # only the cells of the footprint's bounding square (a cell farther from the centre than
+    # half length + half width cannot be inside; one cell more for rounding)
+    reach = half_length + half_width + 1.0
     for v in range(vehicles.shape[0]):
         vx, vy = vehicles[v, 0], vehicles[v, 1]
         c, s = math.cos(vehicles[v, 2]), math.sin(vehicles[v, 2])
-        for a in range(window):
+        a0, a1 = max(math.floor(vx - reach - x0), 0), min(math.ceil(vx + reach - x0), window)
+        b0, b1 = max(math.floor(vy - reach - y0), 0), min(math.ceil(vy + reach - y0), window)
+        for a in range(a0, a1):
             dx = (x0 + (a + 0.5)) - vx
-            for b in range(window):
+            for b in range(b0, b1):
                 dy = (y0 + (b + 0.5)) - vy
                 if (abs(dx * c + dy * s) <= half_length and abs(dy * c - dx * s) <= half_width
                         and road[x0 + a, y0 + b]):
