@@ -99,6 +99,28 @@ def test_sensor_windows_count_off_road_and_covered_road_cells():
                                                     others, car_half)
 
 
+def test_an_obstacle_away_from_the_car_is_where_it_would_touch_another_vehicle():
+    """``_obstacle_at`` at a point other than the car's own: off the road, or where the car (at
+    its heading) would touch another vehicle, here the batch's other ego."""
+    batch = SumoBatch(2, "grid", vehicles=0, warmup_s=0.0, random_start=True)
+    try:
+        batch.reset(seed=0)
+        ego, other = batch.egos
+        x, y, heading = ego.roadmap.pose_on_edge("D0C0", 40.0)
+        rad, speed = math.radians(heading), other.driving.road_speed
+        other.car.x, other.car.y, other.car.heading = x, y, heading
+        other.car.vx, other.car.vy = speed * math.cos(rad), speed * math.sin(rad)
+        batch.step(np.array([0, 0]))
+        there = (other.car.x, other.car.y)
+        clear = ego.roadmap.pose_on_edge("D0C0", 140.0)[:2]  # the same road, 25 m on
+        assert not ego.roadmap.off_road(*there) and not ego.roadmap.off_road(*clear)
+        assert math.dist(there, (ego.car.x, ego.car.y)) > 30  # away from the car itself
+        assert ego._obstacle_at(*there)
+        assert not ego._obstacle_at(*clear)
+    finally:
+        batch.close()
+
+
 def digest(*arrays_and_info) -> str:
     """A short hash of the arrays and every info array, keys in sorted order."""
     h = hashlib.sha256()

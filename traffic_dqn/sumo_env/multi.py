@@ -3,8 +3,10 @@
 One ``simulationStep`` yields K car-ticks. Every ego is a :class:`SumoEgo`: the scalar env's car
 (:class:`~traffic_dqn.sumo_env.env.SumoEnv`, so the sand rules of :mod:`traffic_dqn.driving`
 and the SUMO sensing are the same code) sharing the batch's simulation. A tick: every ego
-moves and turns and is handed to SUMO, SUMO steps once, then every ego reads the vehicles near
-it (its own context subscription, as in ``Sumo-v0``), senses and is rewarded. An ego sees
+moves and turns and is handed to SUMO, SUMO steps once, then all egos read the vehicles near
+them (each its own context subscription, as in ``Sumo-v0``) and sense in one compiled call
+(:class:`~traffic_dqn.sumo_env.env.CarSensors`, ``Sumo-v0``'s own with one car), and every
+ego is rewarded. An ego sees
 off-road area, the background traffic and the other egos (from their own poses, at their own
 size) as obstacles; SUMO's drivers react to every ego on a lane as they do to the one car of
 ``Sumo-v0``.
@@ -134,7 +136,6 @@ class SumoBatch:
                               "gymnasium.make('traffic_dqn/Sumo-v0', render_mode=...)")
         self.n_cars = n_cars = int(n_cars)
         ids = tuple(f"ego{i}" for i in range(n_cars))
-        self._ego_names = frozenset(ids)
         first = SumoEgo(ids[0], ids, None, scenario, **config)
         self.egos = [first]
         try:
