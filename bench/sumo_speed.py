@@ -10,7 +10,10 @@ For each background traffic size, in one process and on the same warm traffic:
   as in the env; without it the traffic drains away and the loop measures an empty network),
   on the same simulation (the ego or egos left to SUMO); nothing read or placed;
 * reset: ``reset()`` (reload the warm state, run the traffic on by the random jitter) and the
-  first ``reset(seed=...)`` of a new seed (the warm-up).
+  first ``reset(seed=...)`` of a new seed (the warm-up);
+* SUMO step: the share of the env's or batch's CPU time spent in SUMO's own step
+  (``Simulation.step``: ``simulationStep`` and the traffic top-up; placing the egos and reading
+  the vehicles near them are libsumo calls too, not counted here), in the best run.
 
 Each figure is the best of ``--repeats`` runs, env and bare interleaved: these machines are
 shared and noisy, so compare a row's env figure with its own bare figure. Rates are per wall
@@ -45,22 +48,45 @@ def rates(count: int, start: tuple[float, float]) -> tuple[float, float]:
     return count / (wall - start[0]), count / max(cpu - start[1], 1e-9)
 
 
-def time_env(env: SumoEnv, steps: int) -> tuple[tuple[float, float], int]:
+class SumoStepClock:
+    """CPU seconds spent in ``sim.step`` (SUMO's own step) while installed on ``sim``."""
+
+    def __init__(self, sim) -> None:
+        self.sim, self.seconds, self._step = sim, 0.0, sim.step
+
+    def timed(self, tick: int) -> None:
+        start = time.process_time()
+        self._step(tick)
+        self.seconds += time.process_time() - start
+
+    def __enter__(self) -> SumoStepClock:
+        self.sim.step = self.timed  # on this object only, for the timed loop
+        return self
+
+    def __exit__(self, *exc) -> None:
+        del self.sim.step
+
+
+def time_env(env: SumoEnv, steps: int) -> tuple[tuple[float, float], int, float]:
     env.reset(seed=0)
     actions = np.random.default_rng(0).integers(3, size=steps).tolist()
-    start = clocks()
-    for action in actions:
-        env.step(action)
-    return rates(steps, start), background_count(env.sim)
+    with SumoStepClock(env.sim) as sumo:
+        start = clocks()
+        for action in actions:
+            env.step(action)
+        cpu = time.process_time() - start[1]
+    return rates(steps, start), background_count(env.sim), sumo.seconds / cpu
 
 
-def time_batch(batch: SumoBatch, steps: int) -> tuple[tuple[float, float], int]:
+def time_batch(batch: SumoBatch, steps: int) -> tuple[tuple[float, float], int, float]:
     batch.reset(seed=0)
     actions = np.random.default_rng(0).integers(3, size=(steps, batch.n_cars))
-    start = clocks()
-    for row in actions:
-        batch.step(row)
-    return rates(steps * batch.n_cars, start), background_count(batch.sim)
+    with SumoStepClock(batch.sim) as sumo:
+        start = clocks()
+        for row in actions:
+            batch.step(row)
+        cpu = time.process_time() - start[1]
+    return rates(steps * batch.n_cars, start), background_count(batch.sim), sumo.seconds / cpu
 
 
 def time_bare(env, steps: int) -> tuple[tuple[float, float], int]:
@@ -129,15 +155,15 @@ def main() -> None:
 
     print(f"scenario {options.scenario}, best of {options.repeats}; shared machine: expect up "
           "to 2x run-to-run noise, compare each row with its own bare loop")
-    header = ("vehicles", "env", "car-steps/s", "(running)", "bare steps/s", "(running)",
-              "env/bare", "reset() ms", "new seed ms")
+    header = ("vehicles", "env", "car-steps/s", "(running)", "SUMO step", "bare steps/s",
+              "(running)", "env/bare", "reset() ms", "new seed ms")
     print(" | ".join(f"{h:>16}" for h in header))
     scalar_ratios, goal_rate = [], None
 
     def show(vehicles, name, env_run, bare_run, resets=("", "")):
-        ((rate, rate_cpu), left), ((bare, bare_cpu), bare_left) = env_run, bare_run
+        ((rate, rate_cpu), left, sumo_share), ((bare, bare_cpu), bare_left) = env_run, bare_run
         # for a batch, env/bare is car-steps of the batch per step of the bare loop
-        cells = (vehicles, name, f"{rate:,.0f} ({rate_cpu:,.0f})", left,
+        cells = (vehicles, name, f"{rate:,.0f} ({rate_cpu:,.0f})", left, f"{sumo_share:.0%}",
                  f"{bare:,.0f} ({bare_cpu:,.0f})", bare_left,
                  f"{rate / bare:.2f} ({rate_cpu / bare_cpu:.2f})", *resets)
         print(" | ".join(f"{c:>16}" for c in cells), flush=True)
@@ -150,7 +176,7 @@ def main() -> None:
         for cars in options.cars:
             env_run, bare_run = batch_row(options, vehicles, cars)
             if (cars, vehicles) == BATCH_GOAL[:2]:
-                goal_rate = env_run[0]
+                goal_rate, goal_sumo = env_run[0], env_run[2]
             show(vehicles, f"batch K={cars}", env_run, bare_run)
     worst = min(scalar_ratios)
     print(f"target Sumo-v0 >= 0.5 x bare: {'met' if worst >= 0.5 else 'NOT met'} "
@@ -159,7 +185,8 @@ def main() -> None:
         cars, vehicles, goal = BATCH_GOAL
         print(f"goal >= {goal:,} car-steps/s at K = {cars}, {vehicles} vehicles: "
               f"{'met' if goal_rate[0] >= goal else 'NOT met'} ({goal_rate[0]:,.0f} per wall "
-              f"second, {goal_rate[1]:,.0f} per CPU second)")
+              f"second, {goal_rate[1]:,.0f} per CPU second; SUMO's own step {goal_sumo:.0%} of "
+              "the time)")
 
 
 if __name__ == "__main__":
