@@ -114,16 +114,27 @@ def footprints(rows, origin_x, origin_y, cell_size, half_length):
 
 
 @numba.njit(cache=True, nogil=True)
+def _near(rows, x, y, reach):
+    """The footprints among ``rows`` whose centres lie within ``reach`` of ``(x, y)``."""
+    near = np.empty((rows.shape[0], 3))
+    n = 0
+    for r in range(rows.shape[0]):
+        if cpython_hypot(rows[r, 0] - x, rows[r, 1] - y) <= reach:
+            near[n] = rows[r]
+            n += 1
+    return near[:n]
+
+
+@numba.njit(cache=True, nogil=True)
 def touches(x, y, heading, vehicles, vehicle_half, egos, car_half):
     """Whether a car at ``(x, y, heading in radians)`` touches one of ``vehicles`` (footprints
     ``(n, 3)`` of half size ``vehicle_half``) or of ``egos`` (of the car's own half size)."""
     cl, cw = car_half
     vl, vw = vehicle_half
-    near = cpython_hypot(cl, cw) + cpython_hypot(vl, vw)  # farther apart, they cannot touch
-    for v in range(vehicles.shape[0]):
-        vx, vy, vh = vehicles[v, 0], vehicles[v, 1], vehicles[v, 2]
-        if (cpython_hypot(vx - x, vy - y) <= near
-                and _touch(x, y, heading, cl, cw, vx, vy, vh, vl, vw)):
+    # farther apart, they cannot touch
+    close = _near(vehicles, x, y, cpython_hypot(cl, cw) + cpython_hypot(vl, vw))
+    for v in range(close.shape[0]):
+        if _touch(x, y, heading, cl, cw, close[v, 0], close[v, 1], close[v, 2], vl, vw):
             return True
     for e in range(egos.shape[0]):
         if _touch(x, y, heading, cl, cw, egos[e, 0], egos[e, 1], egos[e, 2], cl, cw):
@@ -167,26 +178,13 @@ def _window_share(px, py, window, width, height, table, road, vehicles, vehicle_
     count = table[x1, y1] - table[x0, y1] - table[x1, y0] + table[x0, y0]  # off-road cells
     if vehicles.shape[0] or egos.shape[0]:
         corner = window / math.sqrt(2)
-        reach = corner + cpython_hypot(vehicle_half[0], vehicle_half[1])
-        close = np.empty((vehicles.shape[0], 3))
-        n = 0
-        for v in range(vehicles.shape[0]):
-            if cpython_hypot(vehicles[v, 0] - px, vehicles[v, 1] - py) <= reach:
-                close[n] = vehicles[v]
-                n += 1
-        reach = corner + cpython_hypot(car_half[0], car_half[1])
-        close_egos = np.empty((egos.shape[0], 3))
-        m = 0
-        for e in range(egos.shape[0]):
-            if cpython_hypot(egos[e, 0] - px, egos[e, 1] - py) <= reach:
-                close_egos[m] = egos[e]
-                m += 1
-        if n or m:
+        close = _near(vehicles, px, py, corner + cpython_hypot(vehicle_half[0], vehicle_half[1]))
+        close_egos = _near(egos, px, py, corner + cpython_hypot(car_half[0], car_half[1]))
+        if close.shape[0] or close_egos.shape[0]:
             covered[:window, :window] = False
-            _covered_cells(x0, y0, window, road, close[:n], vehicle_half[0], vehicle_half[1],
+            _covered_cells(x0, y0, window, road, close, vehicle_half[0], vehicle_half[1],
                            covered)
-            _covered_cells(x0, y0, window, road, close_egos[:m], car_half[0], car_half[1],
-                           covered)
+            _covered_cells(x0, y0, window, road, close_egos, car_half[0], car_half[1], covered)
             count += covered[:window, :window].sum()
     return count / (window * window)
 
