@@ -3,8 +3,10 @@
 One ``simulationStep`` yields K car-ticks. Every ego is a :class:`SumoEgo`: the scalar env's car
 (:class:`~traffic_dqn.sumo_env.env.SumoEnv`, so the sand rules of :mod:`traffic_dqn.driving`
 and the SUMO sensing are the same code) sharing the batch's simulation. A tick: every ego
-moves and turns and is handed to SUMO, SUMO steps once, then every ego reads the vehicles near
-it (its own context subscription, as in ``Sumo-v0``), senses and is rewarded. An ego sees
+moves and turns and is handed to SUMO, SUMO steps once, then all egos read the vehicles near
+them (each its own context subscription, as in ``Sumo-v0``) and sense in one compiled call
+(:class:`~traffic_dqn.sumo_env.env.CarSensors`, ``Sumo-v0``'s own with one car), and every
+ego is rewarded. An ego sees
 off-road area, the background traffic and the other egos (from their own poses, at their own
 size) as obstacles; SUMO's drivers react to every ego on a lane as they do to the one car of
 ``Sumo-v0``.
@@ -60,7 +62,7 @@ import numpy as np
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH, REWARD_TERMS
-from traffic_dqn.sumo_env.env import SumoEnv
+from traffic_dqn.sumo_env.env import CarSensors, SumoEnv
 from traffic_dqn.sumo_env.geometry import rectangles_touch
 from traffic_dqn.sumo_env.scenario import SumoError
 from traffic_dqn.sumo_env.simulation import Simulation
@@ -134,7 +136,6 @@ class SumoBatch:
                               "gymnasium.make('traffic_dqn/Sumo-v0', render_mode=...)")
         self.n_cars = n_cars = int(n_cars)
         ids = tuple(f"ego{i}" for i in range(n_cars))
-        self._ego_names = frozenset(ids)
         first = SumoEgo(ids[0], ids, None, scenario, **config)
         self.egos = [first]
         try:
@@ -150,9 +151,12 @@ class SumoBatch:
         self.observation_space = first.observation_space
         self.action_space = first.action_space
         d = first.driving
-        # how far from an ego's centre a sensor window reaches (SumoEnv's own filters then
-        # pick, among the egos handed over, exactly those they need)
-        self._window_reach = d.sensor_distance + d.sensor_window / math.sqrt(2)
+        # how far from an ego's centre a sensor window reaches, and a car; an ego is sensed
+        # within a window's reach of the car, touched within both sizes (the kernel's own
+        # filters then pick, among the egos within this reach, exactly those they need)
+        window_reach = d.sensor_distance + d.sensor_window / math.sqrt(2)
+        car_size = math.hypot(*first._car_half)
+        self._sensors = CarSensors(self.egos, max(window_reach, car_size) + car_size + 1.0)
         self._started = False
         self._obs = np.zeros((n_cars, 5), dtype=np.float32)
         self._reward = np.zeros(n_cars, dtype=np.float32)
@@ -203,7 +207,7 @@ class SumoBatch:
             if every:
                 self.sim.step(0)  # Sumo-v0's reset steps SUMO once with the car in place
                 self._started = True
-            self._see(chosen)
+            self._sensors.sense(None if every else chosen)
             self._record(chosen, [(obs, 0.0, False, False, info) for obs, info in
                                   (self.egos[i]._finish_reset() for i in chosen)])
         return self._obs.copy(), self._info_copy()
@@ -220,9 +224,8 @@ class SumoBatch:
             tick = self.egos[0].car.tick
             self.sim.place_all([ego.sumo_pose() for ego in self.egos], tick)
             self.sim.step(tick)
-            everyone = list(range(self.n_cars))
-            self._see(everyone)
-            self._record(everyone, [ego._finish_step() for ego in self.egos])
+            self._sensors.sense()
+            self._record(slice(None), [ego._finish_step() for ego in self.egos])
         return (self._obs.copy(), self._reward.copy(), self._terminated.copy(),
                 self._truncated.copy(), self._info_copy())
 
@@ -260,36 +263,11 @@ class SumoBatch:
                              f"{sorted(set(actions.tolist()) - {0, 1, 2})}")
         return actions.tolist()
 
-    def _see(self, chosen: list[int]) -> None:
-        """Hand each chosen ego the background vehicles SUMO sees near it and the other egos
-        near it (from their own poses)."""
-        car_size = math.hypot(*self.egos[0]._car_half)
-        # an ego is sensed within a window's reach of the car, touched within both sizes
-        reach = max(self._window_reach, car_size) + car_size + 1.0
-        poses = [(e.car.x, e.car.y, math.radians(e.car.heading)) for e in self.egos]
-        near: list[list] = [[] for _ in chosen]
-        if self.n_cars > 1:
-            centres = np.array(poses)[:, :2]
-            for k, j in _within(centres[chosen], centres, reach):
-                if j != chosen[k]:
-                    near[k].append(poses[j])
-        nearby = self.sim.nearby_all()  # one read for all egos
-        egos = self._ego_names
-        footprints: dict[str, tuple] = {}  # each vehicle's once, however many egos see it
-        for k, i in enumerate(chosen):
-            ego = self.egos[i]
-            seen = []
-            for vehicle, values in nearby.get(ego.ego, {}).items():
-                if vehicle in footprints:
-                    seen.append(footprints[vehicle])
-                elif vehicle not in egos:  # egos are seen from their agents' poses
-                    seen.append(footprints.setdefault(vehicle, ego.footprint(values)))
-            ego._see(seen, near[k])
-
     def _record(self, chosen: list[int] | slice, results: list[tuple]) -> None:
-        """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays."""
+        """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays
+        (``slice(None)``: every ego)."""
         obs, reward, terminated, truncated, infos = zip(*results, strict=True)
-        if len(chosen) == self.n_cars:
+        if not isinstance(chosen, slice) and len(chosen) == self.n_cars:
             chosen = slice(None)  # a slice writes faster than an index list
         self._obs[chosen] = obs
         self._reward[chosen] = reward
@@ -306,11 +284,3 @@ class SumoBatch:
         info = {key: value.copy() for key, value in self._info.items()}
         info["rewards"] = {term: value.copy() for term, value in self._rewards.items()}
         return info
-
-
-def _within(points: np.ndarray, others: np.ndarray, reach: float) -> list[tuple[int, int]]:
-    """Pairs (k, j): ``others[j]`` lies within ``reach`` of ``points[k]``, in order of k, j."""
-    distance = np.hypot(others[None, :, 0] - points[:, None, 0],
-                        others[None, :, 1] - points[:, None, 1])
-    rows, cols = np.nonzero(distance <= reach)
-    return list(zip(rows.tolist(), cols.tolist(), strict=True))
