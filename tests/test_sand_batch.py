@@ -157,3 +157,10 @@ def test_bad_input_is_refused_with_sand_v0s_errors():
         batch.step(np.array([0, 1, 2]))
     with pytest.raises(ValueError, match="mask"):
         batch.reset(mask=np.array([1, 0]))
+
+
+@pytest.mark.parametrize("map_source", ["task2", "task3"])
+def test_batch_matches_scalar_envs_with_road_progress(map_source):
+    seen = drive_side_by_side(map_source, ticks=300, max_ticks=100, random_start=True,
+                              progress="road")
+    assert seen["resets"] >= 10 and seen["on_obstacle"] > 0

@@ -47,13 +47,16 @@ Reward terms (exactly one fires per tick; each is visible in ``info["rewards"]``
 term       when                                                                default
 =========  ==================================================================  =======
 obstacle   the car's cell is an obstacle (the car then slows to 1 cell/tick)   -1.0
-closer     on the road, distance to the goal strictly smaller than last tick   +0.1
+closer     on the road, progress (distance to the goal) strictly smaller than  +0.1
+           last tick's
 away       on the road, otherwise                                              -0.2
 border     within ``border_margin`` of an edge (overrides the rows above)      -1.0
 =========  ==================================================================  =======
 
-The remembered distance starts at 0, so the first reward of an episode is ``away`` (or worse),
-and on the tick after a flip it still refers to the old goal, as in the original.
+Progress is the straight-line distance to the goal, as in the original, unless the backend
+measures it otherwise (the sand map's ``progress = "road"``: the way over the road). The
+remembered progress starts at 0, so the first reward of an episode is ``away`` (or worse), and on
+the tick after a flip it still refers to the old goal, as in the original.
 
 Termination: never; the original task is continuous. Truncation: after ``max_ticks`` ticks
 (default 10,000; 0 = never). ``info`` has :data:`INFO_KEYS` at every reset and step.
@@ -234,6 +237,11 @@ class DrivingEnv(gym.Env):
     def _after_move(self) -> None:
         """Hook: the car has moved and turned; a simulated world catches up here."""
 
+    def _progress(self, distance: float) -> float:
+        """How far the car is from its goal for the ``closer`` term, at the moved position before
+        the border clamp; the straight-line ``distance`` unless the backend measures otherwise."""
+        return distance
+
     def _extra_info(self, info: dict[str, Any]) -> None:
         """Hook: add backend-specific facts to ``info``."""
 
@@ -371,13 +379,14 @@ class DrivingEnv(gym.Env):
 
         gx, gy = car.goal
         distance = math.hypot(gx - car.x, gy - car.y)
+        progress = self._progress(distance)
         on_obstacle = self._obstacle_at(car.x, car.y)
         speed = d.obstacle_speed if on_obstacle else d.road_speed
         rad = math.radians(car.heading)
         car.vx, car.vy = speed * math.cos(rad), speed * math.sin(rad)
         if on_obstacle:
             term = "obstacle"
-        elif distance < car.last_distance:
+        elif progress < car.last_distance:
             term = "closer"
         else:
             term = "away"
@@ -399,7 +408,7 @@ class DrivingEnv(gym.Env):
         if goal_reached:
             car.goal = self.goal_b if car.goal == self.goal_a else self.goal_a
             car.goals_reached += 1
-        car.last_distance = distance
+        car.last_distance = progress
 
         reward = self._term_rewards[term]
         info = self._info(term, on_obstacle, at_border, goal_reached, distance)

@@ -186,11 +186,16 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_
 @numba.njit(cache=True, nogil=True)
 def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_is_b,
                last_distance, goals_reached, tick, offsets, world, grid, trig_heading, trig,
-               counts, sand, map_index, obs, term, distance, on_obstacle, at_border,
+               counts, sand, map_index, road, obs, term, distance, on_obstacle, at_border,
                goal_reached, goal_x, goal_y):
-    """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py)."""
+    """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py).
+
+    ``road``: with ``progress = "road"``, row ``2 * map + (goal is B)`` holds that goal's road
+    distance at every cell (x-major); with no rows, progress is the straight-line distance.
+    """
     obstacle_speed, road_speed, margin, flip = world[1], world[2], world[3], world[4]
     width, height = world[5], world[6]
+    map_height = grid[4]
     for i in range(x.shape[0]):
         tick[i] += 1
         xi, yi = x[i] + vx[i], y[i] + vy[i]
@@ -200,11 +205,16 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
 
         gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
         d = _distance(gx - xi, gy - yi)
+        progress = d
+        if road.shape[0]:  # SandEnv._progress: the cell under the car, held on the map
+            cx = min(max(int(xi), 0), int(width) - 1)
+            cy = min(max(int(yi), 0), int(height) - 1)
+            progress = road[2 * map_index[i] + goal_is_b[i], cx * map_height + cy]
         speed = obstacle_speed if on else road_speed
         vxi, vyi = speed * trig[r, 6], speed * trig[r, 7]
         if on:
             t = 0  # indices into REWARD_TERMS: obstacle, closer, away, border
-        elif d < last_distance[i]:
+        elif progress < last_distance[i]:
             t = 1
         else:
             t = 2
@@ -226,7 +236,7 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
             goal_is_b[i] = not goal_is_b[i]
             goals_reached[i] += 1
             gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
-        last_distance[i] = d
+        last_distance[i] = progress
 
         o = _heading_error(vxi, vyi, gx - xi, gy - yi)
         obs[i, 3] = o
@@ -269,6 +279,9 @@ class SandBatch:
         self.maps = _MapTables(w, h, d.sensor_window, n_maps)
         self._filled = np.zeros(n_maps, dtype=bool)
         self._fill_map(0, template.sand)  # with "random", Sand-v0 starts on map random:0
+        # Sand-v0's own fields (one map, its goals: progress = "road" allows no other)
+        self._road = (np.stack([field.ravel() for field in template.road_fields])
+                      if template.road_fields else np.zeros((0, 1)))
         template.close()
 
         self._rotations = np.array((0.0, d.turn_degrees, -d.turn_degrees))
@@ -400,7 +413,7 @@ class SandBatch:
                    self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
                    self.goals_reached, self.tick, self._offsets, self._world, self._grid,
                    self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
-                   self.map_index, self._obs, self._term,
+                   self.map_index, self._road, self._obs, self._term,
                    arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
                    arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
         max_ticks = self.driving.max_ticks

@@ -17,6 +17,9 @@ part             on the sand map
 observation[0]   the obstacle share is the share of sand cells (painted cells of the map);
                  the same for the left and right sensors
 reward.obstacle  the car's cell is sand
+reward.closer    ``progress = "straight"`` (default): the original's straight-line distance
+                 shrank; ``progress = "road"``: the way to the goal over the road shrank (the
+                 road distance of the cell under the car, :mod:`.road_distance`)
 ===============  ===========================================================================
 
 Start: the map's centre heading +x at speed 6, as the original; ``start=(x, y, heading)`` (cells,
@@ -49,6 +52,7 @@ from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
 from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sand_env import maps
 from traffic_dqn.sand_env.random_maps import random_map
+from traffic_dqn.sand_env.road_distance import road_distance
 
 
 @dataclass(frozen=True)
@@ -62,7 +66,10 @@ class SandConfig:
     ``random_goals``: draw goals A and B from the reset seed (overrides the goals above).
     Goals and start must lie on the map. ``random_maps``: with ``map = "random"``, each reset
     draws one of the generated maps ``random:0`` .. ``random:<random_maps - 1>`` from the reset
-    seed (:mod:`~traffic_dqn.sand_env.random_maps`).
+    seed (:mod:`~traffic_dqn.sand_env.random_maps`). ``progress``: what ``closer`` measures,
+    one of :data:`PROGRESS`; ``"road"`` computes the road distance fields of the map's goals A
+    and B once per map (0.1 s for 800 x 600, again after painting) and needs one map and its own
+    goals (no ``map = "random"``, no ``random_goals``).
     """
 
     goal_margin: float = 10.0
@@ -72,14 +79,25 @@ class SandConfig:
     random_start: bool = False
     random_goals: bool = False
     random_maps: int = 64
+    progress: str = "straight"
 
     def __post_init__(self) -> None:
         if self.random_maps < 1:
             raise ConfigError(f"random_maps must be at least 1, got {self.random_maps}")
+        if self.progress not in PROGRESS:
+            raise ConfigError(f"progress = {self.progress!r}: give one of {list(PROGRESS)}")
+        if self.progress == "road" and self.random_goals:
+            raise ConfigError("progress = 'road' measures the way to the map's own goals A and "
+                              "B; drop random_goals (or use progress = 'straight')")
 
 
 #: the map source that gives every episode a generated map (SandConfig.random_maps)
 RANDOM_MAP = "random"
+#: what ``closer`` measures (SandConfig.progress)
+PROGRESS = {
+    "straight": "the straight-line distance to the goal (the original)",
+    "road": "the shortest way to the goal over the road (road_distance.py)",
+}
 
 
 class SandEnv(DrivingEnv):
@@ -105,6 +123,10 @@ class SandEnv(DrivingEnv):
         # a map file or array is read at its own size; a built-in map is 800 x 600; "random"
         # changes at reset
         random = isinstance(map, str) and map == RANDOM_MAP
+        if random and self.sand_config.progress == "road":
+            raise ConfigError("progress = 'road' needs one map whose road distances are computed "
+                              "once; map = 'random' changes maps at every reset: use progress = "
+                              "'straight' there")
         self.set_map(maps.load_map("random:0" if random else map, None, None))
         super().__init__()
 
@@ -124,6 +146,15 @@ class SandEnv(DrivingEnv):
                           self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m))
         self.goal_a, self.goal_b = self.map_goals
         self._on_map("start", cfg.start)
+        self._measure_road()
+
+    def _measure_road(self) -> None:
+        """With progress = "road": the road distance fields of goals A and B (else none)."""
+        self.road_fields: tuple[np.ndarray, ...] = ()
+        if self.sand_config.progress == "road":
+            sand_cost = self.world_width + self.world_height  # any road detour is shorter
+            self.road_fields = tuple(road_distance(self.sand, goal, self.driving.flip_distance,
+                                                   sand_cost) for goal in self.map_goals)
 
     def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
         """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
@@ -164,6 +195,7 @@ class SandEnv(DrivingEnv):
     def refresh_sand(self) -> None:
         """Rebuild the sensors' lookups now, after ``self.sand`` was edited in place."""
         self.grid.refresh()
+        self._measure_road()
         self._sand_stale = False
 
     def place_car(self, x: float, y: float, heading: float | None = None) -> None:
@@ -184,6 +216,15 @@ class SandEnv(DrivingEnv):
 
     def _obstacle_at(self, x: float, y: float) -> bool:
         return self.grid.blocked(x, y)
+
+    def _progress(self, distance: float) -> float:
+        if not self.road_fields:
+            return distance
+        car = self.car
+        field = self.road_fields[car.goal != self.goal_a]
+        x = min(max(int(car.x), 0), self.world_width - 1)
+        y = min(max(int(car.y), 0), self.world_height - 1)
+        return float(field[x, y])
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window

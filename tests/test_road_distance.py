@@ -1,0 +1,93 @@
+"""The road distance field behind ``progress = "road"`` and what it changes in Sand-v0's reward."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from traffic_dqn.config import ConfigError
+from traffic_dqn.sand_env.env import SandEnv
+from traffic_dqn.sand_env.road_distance import road_distance
+
+
+def octile(dx: float, dy: float) -> float:
+    dx, dy = abs(dx), abs(dy)
+    return max(dx, dy) + (math.sqrt(2) - 1) * min(dx, dy)
+
+
+def test_open_map_is_the_octile_distance_to_the_goal_cell():
+    field = road_distance(np.zeros((64, 48), np.uint8), goal=(10.5, 20.5), flip_distance=0.5,
+                          sand_cost=6.0)
+    assert field[10, 20] == 0.0
+    for x, y in ((0, 0), (63, 47), (40, 20), (10, 47), (30, 5)):
+        assert field[x, y] == pytest.approx(octile(x - 10, y - 20))
+
+
+def test_the_goal_disc_is_the_source():
+    field = road_distance(np.zeros((100, 100), np.uint8), goal=(50, 50), flip_distance=10.0,
+                          sand_cost=6.0)
+    centres = np.hypot(np.arange(100)[:, None] + 0.5 - 50, np.arange(100)[None, :] + 0.5 - 50)
+    assert (field[centres < 10] == 0).all() and (field[centres >= 10.8] > 0).all()
+
+
+def test_a_wall_is_gone_round_and_sand_costs_its_factor():
+    sand = np.zeros((60, 60), np.uint8)
+    sand[30, :50] = 1  # a wall at x = 30 with a gap at the top (y >= 50)
+    field = road_distance(sand, goal=(45.5, 10.5), flip_distance=0.5, sand_cost=100.0)
+    # from (15, 10) the way leads up through the gap and back down: far longer than straight
+    assert field[15, 10] == pytest.approx(octile(15 - 30, 10 - 50) + octile(30 - 45, 50 - 10))
+    cheap = road_distance(sand, goal=(45.5, 10.5), flip_distance=0.5, sand_cost=2.0)
+    assert cheap[15, 10] == pytest.approx(30 + 1)  # straight through: one sand cell costs 2
+
+
+@pytest.mark.parametrize("map_name", ["task1", "task3"])
+def test_task3s_strokes_make_detours_and_the_empty_map_none(map_name):
+    """Road distance against the straight line to goal A's disc: on the empty map within the
+    octile metric's 8.3 %, on task3 some road cells lie 200 cells of detour away."""
+    env = SandEnv(map=map_name, progress="road")
+    road_a = env.road_fields[0]
+    (gx, gy), reach = env.goal_a, env.driving.flip_distance
+    x = np.arange(env.world_width)[:, None] + 0.5
+    y = np.arange(env.world_height)[None, :] + 0.5
+    straight = np.maximum(np.hypot(x - gx, y - gy) - reach, 0.0)
+    detour = np.where(env.sand == 0, road_a - 1.0824 * straight, -np.inf).max()
+    assert detour > 200 if map_name == "task3" else detour < 2.0
+    env.close()
+
+
+def test_each_goal_has_its_field_and_the_reward_follows_it():
+    """Sand-v0's terms recomputed from the fields: `closer` exactly when the road distance to the
+    goal the car drove to this tick shrank (at the moved position, before the border clamp)."""
+    env = SandEnv(map="task2", progress="road", random_start=True, max_ticks=0)
+    straight = SandEnv(map="task2", random_start=True, max_ticks=0)
+    assert [f.shape for f in env.road_fields] == [(800, 600), (800, 600)]
+    _, info = env.reset(seed=4)
+    straight.reset(seed=4)
+    rng = np.random.default_rng(0)
+    last, differ = 0.0, 0
+    for _ in range(3000):
+        goal = 0 if (info["goal_x"], info["goal_y"]) == env.goal_a else 1
+        action = int(rng.choice(3, p=[0.8, 0.1, 0.1]))
+        _, _, _, _, info = env.step(action)
+        _, _, _, _, info_straight = straight.step(action)
+        assert info["x"] == info_straight["x"] and info["distance"] == info_straight["distance"]
+        differ += info["reward_term"] != info_straight["reward_term"]
+        if info["at_border"]:
+            last = None  # the moved position is not the clamped one the info shows
+            continue
+        progress = env.road_fields[goal][int(info["x"]), int(info["y"])]
+        if last is not None and not info["on_obstacle"]:
+            assert info["reward_term"] == ("closer" if progress < last else "away")
+        last = progress
+    assert differ > 0  # the corridor bends: the straight line and the road disagree
+
+
+def test_road_progress_refuses_what_it_cannot_measure():
+    with pytest.raises(ConfigError, match="random_goals"):
+        SandEnv(map="task3", progress="road", random_goals=True)
+    with pytest.raises(ConfigError, match="map = 'random'"):
+        SandEnv(map="random", progress="road")
+    with pytest.raises(ConfigError, match="'straight', 'road'"):
+        SandEnv(map="task3", progress="geodesic")

@@ -1,0 +1,83 @@
+"""The way to a goal over the road: the distance field behind ``progress = "road"``.
+
+The original rewards ``closer`` when the straight-line distance to the goal shrinks. Where a stroke
+stands between the car and the goal, the way round first leads away, and a detour of k ticks pays
+only while gamma^k > 1/2 (README, "Why task3 is hard"): circling in front of the stroke is what the
+reward then teaches. Measured along the road instead, every tick of the way round brings the car
+closer, which is potential-based shaping with the road distance as the potential (Ng et al.,
+1999, in the sign form the original's reward takes).
+
+:func:`road_distance` gives, for every cell of a map, the length of the shortest 8-connected path
+(steps of 1 and sqrt 2 cells) to the goal's disc (the cells within ``flip_distance`` of the goal,
+where the goal flips) over the road. A step onto sand costs ``sand_cost`` times its length;
+:class:`~traffic_dqn.sand_env.env.SandEnv` makes that the map's width plus height, so that any way
+over the road beats any short cut through sand (the learning bar allows under 2 % of ticks on
+sand, and a 6-times-slower crawl over a stroke was measured to teach exactly those short cuts),
+while cells that only sand leads to still get a finite distance. On an open map it is the octile
+distance to the disc, which shrinks along every straight line towards the goal as the Euclidean
+one does.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numba
+import numpy as np
+
+#: 8-connected moves (dx, dy) and their lengths
+_MOVES = np.array([(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)])
+_LENGTHS = np.array([1.0, 1.0, 1.0, 1.0, math.sqrt(2), math.sqrt(2), math.sqrt(2), math.sqrt(2)])
+
+
+@numba.njit(cache=True, nogil=True)
+def _dijkstra(sand, source, sand_cost, moves, lengths):
+    """Shortest path lengths from the ``source`` cells (bool, shape of ``sand``) to every cell."""
+    width, height = sand.shape
+    dist = np.full((width, height), np.inf)
+    heap = [(0.0, 0)]  # (distance, x * height + y); typed by its first element
+    heap.pop()
+    for x in range(width):
+        for y in range(height):
+            if source[x, y]:
+                dist[x, y] = 0.0
+                heap.append((0.0, x * height + y))
+    heapq.heapify(heap)
+    while heap:
+        d, cell = heapq.heappop(heap)
+        x, y = cell // height, cell % height
+        if d > dist[x, y]:
+            continue  # a stale entry: the cell was settled by a shorter path
+        for k in range(moves.shape[0]):
+            nx, ny = x + moves[k, 0], y + moves[k, 1]
+            if nx < 0 or ny < 0 or nx >= width or ny >= height:
+                continue
+            step = lengths[k] * (sand_cost if sand[nx, ny] else 1.0)
+            if d + step < dist[nx, ny]:
+                dist[nx, ny] = d + step
+                heapq.heappush(heap, (d + step, nx * height + ny))
+    return dist
+
+
+def road_distance(sand: np.ndarray, goal: tuple[float, float], flip_distance: float,
+                  sand_cost: float) -> np.ndarray:
+    """Road distance (cells) from every cell of ``sand`` (``[x, y]``, 1 = sand) to the disc of
+    cells whose centres lie within ``flip_distance`` of ``goal``; float64, shape of ``sand``.
+
+    A disc that holds no cell (a goal off the map's cells, ``flip_distance`` 0) shrinks to the cell
+    nearest the goal.
+    """
+    sand = np.asarray(sand) != 0
+    width, height = sand.shape
+    xs = np.arange(width)[:, None] + 0.5
+    ys = np.arange(height)[None, :] + 0.5
+    source = np.hypot(xs - goal[0], ys - goal[1]) < flip_distance
+    if not source.any():
+        gx = min(max(int(goal[0]), 0), width - 1)
+        gy = min(max(int(goal[1]), 0), height - 1)
+        source[gx, gy] = True
+    return _dijkstra(sand, source, float(sand_cost), _MOVES, _LENGTHS)
+
+
+__all__ = ["road_distance"]
