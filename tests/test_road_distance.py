@@ -9,7 +9,7 @@ import pytest
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.sand_env.env import SandEnv
-from traffic_dqn.sand_env.road_distance import road_distance
+from traffic_dqn.sand_env.road_distance import road_distance, waypoints
 
 
 def octile(dx: float, dy: float) -> float:
@@ -35,10 +35,10 @@ def test_the_goal_disc_is_the_source():
 def test_a_wall_is_gone_round_and_sand_costs_its_factor():
     sand = np.zeros((60, 60), np.uint8)
     sand[30, :50] = 1  # a wall at x = 30 with a gap at the top (y >= 50)
-    field = road_distance(sand, goal=(45.5, 10.5), flip_distance=0.5, sand_cost=100.0)
+    field = road_distance(sand, goal=(45.5, 10.5), flip_distance=0.5, sand_cost=100.0, keep_off=0)
     # from (15, 10) the way leads up through the gap and back down: far longer than straight
     assert field[15, 10] == pytest.approx(octile(15 - 30, 10 - 50) + octile(30 - 45, 50 - 10))
-    cheap = road_distance(sand, goal=(45.5, 10.5), flip_distance=0.5, sand_cost=2.0)
+    cheap = road_distance(sand, goal=(45.5, 10.5), flip_distance=0.5, sand_cost=2.0, keep_off=0)
     assert cheap[15, 10] == pytest.approx(30 + 1)  # straight through: one sand cell costs 2
 
 
@@ -84,6 +84,32 @@ def test_each_goal_has_its_field_and_the_reward_follows_it():
     assert differ > 0  # the corridor bends: the straight line and the road disagree
 
 
+def test_waypoints_lead_down_the_way_round():
+    sand = np.zeros((60, 60), np.uint8)
+    sand[30, :50] = 1  # the wall of the test above, its gap at the top
+    field = road_distance(sand, goal=(45.5, 10.5), flip_distance=0.5, sand_cost=100.0, keep_off=0)
+    ahead = waypoints(field, 8).reshape(60, 60)
+    x, y = divmod(int(ahead[15, 10]), 60)
+    assert y == 18 and 15 <= x <= 23  # up along the wall, towards the gap (steps of 1 cell)
+    assert field[15, 10] - field[x, y] == pytest.approx(octile(x - 15, y - 10))  # on the way
+    x, y = divmod(int(ahead[40, 10]), 60)  # past the wall: straight at the goal
+    assert (x, y) == (45, 10)
+    assert divmod(int(ahead[45, 10]), 60) == (45, 10)  # the goal's cell leads nowhere
+
+
+def test_the_heading_input_points_at_the_waypoint():
+    """heading_to = "route" on task3 from the centre: o is the angle to the waypoint the table
+    gives for the car's cell, not to goal A."""
+    env = SandEnv(map="task3", heading_to="route", route_lookahead=40)
+    obs, info = env.reset(seed=0)
+    cell = env.route_waypoints[0][int(info["x"]) * env.world_height + int(info["y"])]
+    wx, wy = cell // env.world_height + 0.5, cell % env.world_height + 0.5
+    angle = -math.atan2(wy - info["y"], wx - info["x"]) / math.pi  # the car heads along +x
+    assert obs[3] == pytest.approx(angle, abs=1e-6)
+    assert math.hypot(wx - info["x"], wy - info["y"]) == pytest.approx(40, abs=40 * 0.42)
+    env.close()
+
+
 def test_road_progress_refuses_what_it_cannot_measure():
     with pytest.raises(ConfigError, match="random_goals"):
         SandEnv(map="task3", progress="road", random_goals=True)
@@ -91,3 +117,9 @@ def test_road_progress_refuses_what_it_cannot_measure():
         SandEnv(map="random", progress="road")
     with pytest.raises(ConfigError, match="'straight', 'road'"):
         SandEnv(map="task3", progress="geodesic")
+    with pytest.raises(ConfigError, match="heading_to = 'route' measures"):
+        SandEnv(map="task3", heading_to="route", random_goals=True)
+    with pytest.raises(ConfigError, match="'goal', 'route'"):
+        SandEnv(map="task3", heading_to="waypoint")
+    with pytest.raises(ConfigError, match="route_lookahead"):
+        SandEnv(map="task3", heading_to="route", route_lookahead=0)

@@ -164,3 +164,10 @@ def test_batch_matches_scalar_envs_with_road_progress(map_source):
     seen = drive_side_by_side(map_source, ticks=300, max_ticks=100, random_start=True,
                               progress="road")
     assert seen["resets"] >= 10 and seen["on_obstacle"] > 0
+
+
+@pytest.mark.parametrize("map_source", ["task3", "complex"])
+def test_batch_matches_scalar_envs_heading_for_the_route(map_source):
+    seen = drive_side_by_side(map_source, ticks=300, max_ticks=100, random_start=True,
+                              heading_to="route", progress="road", route_lookahead=25)
+    assert seen["resets"] >= 10 and seen["on_obstacle"] > 0

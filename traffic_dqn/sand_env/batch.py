@@ -166,9 +166,22 @@ def _heading_error(vx, vy, dx, dy):
     return 1.0 if o <= -1.0 else o
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _heading_target(i, x, y, gx, gy, goal_is_b, map_index, route, world, grid):
+    """SandEnv._heading_target: the goal, or with ``heading_to = "route"`` the waypoint that row
+    ``2 * map + (goal is B)`` of ``route`` gives for the car's cell (flat cell indices)."""
+    if not route.shape[0]:
+        return gx, gy
+    map_height = grid[4]
+    cx = min(max(int(x), 0), int(world[5]) - 1)
+    cy = min(max(int(y), 0), int(world[6]) - 1)
+    cell = route[2 * map_index[i] + goal_is_b[i], cx * map_height + cy]
+    return cell // map_height + 0.5, cell % map_height + 0.5
+
+
 @numba.njit(cache=True, nogil=True)
-def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_heading, trig,
-                counts, sand, map_index, obs, distance, on_obstacle):
+def _reset_cars(cars, x, y, heading, vx, vy, goal_a, goal_is_b, offsets, world, grid,
+                trig_heading, trig, counts, sand, map_index, route, obs, distance, on_obstacle):
     """DrivingEnv.reset after the start pose: velocity, sensors, distance, observation."""
     for i in cars:
         r = _trig(heading[i], offsets, trig_heading, trig)
@@ -178,7 +191,9 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_
                                    obs)
         dx, dy = goal_a[i, 0] - x[i], goal_a[i, 1] - y[i]
         distance[i] = _distance(dx, dy)
-        o = _heading_error(vx[i], vy[i], dx, dy)
+        tx, ty = _heading_target(i, x[i], y[i], goal_a[i, 0], goal_a[i, 1], goal_is_b,
+                                 map_index, route, world, grid)
+        o = _heading_error(vx[i], vy[i], tx - x[i], ty - y[i])
         obs[i, 3] = o
         obs[i, 4] = -o
 
@@ -186,12 +201,13 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_
 @numba.njit(cache=True, nogil=True)
 def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_is_b,
                last_distance, goals_reached, tick, offsets, world, grid, trig_heading, trig,
-               counts, sand, map_index, road, obs, term, distance, on_obstacle, at_border,
-               goal_reached, goal_x, goal_y):
+               counts, sand, map_index, road, route, obs, term, distance, on_obstacle,
+               at_border, goal_reached, goal_x, goal_y):
     """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py).
 
     ``road``: with ``progress = "road"``, row ``2 * map + (goal is B)`` holds that goal's road
     distance at every cell (x-major); with no rows, progress is the straight-line distance.
+    ``route``: the same rows of waypoints with ``heading_to = "route"`` (no rows: the goal).
     """
     obstacle_speed, road_speed, margin, flip = world[1], world[2], world[3], world[4]
     width, height = world[5], world[6]
@@ -238,7 +254,8 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
             gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
         last_distance[i] = progress
 
-        o = _heading_error(vxi, vyi, gx - xi, gy - yi)
+        tx, ty = _heading_target(i, xi, yi, gx, gy, goal_is_b, map_index, route, world, grid)
+        o = _heading_error(vxi, vyi, tx - xi, ty - yi)
         obs[i, 3] = o
         obs[i, 4] = -o
         x[i], y[i], vx[i], vy[i] = xi, yi, vxi, vyi
@@ -279,9 +296,11 @@ class SandBatch:
         self.maps = _MapTables(w, h, d.sensor_window, n_maps)
         self._filled = np.zeros(n_maps, dtype=bool)
         self._fill_map(0, template.sand)  # with "random", Sand-v0 starts on map random:0
-        # Sand-v0's own fields (one map, its goals: progress = "road" allows no other)
+        # Sand-v0's own road tables (one map, its goals: "road" and "route" allow no other)
         self._road = (np.stack([field.ravel() for field in template.road_fields])
-                      if template.road_fields else np.zeros((0, 1)))
+                      if cfg.progress == "road" else np.zeros((0, 1)))
+        self._route = (np.stack(template.route_waypoints) if template.route_waypoints
+                       else np.zeros((0, 1), dtype=np.int64))
         template.close()
 
         self._rotations = np.array((0.0, d.turn_degrees, -d.turn_degrees))
@@ -360,9 +379,9 @@ class SandBatch:
         self._obs, self._term = self._obs.copy(), self._term.copy()
         self._info_arrays = arrays = {key: a.copy() for key, a in self._info_arrays.items()}
         _reset_cars(cars, self.x, self.y, self.heading, self.vx, self.vy, self.goal_a,
-                    self._offsets, self._world, self._grid, self._trig_heading, self._trig,
-                    self.maps.counts, self.maps.sand, self.map_index, self._obs,
-                    arrays["distance"], arrays["on_obstacle"])
+                    self.goal_is_b, self._offsets, self._world, self._grid, self._trig_heading,
+                    self._trig, self.maps.counts, self.maps.sand, self.map_index, self._route,
+                    self._obs, arrays["distance"], arrays["on_obstacle"])
         self._term[cars] = -1
         arrays["at_border"][cars] = False
         arrays["goal_reached"][cars] = False
@@ -413,7 +432,7 @@ class SandBatch:
                    self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
                    self.goals_reached, self.tick, self._offsets, self._world, self._grid,
                    self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
-                   self.map_index, self._road, self._obs, self._term,
+                   self.map_index, self._road, self._route, self._obs, self._term,
                    arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
                    arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
         max_ticks = self.driving.max_ticks

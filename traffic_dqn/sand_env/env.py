@@ -47,12 +47,12 @@ from typing import Any
 
 import numpy as np
 
-from traffic_dqn.config import ConfigError
+from traffic_dqn.config import ConfigError, check_ranges, ranged
 from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
 from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sand_env import maps
 from traffic_dqn.sand_env.random_maps import random_map
-from traffic_dqn.sand_env.road_distance import road_distance
+from traffic_dqn.sand_env.road_distance import road_distance, waypoints
 
 
 @dataclass(frozen=True)
@@ -80,15 +80,30 @@ class SandConfig:
     random_goals: bool = False
     random_maps: int = 64
     progress: str = "straight"
+    heading_to: str = "goal"
+    route_lookahead: int = ranged(40, ge=1)
 
     def __post_init__(self) -> None:
         if self.random_maps < 1:
             raise ConfigError(f"random_maps must be at least 1, got {self.random_maps}")
         if self.progress not in PROGRESS:
             raise ConfigError(f"progress = {self.progress!r}: give one of {list(PROGRESS)}")
-        if self.progress == "road" and self.random_goals:
-            raise ConfigError("progress = 'road' measures the way to the map's own goals A and "
-                              "B; drop random_goals (or use progress = 'straight')")
+        if self.heading_to not in HEADING_TO:
+            raise ConfigError(f"heading_to = {self.heading_to!r}: give one of "
+                              f"{list(HEADING_TO)}")
+        check_ranges(self, "env")
+        if self.random_goals and self.uses_road:
+            raise ConfigError(f"{self.uses_road} measures the way to the map's own goals A and B; "
+                              "drop random_goals (or use progress = 'straight' and heading_to = "
+                              "'goal')")
+
+    @property
+    def uses_road(self) -> str:
+        """The keys that need the map's road distances ('' if none)."""
+        keys = [f"progress = {self.progress!r}"] if self.progress == "road" else []
+        if self.heading_to == "route":
+            keys.append("heading_to = 'route'")
+        return " and ".join(keys)
 
 
 #: the map source that gives every episode a generated map (SandConfig.random_maps)
@@ -97,6 +112,11 @@ RANDOM_MAP = "random"
 PROGRESS = {
     "straight": "the straight-line distance to the goal (the original)",
     "road": "the shortest way to the goal over the road (road_distance.py)",
+}
+#: what the heading input points at (SandConfig.heading_to), as SUMO's key of that name
+HEADING_TO = {
+    "goal": "the goal (the original)",
+    "route": "a waypoint route_lookahead cells down the shortest way to the goal over the road",
 }
 
 
@@ -123,10 +143,10 @@ class SandEnv(DrivingEnv):
         # a map file or array is read at its own size; a built-in map is 800 x 600; "random"
         # changes at reset
         random = isinstance(map, str) and map == RANDOM_MAP
-        if random and self.sand_config.progress == "road":
-            raise ConfigError("progress = 'road' needs one map whose road distances are computed "
-                              "once; map = 'random' changes maps at every reset: use progress = "
-                              "'straight' there")
+        if random and self.sand_config.uses_road:
+            raise ConfigError(f"{self.sand_config.uses_road} needs one map whose road distances "
+                              "are computed once; map = 'random' changes maps at every reset: "
+                              "use progress = 'straight' and heading_to = 'goal' there")
         self.set_map(maps.load_map("random:0" if random else map, None, None))
         super().__init__()
 
@@ -149,12 +169,18 @@ class SandEnv(DrivingEnv):
         self._measure_road()
 
     def _measure_road(self) -> None:
-        """With progress = "road": the road distance fields of goals A and B (else none)."""
+        """The road distance fields of goals A and B, and with heading_to = "route" their
+        waypoint tables (flat cell indices), where the config uses them (else none)."""
+        cfg = self.sand_config
         self.road_fields: tuple[np.ndarray, ...] = ()
-        if self.sand_config.progress == "road":
+        self.route_waypoints: tuple[np.ndarray, ...] = ()
+        if cfg.uses_road:
             sand_cost = self.world_width + self.world_height  # any road detour is shorter
             self.road_fields = tuple(road_distance(self.sand, goal, self.driving.flip_distance,
                                                    sand_cost) for goal in self.map_goals)
+        if cfg.heading_to == "route":
+            self.route_waypoints = tuple(waypoints(field, cfg.route_lookahead)
+                                         for field in self.road_fields)
 
     def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
         """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
@@ -217,14 +243,22 @@ class SandEnv(DrivingEnv):
     def _obstacle_at(self, x: float, y: float) -> bool:
         return self.grid.blocked(x, y)
 
-    def _progress(self, distance: float) -> float:
-        if not self.road_fields:
-            return distance
+    def _car_cell(self) -> tuple[int, int]:
         car = self.car
-        field = self.road_fields[car.goal != self.goal_a]
-        x = min(max(int(car.x), 0), self.world_width - 1)
-        y = min(max(int(car.y), 0), self.world_height - 1)
-        return float(field[x, y])
+        return (min(max(int(car.x), 0), self.world_width - 1),
+                min(max(int(car.y), 0), self.world_height - 1))
+
+    def _progress(self, distance: float) -> float:
+        if self.sand_config.progress != "road":
+            return distance
+        return float(self.road_fields[self.car.goal != self.goal_a][self._car_cell()])
+
+    def _heading_target(self) -> tuple[float, float]:
+        if not self.route_waypoints:
+            return self.car.goal
+        x, y = self._car_cell()
+        cell = self.route_waypoints[self.car.goal != self.goal_a][x * self.world_height + y]
+        return cell // self.world_height + 0.5, cell % self.world_height + 0.5
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window

@@ -13,9 +13,11 @@ where the goal flips) over the road. A step onto sand costs ``sand_cost`` times 
 :class:`~traffic_dqn.sand_env.env.SandEnv` makes that the map's width plus height, so that any way
 over the road beats any short cut through sand (the learning bar allows under 2 % of ticks on
 sand, and a 6-times-slower crawl over a stroke was measured to teach exactly those short cuts),
-while cells that only sand leads to still get a finite distance. On an open map it is the octile
-distance to the disc, which shrinks along every straight line towards the goal as the Euclidean
-one does.
+while cells that only sand leads to still get a finite distance. Road cells within ``KEEP_OFF``
+cells of sand cost up to ``1 + WALL_COST`` times their length (linearly, most next to the sand):
+shortest paths on a grid hug the corners they pass, and a car that follows one clips them. On an
+open map it is the octile distance to the disc, which shrinks along every straight line towards
+the goal as the Euclidean one does.
 """
 
 from __future__ import annotations
@@ -26,15 +28,20 @@ import math
 import numba
 import numpy as np
 
+#: cells from the sand within which a road cell costs more, and the extra cost next to it (x its
+#: length): the way runs down the middle of a corridor rather than along its walls, as a car of
+#: width 10 with 20-cell sensor windows needs
+KEEP_OFF, WALL_COST = 15.0, 2.0
 #: 8-connected moves (dx, dy) and their lengths
 _MOVES = np.array([(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)])
 _LENGTHS = np.array([1.0, 1.0, 1.0, 1.0, math.sqrt(2), math.sqrt(2), math.sqrt(2), math.sqrt(2)])
 
 
 @numba.njit(cache=True, nogil=True)
-def _dijkstra(sand, source, sand_cost, moves, lengths):
-    """Shortest path lengths from the ``source`` cells (bool, shape of ``sand``) to every cell."""
-    width, height = sand.shape
+def _dijkstra(cost, source, moves, lengths):
+    """Shortest path lengths from the ``source`` cells (bool) to every cell, a step into cell c
+    costing its length times ``cost[c]``."""
+    width, height = cost.shape
     dist = np.full((width, height), np.inf)
     heap = [(0.0, 0)]  # (distance, x * height + y); typed by its first element
     heap.pop()
@@ -53,7 +60,7 @@ def _dijkstra(sand, source, sand_cost, moves, lengths):
             nx, ny = x + moves[k, 0], y + moves[k, 1]
             if nx < 0 or ny < 0 or nx >= width or ny >= height:
                 continue
-            step = lengths[k] * (sand_cost if sand[nx, ny] else 1.0)
+            step = lengths[k] * cost[nx, ny]
             if d + step < dist[nx, ny]:
                 dist[nx, ny] = d + step
                 heapq.heappush(heap, (d + step, nx * height + ny))
@@ -61,12 +68,12 @@ def _dijkstra(sand, source, sand_cost, moves, lengths):
 
 
 def road_distance(sand: np.ndarray, goal: tuple[float, float], flip_distance: float,
-                  sand_cost: float) -> np.ndarray:
+                  sand_cost: float, keep_off: float = KEEP_OFF) -> np.ndarray:
     """Road distance (cells) from every cell of ``sand`` (``[x, y]``, 1 = sand) to the disc of
     cells whose centres lie within ``flip_distance`` of ``goal``; float64, shape of ``sand``.
 
     A disc that holds no cell (a goal off the map's cells, ``flip_distance`` 0) shrinks to the cell
-    nearest the goal.
+    nearest the goal. ``keep_off`` cells: how far from sand the way is pushed (0: not at all).
     """
     sand = np.asarray(sand) != 0
     width, height = sand.shape
@@ -77,7 +84,42 @@ def road_distance(sand: np.ndarray, goal: tuple[float, float], flip_distance: fl
         gx = min(max(int(goal[0]), 0), width - 1)
         gy = min(max(int(goal[1]), 0), height - 1)
         source[gx, gy] = True
-    return _dijkstra(sand, source, float(sand_cost), _MOVES, _LENGTHS)
+    cost = np.ones(sand.shape)
+    if keep_off > 0 and sand.any():
+        clearance = _dijkstra(cost, sand, _MOVES, _LENGTHS)  # octile cells to the nearest sand
+        cost += WALL_COST * np.clip(1.0 - clearance / keep_off, 0.0, 1.0)
+    cost[sand] = sand_cost
+    return _dijkstra(cost, source, _MOVES, _LENGTHS)
 
 
-__all__ = ["road_distance"]
+@numba.njit(cache=True, nogil=True)
+def _next_hops(dist, moves):
+    """For every cell (flat, x-major) its neighbour of least road distance, if less than its own
+    (the first such in ``moves`` order on ties); itself in the goal's disc and where none is."""
+    width, height = dist.shape
+    hops = np.empty(width * height, dtype=np.int64)
+    for x in range(width):
+        for y in range(height):
+            best, bx, by = dist[x, y], x, y
+            for k in range(moves.shape[0]):
+                nx, ny = x + moves[k, 0], y + moves[k, 1]
+                if 0 <= nx < width and 0 <= ny < height and dist[nx, ny] < best:
+                    best, bx, by = dist[nx, ny], nx, ny
+            hops[x * height + y] = bx * height + by
+    return hops
+
+
+def waypoints(dist: np.ndarray, hops: int) -> np.ndarray:
+    """For every cell (flat index ``x * height + y``), the cell ``hops`` steps down the shortest
+    way of :func:`road_distance`'s field ``dist`` (a step: to the neighbour nearest the goal,
+    straight or diagonal); the disc's cells and the last cells before it lead into the disc."""
+    step = _next_hops(dist, _MOVES)
+    reached = np.arange(step.size, dtype=np.int64)
+    while hops:  # pointer doubling: log2(hops) passes over the map
+        if hops & 1:
+            reached = step[reached]
+        step, hops = step[step], hops >> 1
+    return reached
+
+
+__all__ = ["road_distance", "waypoints"]
