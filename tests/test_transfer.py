@@ -29,7 +29,7 @@ from traffic_dqn.sumo_env.sand_map import scenario_sand_map
 from traffic_dqn.sumo_env.scenario import load_scenario
 from traffic_dqn.training.brain import BrainError, load_brain, save_brain
 from traffic_dqn.training.recipe import load_recipe
-from traffic_dqn.training.transfer import parse_target, transfer_recipe, zero_shot
+from traffic_dqn.training.transfer import learnt_heading, parse_target, transfer_recipe, zero_shot
 
 ROOT = Path(__file__).resolve().parents[1]
 QUIET = ["--set", "logger.progress=false"]
@@ -182,6 +182,19 @@ def test_a_sand_brain_steers_by_the_goal_in_sumo_unless_told_otherwise(study):
         "heading_to"] == "route"
     with pytest.raises(ConfigError, match="trains on backend 'sand'"):
         transfer_recipe(brain, "sumo:grid", recipe="task1_default")
+
+
+def test_a_brain_that_learnt_from_the_route_steers_by_it_in_sumo(study):
+    """learnt_heading: the brain's recipe's heading_to, else its backend's default."""
+    brain = load_brain(study[0] / "sand" / "brain.pt")
+    assert learnt_heading(brain) == "goal"
+    by_route = {**brain, "recipe": {**brain["recipe"],
+                                   "env": {**brain["recipe"]["env"], "heading_to": "route"}}}
+    assert learnt_heading(by_route) == "route"
+    assert transfer_recipe(by_route, "grid").env["heading_to"] == "route"
+    assert learnt_heading({**brain, "env": "sumo:grid", "recipe": {"env": {}}}) == "route"
+    assert learnt_heading({**brain, "env": "highway:highway"}) == "goal"
+    assert learnt_heading({**brain, "env": "elsewhere:x"}) is None
 
 
 def test_transfer_drives_zero_shot_then_fine_tunes_and_records_the_origin(study):

@@ -127,6 +127,7 @@ class SandEnv(DrivingEnv):
     reset_options = ("random_start", "random_goals")
     world_key = "map"
     config_class = SandConfig
+    heading_choice = "heading_to"
     seconds_per_tick = 1 / 60  # the original's clock
     batch_world = "traffic_dqn.sand_env.batch:SandBatch"
     map_picture = True

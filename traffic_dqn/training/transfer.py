@@ -15,11 +15,12 @@ The target's recipe (``--recipe``; by default ``sumo_grid_default``, ``highway_d
 target's and its hidden layers by the brain's. A brain whose input or output size differs from
 the target's is refused (:class:`~traffic_dqn.training.brain.BrainError`).
 
-Heading input: the sand env's heading error points straight at the goal; the SUMO env's points,
-by default, at a waypoint on the road route (``heading_to="route"``). A brain from a backend
-whose heading always points at the goal (sand, highway: no ``heading_choice``) is therefore
-driven in a backend with a choice (SUMO's ``heading_to``) with ``"goal"``, unless the recipe or
-``--set env.heading_to=...`` says otherwise: the input then means what it meant when it learnt.
+Heading input: the sand env's heading error points, by default, straight at the goal; the SUMO
+env's at a waypoint on the road route (``heading_to="route"``); both take ``heading_to`` =
+``"goal"`` or ``"route"``. A brain is driven in a backend with that choice with the value it
+learnt with (:func:`learnt_heading`: its recipe's, else its backend's default; ``"goal"`` from a
+backend without the choice, highway), unless the target recipe or ``--set env.heading_to=...``
+says otherwise: the input then means what it meant when it learnt.
 """
 
 from __future__ import annotations
@@ -76,9 +77,9 @@ def transfer_recipe(brain: dict[str, Any], target: str, recipe: str | os.PathLik
     data = base.to_dict()
     env = {k: v for k, v in data["env"].items() if k not in ("backend", backend.world_key)}
     source = str(brain.get("env", "")).partition(":")[0]  # the backend it trained in
-    choice = backend.heading_choice
-    if choice and choice not in env and source in BACKENDS and not BACKENDS[source].heading_choice:
-        env[choice] = "goal"  # the brain learnt from the straight line to the goal
+    choice, learnt = backend.heading_choice, learnt_heading(brain)
+    if choice and choice not in env and learnt:
+        env[choice] = learnt
     data["env"] = {"backend": name, backend.world_key: world, **env}
     data["agent"] = {**data["agent"], "hidden": list(brain["hidden"])}
     if seed is not None:
@@ -88,6 +89,20 @@ def transfer_recipe(brain: dict[str, Any], target: str, recipe: str | os.PathLik
     source_world = Path(str(brain.get("env", "unknown")).partition(":")[2] or "unknown").stem
     data["name"] = f"{base.name}_from_{source or 'brain'}_{source_world}"
     return recipe_from_dict(data, where=f"transfer recipe (from {base.name})")
+
+
+def learnt_heading(brain: dict[str, Any]) -> str | None:
+    """What ``brain``'s heading input pointed at while it learnt (``"goal"`` or ``"route"``):
+    its recipe's heading key, else its backend's default; ``None`` from an unknown backend."""
+    source = str(brain.get("env", "")).partition(":")[0]
+    if source not in BACKENDS:
+        return None
+    key = BACKENDS[source].heading_choice
+    if key is None:
+        return "goal"  # the straight line to the goal is all such a backend has
+    defaults = {f.name: f.default
+                for f in dataclasses.fields(BACKENDS[source].env_class.config_class)}
+    return str(brain.get("recipe", {}).get("env", {}).get(key, defaults[key]))
 
 
 @dataclass
