@@ -539,17 +539,22 @@ class SandBatch:
         self._obs, self._term = np.empty((n, 5), dtype=np.float32), np.empty(n, dtype=np.int64)
         self._info_arrays = arrays = {key: np.empty(n, dtype=dtype)
                                       for key, dtype in _INFO_DTYPES.items()}
-        _step_cars(actions, self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
-                   self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
-                   self.goals_reached, self.tick, self._offsets, self._world, self._grid,
-                   self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
-                   self.map_index, self._road, self._route, self._obs, self._term,
-                   arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
-                   arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
+        _step_cars(actions, *self._step_args(arrays))
         max_ticks = self.driving.max_ticks
         truncated = self.tick >= max_ticks if max_ticks > 0 else np.zeros(n, dtype=bool)
         reward = self._term_rewards[self._term]
         return self._obs, reward, np.zeros(n, dtype=bool), truncated, self._info()
+
+    def _step_args(self, arrays: dict[str, np.ndarray]) -> tuple:
+        """``_step_cars``' arguments after the actions: the cars' state, the map's tables and the
+        arrays this tick's results go into (``self._obs``, ``self._term``, ``arrays``)."""
+        return (self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
+                self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
+                self.goals_reached, self.tick, self._offsets, self._world, self._grid,
+                self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
+                self.map_index, self._road, self._route, self._obs, self._term,
+                arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
+                arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
 
     # --- greedy evaluation -------------------------------------------------------------------
     def drive_greedy(self, layers, ticks: int, seed: int = 0, trace: bool = False) -> GreedyDrive:
@@ -572,17 +577,10 @@ class SandBatch:
         # the cars end as step() leaves them: fresh arrays for what the last tick said
         self._obs, self._term = self._obs.copy(), self._term.copy()
         self._info_arrays = arrays = {key: a.copy() for key, a in self._info_arrays.items()}
-        # _step_cars' arguments after the actions, as step() passes them
-        step_args = (self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
-                     self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
-                     self.goals_reached, self.tick, self._offsets, self._world, self._grid,
-                     self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
-                     self.map_index, self._obs, self._term,
-                     arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
-                     arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
         reward = _drive_greedy(n_ticks, ops, params, term_rewards, positions, on_obstacle,
                                at_border, terms, self.x, self.y, self._obs, self._term,
-                               arrays["on_obstacle"], arrays["at_border"], step_args)
+                               arrays["on_obstacle"], arrays["at_border"],
+                               self._step_args(arrays))
         return GreedyDrive(n_ticks, self.goals_reached.copy(), on_obstacle, at_border, reward,
                            positions if trace else None)
 
