@@ -28,14 +28,20 @@ from pathlib import Path
 EVAL_TICKS = 5000
 
 
-def drive_maps(qnet, maps: list[str], seed: int) -> dict[str, tuple[bool, int, float]]:
-    """map -> (passed, goals, off-road share) of one greedy drive from the centre."""
+#: the recipe's env keys that say what the brain's inputs and reward mean: the drive keeps them
+INPUT_KEYS = ("heading_to", "route_lookahead", "progress")
+
+
+def drive_maps(qnet, maps: list[str], seed: int,
+               inputs: dict | None = None) -> dict[str, tuple[bool, int, float]]:
+    """map -> (passed, goals, off-road share) of one greedy drive from the centre; ``inputs``:
+    the recipe's :data:`INPUT_KEYS`."""
     from traffic_dqn.backends import parse_env_table
     from traffic_dqn.training.evaluate import GreedyDriver
 
     out = {}
     for name in maps:
-        spec = parse_env_table({"backend": "sand", "map": name, "max_ticks": 0})
+        spec = parse_env_table({"backend": "sand", "map": name, "max_ticks": 0, **(inputs or {})})
         r = GreedyDriver(spec).drive(qnet, EVAL_TICKS, seed=seed)
         out[name] = (r.passed, r.goals_reached, r.share_obstacle + r.share_border)
     return out
@@ -61,8 +67,9 @@ def run_one(job: tuple[str, int, list[str], list[str], int, str | None]) -> dict
             tick = learner.progress.tick
             if learner.done or (check_every and tick // check_every > last // check_every):
                 last = tick
+                inputs = {k: recipe.env[k] for k in INPUT_KEYS if k in recipe.env}
                 checks.append((tick, learner.progress.wall_seconds,
-                               drive_maps(learner.qnet, maps, seed)))
+                               drive_maps(learner.qnet, maps, seed, inputs)))
         learner.close()
     return {"seed": seed, "checks": checks}
 

@@ -113,8 +113,6 @@ def test_the_heading_input_points_at_the_waypoint():
 def test_road_progress_refuses_what_it_cannot_measure():
     with pytest.raises(ConfigError, match="random_goals"):
         SandEnv(map="task3", progress="road", random_goals=True)
-    with pytest.raises(ConfigError, match="map = 'random'"):
-        SandEnv(map="random", progress="road")
     with pytest.raises(ConfigError, match="'straight', 'road'"):
         SandEnv(map="task3", progress="geodesic")
     with pytest.raises(ConfigError, match="heading_to = 'route' measures"):

@@ -171,3 +171,10 @@ def test_batch_matches_scalar_envs_heading_for_the_route(map_source):
     seen = drive_side_by_side(map_source, ticks=300, max_ticks=100, random_start=True,
                               heading_to="route", progress="road", route_lookahead=25)
     assert seen["resets"] >= 10 and seen["on_obstacle"] > 0
+
+
+def test_batch_matches_scalar_envs_on_random_maps_by_the_road():
+    """Each generated map's road tables, computed the first time a car draws it, in both."""
+    seen = drive_side_by_side("random", n_cars=4, ticks=150, max_ticks=50, random_maps=3,
+                              random_start=True, progress="road", heading_to="route")
+    assert seen["resets"] >= 8

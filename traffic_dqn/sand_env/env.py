@@ -52,7 +52,7 @@ from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
 from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sand_env import maps
 from traffic_dqn.sand_env.random_maps import random_map
-from traffic_dqn.sand_env.road_distance import road_distance, waypoints
+from traffic_dqn.sand_env.road_distance import RoadTables, road_tables
 
 
 @dataclass(frozen=True)
@@ -67,9 +67,11 @@ class SandConfig:
     Goals and start must lie on the map. ``random_maps``: with ``map = "random"``, each reset
     draws one of the generated maps ``random:0`` .. ``random:<random_maps - 1>`` from the reset
     seed (:mod:`~traffic_dqn.sand_env.random_maps`). ``progress``: what ``closer`` measures,
-    one of :data:`PROGRESS`; ``"road"`` computes the road distance fields of the map's goals A
-    and B once per map (0.1 s for 800 x 600, again after painting) and needs one map and its own
-    goals (no ``map = "random"``, no ``random_goals``).
+    one of :data:`PROGRESS`; ``heading_to``: what the heading input points at, one of
+    :data:`HEADING_TO`, the waypoint ``route_lookahead`` steps down the way. Both ``"road"``
+    and ``"route"`` use the road tables of the map's own goals A and B (no ``random_goals``):
+    computed with the map (about 0.4 s for 800 x 600, again after painting), with ``map =
+    "random"`` for each generated map the first time a reset draws it (3.8 MB each).
     """
 
     goal_margin: float = 10.0
@@ -145,16 +147,16 @@ class SandEnv(DrivingEnv):
         # a map file or array is read at its own size; a built-in map is 800 x 600; "random"
         # changes at reset
         random = isinstance(map, str) and map == RANDOM_MAP
-        if random and self.sand_config.uses_road:
-            raise ConfigError(f"{self.sand_config.uses_road} needs one map whose road distances "
-                              "are computed once; map = 'random' changes maps at every reset: "
-                              "use progress = 'straight' and heading_to = 'goal' there")
+        self._random_road: dict[int, RoadTables] = {}  # generated maps' tables, once each
         self.set_map(maps.load_map("random:0" if random else map, None, None))
+        if random:
+            self._random_road[0] = self.road
         super().__init__()
 
     # --- the map -----------------------------------------------------------------------------
-    def set_map(self, sand: np.ndarray) -> None:
-        """Use ``sand`` (a copy, 0/1) as the map and place the goals on it; before a reset."""
+    def set_map(self, sand: np.ndarray, road: RoadTables | None = None) -> None:
+        """Use ``sand`` (a copy, 0/1) as the map and place the goals on it; before a reset.
+        ``road``: its road tables, computed before for these goals (else computed if needed)."""
         sand = np.asarray(sand)
         if sand.ndim != 2 or sand.shape[0] < 64 or sand.shape[1] < 64:
             raise maps.MapError(f"a sand map must be a 2-D array of at least 64 x 64 cells, "
@@ -168,21 +170,18 @@ class SandEnv(DrivingEnv):
                           self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m))
         self.goal_a, self.goal_b = self.map_goals
         self._on_map("start", cfg.start)
-        self._measure_road()
+        self._measure_road(road)
 
-    def _measure_road(self) -> None:
+    def _measure_road(self, tables: RoadTables | None = None) -> None:
         """The road distance fields of goals A and B, and with heading_to = "route" their
-        waypoint tables (flat cell indices), where the config uses them (else none)."""
+        waypoint tables (:class:`~.road_distance.RoadTables`), where the config uses them:
+        ``tables`` if given (a generated map's, computed before), else computed now."""
         cfg = self.sand_config
-        self.road_fields: tuple[np.ndarray, ...] = ()
-        self.route_waypoints: tuple[np.ndarray, ...] = ()
-        if cfg.uses_road:
-            sand_cost = self.world_width + self.world_height  # any road detour is shorter
-            self.road_fields = tuple(road_distance(self.sand, goal, self.driving.flip_distance,
-                                                   sand_cost) for goal in self.map_goals)
-        if cfg.heading_to == "route":
-            self.route_waypoints = tuple(waypoints(field, cfg.route_lookahead)
-                                         for field in self.road_fields)
+        if cfg.uses_road and tables is None:
+            tables = road_tables(self.sand, self.map_goals, self.driving.flip_distance,
+                                 cfg.route_lookahead if cfg.heading_to == "route" else None)
+        self.road = tables if cfg.uses_road else RoadTables((), ())
+        self.road_fields, self.route_waypoints = self.road.fields, self.road.waypoints
 
     def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
         """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
@@ -270,7 +269,10 @@ class SandEnv(DrivingEnv):
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
         cfg = self.sand_config
         if self.map_name == RANDOM_MAP:
-            self.set_map(random_map(int(self.np_random.integers(cfg.random_maps))))
+            index = int(self.np_random.integers(cfg.random_maps))
+            self.set_map(random_map(index), self._random_road.get(index))
+            if cfg.uses_road:
+                self._random_road[index] = self.road
         road = None
         if options.get("random_goals", cfg.random_goals):
             road = self._road_cells()

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from dataclasses import dataclass
 
 import numba
 import numpy as np
@@ -67,16 +68,26 @@ def _dijkstra(cost, source, moves, lengths):
     return dist
 
 
-def road_distance(sand: np.ndarray, goal: tuple[float, float], flip_distance: float,
-                  sand_cost: float, keep_off: float = KEEP_OFF) -> np.ndarray:
-    """Road distance (cells) from every cell of ``sand`` (``[x, y]``, 1 = sand) to the disc of
-    cells whose centres lie within ``flip_distance`` of ``goal``; float64, shape of ``sand``.
+def road_costs(sand: np.ndarray, sand_cost: float, keep_off: float = KEEP_OFF) -> np.ndarray:
+    """What a step into each cell of ``sand`` costs per cell of length (see the module
+    docstring): ``sand_cost`` on sand, 1 to ``1 + WALL_COST`` on the road by its clearance."""
+    sand = np.asarray(sand) != 0
+    cost = np.ones(sand.shape)
+    if keep_off > 0 and sand.any():
+        clearance = _dijkstra(cost, sand, _MOVES, _LENGTHS)  # octile cells to the nearest sand
+        cost += WALL_COST * np.clip(1.0 - clearance / keep_off, 0.0, 1.0)
+    cost[sand] = sand_cost
+    return cost
+
+
+def distance_to(cost: np.ndarray, goal: tuple[float, float], flip_distance: float) -> np.ndarray:
+    """Shortest way (cells, float64) from every cell to the disc of cells whose centres lie within
+    ``flip_distance`` of ``goal``, a step costing its length times ``cost`` of the cell it enters.
 
     A disc that holds no cell (a goal off the map's cells, ``flip_distance`` 0) shrinks to the cell
-    nearest the goal. ``keep_off`` cells: how far from sand the way is pushed (0: not at all).
+    nearest the goal.
     """
-    sand = np.asarray(sand) != 0
-    width, height = sand.shape
+    width, height = cost.shape
     xs = np.arange(width)[:, None] + 0.5
     ys = np.arange(height)[None, :] + 0.5
     source = np.hypot(xs - goal[0], ys - goal[1]) < flip_distance
@@ -84,12 +95,37 @@ def road_distance(sand: np.ndarray, goal: tuple[float, float], flip_distance: fl
         gx = min(max(int(goal[0]), 0), width - 1)
         gy = min(max(int(goal[1]), 0), height - 1)
         source[gx, gy] = True
-    cost = np.ones(sand.shape)
-    if keep_off > 0 and sand.any():
-        clearance = _dijkstra(cost, sand, _MOVES, _LENGTHS)  # octile cells to the nearest sand
-        cost += WALL_COST * np.clip(1.0 - clearance / keep_off, 0.0, 1.0)
-    cost[sand] = sand_cost
     return _dijkstra(cost, source, _MOVES, _LENGTHS)
+
+
+def road_distance(sand: np.ndarray, goal: tuple[float, float], flip_distance: float,
+                  sand_cost: float, keep_off: float = KEEP_OFF) -> np.ndarray:
+    """Road distance (cells, float64) from every cell of ``sand`` (``[x, y]``, 1 = sand) to the
+    goal's disc: :func:`distance_to` over :func:`road_costs` (``keep_off`` 0: no clearance)."""
+    return distance_to(road_costs(sand, sand_cost, keep_off), goal, flip_distance)
+
+
+@dataclass(frozen=True)
+class RoadTables:
+    """A map's road distance fields (float32, ``[x, y]``) and waypoint tables (int32, flat cell
+    ``x * height + y``; empty without ``heading_to = "route"``), one per goal, A then B."""
+
+    fields: tuple[np.ndarray, ...]
+    waypoints: tuple[np.ndarray, ...]
+
+
+def road_tables(sand: np.ndarray, goals, flip_distance: float,
+                lookahead: int | None) -> RoadTables:
+    """:class:`RoadTables` of ``sand`` for ``goals``: any way over the road beats any short cut
+    through sand (a sand cell costs the map's width plus height), waypoints ``lookahead`` steps
+    down the way (``None``: no waypoints). Float32 in both Sand-v0 and SandBatch, so that their
+    ``closer`` comparisons see the same numbers."""
+    width, height = np.shape(sand)
+    cost = road_costs(sand, sand_cost=width + height)
+    exact = [distance_to(cost, goal, flip_distance) for goal in goals]
+    ways = (tuple(waypoints(field, lookahead).astype(np.int32) for field in exact)
+            if lookahead is not None else ())
+    return RoadTables(tuple(field.astype(np.float32) for field in exact), ways)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -122,4 +158,5 @@ def waypoints(dist: np.ndarray, hops: int) -> np.ndarray:
     return reached
 
 
-__all__ = ["road_distance", "waypoints"]
+__all__ = ["RoadTables", "distance_to", "road_costs", "road_distance", "road_tables",
+           "waypoints"]
