@@ -157,3 +157,24 @@ def test_bad_input_is_refused_with_sand_v0s_errors():
         batch.step(np.array([0, 1, 2]))
     with pytest.raises(ValueError, match="mask"):
         batch.reset(mask=np.array([1, 0]))
+
+
+@pytest.mark.parametrize("map_source", ["task2", "task3"])
+def test_batch_matches_scalar_envs_with_road_progress(map_source):
+    seen = drive_side_by_side(map_source, ticks=300, max_ticks=100, random_start=True,
+                              progress="road")
+    assert seen["resets"] >= 10 and seen["on_obstacle"] > 0
+
+
+@pytest.mark.parametrize("map_source", ["task3", "complex"])
+def test_batch_matches_scalar_envs_heading_for_the_route(map_source):
+    seen = drive_side_by_side(map_source, ticks=300, max_ticks=100, random_start=True,
+                              heading_to="route", progress="road", route_lookahead=25)
+    assert seen["resets"] >= 10 and seen["on_obstacle"] > 0
+
+
+def test_batch_matches_scalar_envs_on_random_maps_by_the_road():
+    """Each generated map's road tables, computed the first time a car draws it, in both."""
+    seen = drive_side_by_side("random", n_cars=4, ticks=150, max_ticks=50, random_maps=3,
+                              random_start=True, progress="road", heading_to="route")
+    assert seen["resets"] >= 8

@@ -52,6 +52,7 @@ from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
 from traffic_dqn.sand_env.env import RANDOM_MAP, SandEnv
 from traffic_dqn.sand_env.random_maps import random_map
+from traffic_dqn.sand_env.road_distance import RoadTables, road_tables
 
 #: per-car ``info`` arrays the kernels write, beside the car state (x, y, heading, tick, ...)
 _INFO_DTYPES = {"distance": np.float64, "on_obstacle": bool, "at_border": bool,
@@ -173,9 +174,22 @@ def _heading_error(vx, vy, dx, dy):
     return 1.0 if o <= -1.0 else o
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _heading_target(i, x, y, gx, gy, goal_is_b, map_index, route, world, grid):
+    """SandEnv._heading_target: the goal, or with ``heading_to = "route"`` the waypoint that row
+    ``2 * map + (goal is B)`` of ``route`` gives for the car's cell (flat cell indices)."""
+    if not route.shape[0]:
+        return gx, gy
+    map_height = grid[4]
+    cx = min(max(int(x), 0), int(world[5]) - 1)
+    cy = min(max(int(y), 0), int(world[6]) - 1)
+    cell = route[2 * map_index[i] + goal_is_b[i], cx * map_height + cy]
+    return cell // map_height + 0.5, cell % map_height + 0.5
+
+
 @numba.njit(cache=True, nogil=True)
-def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_heading, trig,
-                counts, sand, map_index, obs, distance, on_obstacle):
+def _reset_cars(cars, x, y, heading, vx, vy, goal_a, goal_is_b, offsets, world, grid,
+                trig_heading, trig, counts, sand, map_index, route, obs, distance, on_obstacle):
     """DrivingEnv.reset after the start pose: velocity, sensors, distance, observation."""
     for i in cars:
         r = _trig(heading[i], offsets, trig_heading, trig)
@@ -185,7 +199,9 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_
                                    obs)
         dx, dy = goal_a[i, 0] - x[i], goal_a[i, 1] - y[i]
         distance[i] = _distance(dx, dy)
-        o = _heading_error(vx[i], vy[i], dx, dy)
+        tx, ty = _heading_target(i, x[i], y[i], goal_a[i, 0], goal_a[i, 1], goal_is_b,
+                                 map_index, route, world, grid)
+        o = _heading_error(vx[i], vy[i], tx - x[i], ty - y[i])
         obs[i, 3] = o
         obs[i, 4] = -o
 
@@ -193,11 +209,17 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, offsets, world, grid, trig_
 @numba.njit(cache=True, nogil=True)
 def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_is_b,
                last_distance, goals_reached, tick, offsets, world, grid, trig_heading, trig,
-               counts, sand, map_index, obs, term, distance, on_obstacle, at_border,
-               goal_reached, goal_x, goal_y):
-    """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py)."""
+               counts, sand, map_index, road, route, obs, term, distance, on_obstacle,
+               at_border, goal_reached, goal_x, goal_y):
+    """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py).
+
+    ``road``: with ``progress = "road"``, row ``2 * map + (goal is B)`` holds that goal's road
+    distance at every cell (x-major); with no rows, progress is the straight-line distance.
+    ``route``: the same rows of waypoints with ``heading_to = "route"`` (no rows: the goal).
+    """
     obstacle_speed, road_speed, margin, flip = world[1], world[2], world[3], world[4]
     width, height = world[5], world[6]
+    map_height = grid[4]
     for i in range(x.shape[0]):
         tick[i] += 1
         xi, yi = x[i] + vx[i], y[i] + vy[i]
@@ -207,11 +229,16 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
 
         gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
         d = _distance(gx - xi, gy - yi)
+        progress = d
+        if road.shape[0]:  # SandEnv._progress: the cell under the car, held on the map
+            cx = min(max(int(xi), 0), int(width) - 1)
+            cy = min(max(int(yi), 0), int(height) - 1)
+            progress = road[2 * map_index[i] + goal_is_b[i], cx * map_height + cy]
         speed = obstacle_speed if on else road_speed
         vxi, vyi = speed * trig[r, 6], speed * trig[r, 7]
         if on:
             t = 0  # indices into REWARD_TERMS: obstacle, closer, away, border
-        elif d < last_distance[i]:
+        elif progress < last_distance[i]:
             t = 1
         else:
             t = 2
@@ -233,9 +260,10 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
             goal_is_b[i] = not goal_is_b[i]
             goals_reached[i] += 1
             gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
-        last_distance[i] = d
+        last_distance[i] = progress
 
-        o = _heading_error(vxi, vyi, gx - xi, gy - yi)
+        tx, ty = _heading_target(i, xi, yi, gx, gy, goal_is_b, map_index, route, world, grid)
+        o = _heading_error(vxi, vyi, tx - xi, ty - yi)
         obs[i, 3] = o
         obs[i, 4] = -o
         x[i], y[i], vx[i], vy[i] = xi, yi, vxi, vyi
@@ -379,7 +407,13 @@ class SandBatch:
         n_maps = cfg.random_maps if self.random_maps else 1
         self.maps = _MapTables(w, h, d.sensor_window, n_maps)
         self._filled = np.zeros(n_maps, dtype=bool)
-        self._fill_map(0, template.sand)  # with "random", Sand-v0 starts on map random:0
+        # Road tables, two rows (goals A, B) a map; none where the config does not use them.
+        # np.zeros maps zero pages lazily: a generated map's rows cost nothing until drawn.
+        rows = 2 * n_maps
+        self._road = np.zeros((rows if cfg.progress == "road" else 0, w * h), dtype=np.float32)
+        self._route = np.zeros((rows if cfg.heading_to == "route" else 0, w * h), dtype=np.int32)
+        # with "random", Sand-v0 starts on map random:0
+        self._fill_map(0, template.sand, template.road if cfg.uses_road else None)
         template.close()
 
         self._rotations = np.array((0.0, d.turn_degrees, -d.turn_degrees))
@@ -409,9 +443,21 @@ class SandBatch:
         self._info_arrays = {key: np.zeros(n, dtype=dtype) for key, dtype in _INFO_DTYPES.items()}
 
     # --- maps --------------------------------------------------------------------------------
-    def _fill_map(self, index: int, sand: np.ndarray) -> None:
+    def _fill_map(self, index: int, sand: np.ndarray, road: RoadTables | None = None) -> None:
+        """Map ``index``'s lookups and, where the config uses them, its road tables (``road``
+        if computed before, as Sand-v0 computes them)."""
         sand = (np.asarray(sand) != 0).astype(np.uint8)
         self.maps.fill(index, sand, int(self.driving.border_margin))
+        cfg = self.sand_config
+        if cfg.uses_road:
+            if road is None:
+                road = road_tables(sand, self.map_goals, self.driving.flip_distance,
+                                   cfg.route_lookahead if cfg.heading_to == "route" else None)
+            for goal in range(2):
+                if self._road.shape[0]:
+                    self._road[2 * index + goal] = road.fields[goal].ravel()
+                if self._route.shape[0]:
+                    self._route[2 * index + goal] = road.waypoints[goal]
         self._filled[index] = True
 
     def _use_map(self, index: int) -> None:
@@ -458,9 +504,9 @@ class SandBatch:
         self._obs, self._term = self._obs.copy(), self._term.copy()
         self._info_arrays = arrays = {key: a.copy() for key, a in self._info_arrays.items()}
         _reset_cars(cars, self.x, self.y, self.heading, self.vx, self.vy, self.goal_a,
-                    self._offsets, self._world, self._grid, self._trig_heading, self._trig,
-                    self.maps.counts, self.maps.sand, self.map_index, self._obs,
-                    arrays["distance"], arrays["on_obstacle"])
+                    self.goal_is_b, self._offsets, self._world, self._grid, self._trig_heading,
+                    self._trig, self.maps.counts, self.maps.sand, self.map_index, self._route,
+                    self._obs, arrays["distance"], arrays["on_obstacle"])
         self._term[cars] = -1
         arrays["at_border"][cars] = False
         arrays["goal_reached"][cars] = False
@@ -507,17 +553,22 @@ class SandBatch:
         self._obs, self._term = np.empty((n, 5), dtype=np.float32), np.empty(n, dtype=np.int64)
         self._info_arrays = arrays = {key: np.empty(n, dtype=dtype)
                                       for key, dtype in _INFO_DTYPES.items()}
-        _step_cars(actions, self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
-                   self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
-                   self.goals_reached, self.tick, self._offsets, self._world, self._grid,
-                   self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
-                   self.map_index, self._obs, self._term,
-                   arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
-                   arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
+        _step_cars(actions, *self._step_args(arrays))
         max_ticks = self.driving.max_ticks
         truncated = self.tick >= max_ticks if max_ticks > 0 else np.zeros(n, dtype=bool)
         reward = self._term_rewards[self._term]
         return self._obs, reward, np.zeros(n, dtype=bool), truncated, self._info()
+
+    def _step_args(self, arrays: dict[str, np.ndarray]) -> tuple:
+        """``_step_cars``' arguments after the actions: the cars' state, the map's tables and the
+        arrays this tick's results go into (``self._obs``, ``self._term``, ``arrays``)."""
+        return (self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
+                self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
+                self.goals_reached, self.tick, self._offsets, self._world, self._grid,
+                self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
+                self.map_index, self._road, self._route, self._obs, self._term,
+                arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
+                arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
 
     # --- greedy evaluation -------------------------------------------------------------------
     def drive_greedy(self, layers, ticks: int, seed: int = 0, trace: bool = False) -> GreedyDrive:
@@ -540,17 +591,10 @@ class SandBatch:
         # the cars end as step() leaves them: fresh arrays for what the last tick said
         self._obs, self._term = self._obs.copy(), self._term.copy()
         self._info_arrays = arrays = {key: a.copy() for key, a in self._info_arrays.items()}
-        # _step_cars' arguments after the actions, as step() passes them
-        step_args = (self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
-                     self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
-                     self.goals_reached, self.tick, self._offsets, self._world, self._grid,
-                     self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
-                     self.map_index, self._obs, self._term,
-                     arrays["distance"], arrays["on_obstacle"], arrays["at_border"],
-                     arrays["goal_reached"], arrays["goal_x"], arrays["goal_y"])
         reward = _drive_greedy(n_ticks, ops, params, term_rewards, positions, on_obstacle,
                                at_border, terms, self.x, self.y, self._obs, self._term,
-                               arrays["on_obstacle"], arrays["at_border"], step_args)
+                               arrays["on_obstacle"], arrays["at_border"],
+                               self._step_args(arrays))
         return GreedyDrive(n_ticks, self.goals_reached.copy(), on_obstacle, at_border, reward,
                            positions if trace else None)
 

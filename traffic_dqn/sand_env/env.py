@@ -17,6 +17,9 @@ part             on the sand map
 observation[0]   the obstacle share is the share of sand cells (painted cells of the map);
                  the same for the left and right sensors
 reward.obstacle  the car's cell is sand
+reward.closer    ``progress = "straight"`` (default): the original's straight-line distance
+                 shrank; ``progress = "road"``: the way to the goal over the road shrank (the
+                 road distance of the cell under the car, :mod:`.road_distance`)
 ===============  ===========================================================================
 
 Start: the map's centre heading +x at speed 6, as the original; ``start=(x, y, heading)`` (cells,
@@ -44,11 +47,12 @@ from typing import Any
 
 import numpy as np
 
-from traffic_dqn.config import ConfigError
+from traffic_dqn.config import ConfigError, check_ranges, ranged
 from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
 from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sand_env import maps
 from traffic_dqn.sand_env.random_maps import random_map
+from traffic_dqn.sand_env.road_distance import RoadTables, road_tables
 
 
 @dataclass(frozen=True)
@@ -62,7 +66,12 @@ class SandConfig:
     ``random_goals``: draw goals A and B from the reset seed (overrides the goals above).
     Goals and start must lie on the map. ``random_maps``: with ``map = "random"``, each reset
     draws one of the generated maps ``random:0`` .. ``random:<random_maps - 1>`` from the reset
-    seed (:mod:`~traffic_dqn.sand_env.random_maps`).
+    seed (:mod:`~traffic_dqn.sand_env.random_maps`). ``progress``: what ``closer`` measures,
+    one of :data:`PROGRESS`; ``heading_to``: what the heading input points at, one of
+    :data:`HEADING_TO`, the waypoint ``route_lookahead`` steps down the way. Both ``"road"``
+    and ``"route"`` use the road tables of the map's own goals A and B (no ``random_goals``):
+    computed with the map (about 0.4 s for 800 x 600, again after painting), with ``map =
+    "random"`` for each generated map the first time a reset draws it (3.8 MB each).
     """
 
     goal_margin: float = 10.0
@@ -72,14 +81,45 @@ class SandConfig:
     random_start: bool = False
     random_goals: bool = False
     random_maps: int = 64
+    progress: str = "straight"
+    heading_to: str = "goal"
+    route_lookahead: int = ranged(40, ge=1)
 
     def __post_init__(self) -> None:
         if self.random_maps < 1:
             raise ConfigError(f"random_maps must be at least 1, got {self.random_maps}")
+        if self.progress not in PROGRESS:
+            raise ConfigError(f"progress = {self.progress!r}: give one of {list(PROGRESS)}")
+        if self.heading_to not in HEADING_TO:
+            raise ConfigError(f"heading_to = {self.heading_to!r}: give one of "
+                              f"{list(HEADING_TO)}")
+        check_ranges(self, "env")
+        if self.random_goals and self.uses_road:
+            raise ConfigError(f"{self.uses_road} measures the way to the map's own goals A and B; "
+                              "drop random_goals (or use progress = 'straight' and heading_to = "
+                              "'goal')")
+
+    @property
+    def uses_road(self) -> str:
+        """The keys that need the map's road distances ('' if none)."""
+        keys = [f"progress = {self.progress!r}"] if self.progress == "road" else []
+        if self.heading_to == "route":
+            keys.append("heading_to = 'route'")
+        return " and ".join(keys)
 
 
 #: the map source that gives every episode a generated map (SandConfig.random_maps)
 RANDOM_MAP = "random"
+#: what ``closer`` measures (SandConfig.progress)
+PROGRESS = {
+    "straight": "the straight-line distance to the goal (the original)",
+    "road": "the shortest way to the goal over the road (road_distance.py)",
+}
+#: what the heading input points at (SandConfig.heading_to), as SUMO's key of that name
+HEADING_TO = {
+    "goal": "the goal (the original)",
+    "route": "a waypoint route_lookahead cells down the shortest way to the goal over the road",
+}
 
 
 class SandEnv(DrivingEnv):
@@ -89,6 +129,7 @@ class SandEnv(DrivingEnv):
     reset_options = ("random_start", "random_goals")
     world_key = "map"
     config_class = SandConfig
+    heading_choice = "heading_to"
     seconds_per_tick = 1 / 60  # the original's clock
     batch_world = "traffic_dqn.sand_env.batch:SandBatch"
     batch_greedy_drive = True  # SandBatch.drive_greedy
@@ -106,12 +147,16 @@ class SandEnv(DrivingEnv):
         # a map file or array is read at its own size; a built-in map is 800 x 600; "random"
         # changes at reset
         random = isinstance(map, str) and map == RANDOM_MAP
+        self._random_road: dict[int, RoadTables] = {}  # generated maps' tables, once each
         self.set_map(maps.load_map("random:0" if random else map, None, None))
+        if random:
+            self._random_road[0] = self.road
         super().__init__()
 
     # --- the map -----------------------------------------------------------------------------
-    def set_map(self, sand: np.ndarray) -> None:
-        """Use ``sand`` (a copy, 0/1) as the map and place the goals on it; before a reset."""
+    def set_map(self, sand: np.ndarray, road: RoadTables | None = None) -> None:
+        """Use ``sand`` (a copy, 0/1) as the map and place the goals on it; before a reset.
+        ``road``: its road tables, computed before for these goals (else computed if needed)."""
         sand = np.asarray(sand)
         if sand.ndim != 2 or sand.shape[0] < 64 or sand.shape[1] < 64:
             raise maps.MapError(f"a sand map must be a 2-D array of at least 64 x 64 cells, "
@@ -125,6 +170,18 @@ class SandEnv(DrivingEnv):
                           self._on_map("goal_b", cfg.goal_b) or (self.world_width - m, m))
         self.goal_a, self.goal_b = self.map_goals
         self._on_map("start", cfg.start)
+        self._measure_road(road)
+
+    def _measure_road(self, tables: RoadTables | None = None) -> None:
+        """The road distance fields of goals A and B, and with heading_to = "route" their
+        waypoint tables (:class:`~.road_distance.RoadTables`), where the config uses them:
+        ``tables`` if given (a generated map's, computed before), else computed now."""
+        cfg = self.sand_config
+        if cfg.uses_road and tables is None:
+            tables = road_tables(self.sand, self.map_goals, self.driving.flip_distance,
+                                 cfg.route_lookahead if cfg.heading_to == "route" else None)
+        self.road = tables if cfg.uses_road else RoadTables((), ())
+        self.road_fields, self.route_waypoints = self.road.fields, self.road.waypoints
 
     def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
         """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
@@ -165,6 +222,7 @@ class SandEnv(DrivingEnv):
     def refresh_sand(self) -> None:
         """Rebuild the sensors' lookups now, after ``self.sand`` was edited in place."""
         self.grid.refresh()
+        self._measure_road()
         self._sand_stale = False
 
     def place_car(self, x: float, y: float, heading: float | None = None) -> None:
@@ -186,6 +244,23 @@ class SandEnv(DrivingEnv):
     def _obstacle_at(self, x: float, y: float) -> bool:
         return self.grid.blocked(x, y)
 
+    def _car_cell(self) -> tuple[int, int]:
+        car = self.car
+        return (min(max(int(car.x), 0), self.world_width - 1),
+                min(max(int(car.y), 0), self.world_height - 1))
+
+    def _progress(self, distance: float) -> float:
+        if self.sand_config.progress != "road":
+            return distance
+        return float(self.road_fields[self.car.goal != self.goal_a][self._car_cell()])
+
+    def _heading_target(self) -> tuple[float, float]:
+        if not self.route_waypoints:
+            return self.car.goal
+        x, y = self._car_cell()
+        cell = self.route_waypoints[self.car.goal != self.goal_a][x * self.world_height + y]
+        return cell // self.world_height + 0.5, cell % self.world_height + 0.5
+
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
         half = window // 2
@@ -194,7 +269,10 @@ class SandEnv(DrivingEnv):
     def _start_pose(self, options: dict[str, Any]) -> tuple[float, float, float]:
         cfg = self.sand_config
         if self.map_name == RANDOM_MAP:
-            self.set_map(random_map(int(self.np_random.integers(cfg.random_maps))))
+            index = int(self.np_random.integers(cfg.random_maps))
+            self.set_map(random_map(index), self._random_road.get(index))
+            if cfg.uses_road:
+                self._random_road[index] = self.road
         road = None
         if options.get("random_goals", cfg.random_goals):
             road = self._road_cells()
