@@ -196,11 +196,12 @@ def report(contacts: list[dict], total: dict) -> None:
           f"{dict(sorted(actions.items()))}")
 
 
-def study_levers(name: str, jobs: int, out: Path | None, resume: bool) -> None:
+def study_levers(name: str, overrides: list[str], jobs: int, out: Path | None,
+                 resume: bool) -> None:
     """Run the study, print its table, then every arm's contacts by kind (its seeds pooled)."""
     from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
 
-    study = load_study(name)
+    study = load_study(name, overrides)
     out = out or Path(__file__).resolve().parents[1] / "runs" / study.name
     done = sweep(study, out, jobs=jobs, resume=resume,
                  report=lambda row: print(run_line(row), flush=True))
@@ -229,7 +230,8 @@ def main() -> int:
     parser.add_argument("--seed", type=int, help="episode k is seeded seed + k (default: the "
                         "run's seed, as the study scores it)")
     parser.add_argument("--set", action="append", default=[], dest="overrides",
-                        help="a recipe override, e.g. env.vehicles=60")
+                        help="a recipe override, e.g. env.vehicles=60; with --study a study "
+                        "override, e.g. seeds=[0,1]")
     parser.add_argument("--study", help="run this study, then classify every run's contacts")
     parser.add_argument("--jobs", type=int, default=2, help="--study: runs in parallel")
     parser.add_argument("--out", type=Path, help="--study: the runs' folder (runs/<name>)")
@@ -239,7 +241,7 @@ def main() -> int:
         parser.error("give a brain (a run folder) or --study, not both")
     try:
         if args.study:
-            study_levers(args.study, args.jobs, args.out, args.resume)
+            study_levers(args.study, args.overrides, args.jobs, args.out, args.resume)
         else:
             report(*drive(args.brain, args.episodes, args.ticks, args.seed, args.overrides))
     except ConfigError as err:
