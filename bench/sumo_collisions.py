@@ -202,6 +202,9 @@ def study_levers(name: str, overrides: list[str], jobs: int, out: Path | None,
     from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
 
     study = load_study(name, overrides)
+    if study.score is None:
+        raise ConfigError(f"study {study.name!r} has no [score] (episodes, ticks): add one, so "
+                          "that every run's brain is driven as the contacts are counted")
     out = out or Path(__file__).resolve().parents[1] / "runs" / study.name
     done = sweep(study, out, jobs=jobs, resume=resume,
                  report=lambda row: print(run_line(row), flush=True))
