@@ -43,6 +43,7 @@ import numpy as np
 
 from traffic_dqn.backends import parse_env_table
 from traffic_dqn.config import ConfigError
+from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH
 from traffic_dqn.training.brain import brain_file, load
 from traffic_dqn.training.evaluate import GreedyPolicy
 from traffic_dqn.training.recipe import load_recipe
@@ -67,18 +68,30 @@ def vehicle_shares(env, obs: np.ndarray) -> np.ndarray:
     return np.array(shares)
 
 
+def vehicle_half(env) -> tuple[float, float]:
+    """Half the length and width of a background vehicle, in cells."""
+    length, width = env.sim.background_size_m
+    return length / 2 / env.config.cell_size, width / 2 / env.config.cell_size
+
+
 def touched(env) -> list[tuple[str, tuple[float, float, float]]]:
-    """The background vehicles the ego's footprint overlaps now: (id, footprint)."""
+    """The background vehicles the ego's footprint overlaps now: (id, footprint: centre x, y in
+    cells, heading in radians), from SUMO's report around the ego (its context subscription)."""
     from traffic_dqn.sumo_env.geometry import rectangles_touch
 
-    car = env.car
-    (cl, cw), (vl, vw) = env._car_half, env._vehicle_half
-    mine = (car.x, car.y, math.radians(car.heading), cl, cw)
+    sumo, car = env.sim.sumo, env.car
+    tc = sumo.constants
+    vl, vw = vehicle_half(env)
+    mine = (car.x, car.y, math.radians(car.heading), CAR_LENGTH / 2, CAR_WIDTH / 2)
     found = []
-    for vid, values in env.sim.nearby(env.ego).items():
-        fx, fy, fh = env.footprint(values)
-        if rectangles_touch(mine, (fx, fy, fh, vl, vw)):
-            found.append((vid, (fx, fy, fh)))
+    for vid, values in sumo.vehicle.getContextSubscriptionResults(env.ego).items():
+        if vid == env.ego:
+            continue
+        heading = math.radians(90.0 - values[tc.VAR_ANGLE])  # SUMO: 0 = north, clockwise
+        fx, fy = env.roadmap.to_cells(*values[tc.VAR_POSITION])  # SUMO reports the front
+        footprint = (fx - vl * math.cos(heading), fy - vl * math.sin(heading), heading)
+        if rectangles_touch(mine, (*footprint, vl, vw)):
+            found.append((vid, footprint))
     return found
 
 
@@ -93,7 +106,7 @@ def classify(env, footprint: tuple[float, float, float]) -> str:
     if abs(turn) > 135:
         return "head-on"
     # crossing: the one whose front is in the other's side drove into it
-    return "ego hits side" if forward > env._vehicle_half[1] + 1 else "side hit"
+    return "ego hits side" if forward > vehicle_half(env)[1] + 1 else "side hit"
 
 
 def drive(run: Path, episodes: int, ticks: int, seed: int | None,
