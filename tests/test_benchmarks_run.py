@@ -50,7 +50,8 @@ def test_sumo_training_benchmark_prints_training_beside_env_only():
 def test_zero_shot_brain_fine_tunes_in_wall_to_pass(tmp_path):
     out = _run("bench/zero_shot.py", "--seeds", "1", "--maps", "task1", "task3",
                "--set", "total_ticks=2048", "--set", "collector.envs=64",
-               "--set", "collector.frames_per_batch=64", "--check-every", "1024",
+               "--set", "collector.frames_per_batch=64", "--set", "env.random_maps=4",
+               "--check-every", "1024",
                "--keep", str(tmp_path))
     rows = {line.split()[0]: line.split() for line in out.splitlines()[-2:]}
     assert set(rows) == {"task1", "task3"} and rows["task3"][2] == "/"  # "0 / 1" or "1 / 1"
