@@ -118,7 +118,7 @@ PROGRESS = {
 #: what the heading input points at (SandConfig.heading_to), as SUMO's key of that name
 HEADING_TO = {
     "goal": "the goal (the original)",
-    "route": "a waypoint route_lookahead cells down the shortest way to the goal over the road",
+    "route": "a waypoint route_lookahead steps down the shortest way to the goal over the road",
 }
 
 
