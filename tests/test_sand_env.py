@@ -61,7 +61,7 @@ def place(env, x: float, y: float, heading: float):
     """Put the car at (x, y) facing ``heading`` and run one tick that does not move it.
 
     The velocity is zeroed first, so the tick's move is nil: sensors, sand test and distance are
-    read at exactly (x, y), ``last_distance`` becomes the distance from there, and the velocity
+    read at exactly (x, y), ``last_progress`` becomes the distance from there, and the velocity
     comes out along ``heading`` at the speed of the cell. Returns that tick's step tuple.
     """
     c = car(env)

@@ -170,7 +170,7 @@ class CarState:
     vx: float = 0.0
     vy: float = 0.0
     goal: tuple[float, float] = (0.0, 0.0)
-    last_distance: float = 0.0
+    last_progress: float = 0.0
     goals_reached: int = 0
     tick: int = 0
     signals: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -387,7 +387,7 @@ class DrivingEnv(gym.Env):
         car.vx, car.vy = speed * math.cos(rad), speed * math.sin(rad)
         if on_obstacle:
             term = "obstacle"
-        elif progress < car.last_distance:
+        elif progress < car.last_progress:
             term = "closer"
         else:
             term = "away"
@@ -409,7 +409,7 @@ class DrivingEnv(gym.Env):
         if goal_reached:
             car.goal = self.goal_b if car.goal == self.goal_a else self.goal_a
             car.goals_reached += 1
-        car.last_distance = progress
+        car.last_progress = progress
 
         reward = self._term_rewards[term]
         info = self._info(term, on_obstacle, at_border, goal_reached, distance)

@@ -175,15 +175,22 @@ def _heading_error(vx, vy, dx, dy):
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
+def _road_cell(x, y, world, grid):
+    """SandEnv._car_cell as a flat index into a road table row: the cell under (x, y), held on
+    the map."""
+    cx = min(max(int(x), 0), int(world[5]) - 1)
+    cy = min(max(int(y), 0), int(world[6]) - 1)
+    return cx * grid[4] + cy
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
 def _heading_target(i, x, y, gx, gy, goal_is_b, map_index, route, world, grid):
     """SandEnv._heading_target: the goal, or with ``heading_to = "route"`` the waypoint that row
     ``2 * map + (goal is B)`` of ``route`` gives for the car's cell (flat cell indices)."""
     if not route.shape[0]:
         return gx, gy
     map_height = grid[4]
-    cx = min(max(int(x), 0), int(world[5]) - 1)
-    cy = min(max(int(y), 0), int(world[6]) - 1)
-    cell = route[2 * map_index[i] + goal_is_b[i], cx * map_height + cy]
+    cell = route[2 * map_index[i] + goal_is_b[i], _road_cell(x, y, world, grid)]
     return cell // map_height + 0.5, cell % map_height + 0.5
 
 
@@ -208,7 +215,7 @@ def _reset_cars(cars, x, y, heading, vx, vy, goal_a, goal_is_b, offsets, world, 
 
 @numba.njit(cache=True, nogil=True)
 def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_is_b,
-               last_distance, goals_reached, tick, offsets, world, grid, trig_heading, trig,
+               last_progress, goals_reached, tick, offsets, world, grid, trig_heading, trig,
                counts, sand, map_index, road, route, obs, term, distance, on_obstacle,
                at_border, goal_reached, goal_x, goal_y):
     """DrivingEnv.step for every car, in its order (see traffic_dqn/driving.py).
@@ -219,7 +226,6 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
     """
     obstacle_speed, road_speed, margin, flip = world[1], world[2], world[3], world[4]
     width, height = world[5], world[6]
-    map_height = grid[4]
     for i in range(x.shape[0]):
         tick[i] += 1
         xi, yi = x[i] + vx[i], y[i] + vy[i]
@@ -230,15 +236,13 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
         gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
         d = _distance(gx - xi, gy - yi)
         progress = d
-        if road.shape[0]:  # SandEnv._progress: the cell under the car, held on the map
-            cx = min(max(int(xi), 0), int(width) - 1)
-            cy = min(max(int(yi), 0), int(height) - 1)
-            progress = road[2 * map_index[i] + goal_is_b[i], cx * map_height + cy]
+        if road.shape[0]:  # SandEnv._progress
+            progress = road[2 * map_index[i] + goal_is_b[i], _road_cell(xi, yi, world, grid)]
         speed = obstacle_speed if on else road_speed
         vxi, vyi = speed * trig[r, 6], speed * trig[r, 7]
         if on:
             t = 0  # indices into REWARD_TERMS: obstacle, closer, away, border
-        elif progress < last_distance[i]:
+        elif progress < last_progress[i]:
             t = 1
         else:
             t = 2
@@ -260,7 +264,7 @@ def _step_cars(actions, rotations, x, y, heading, vx, vy, goal_a, goal_b, goal_i
             goal_is_b[i] = not goal_is_b[i]
             goals_reached[i] += 1
             gx, gy = (goal_b[i, 0], goal_b[i, 1]) if goal_is_b[i] else (goal_a[i, 0], goal_a[i, 1])
-        last_distance[i] = progress
+        last_progress[i] = progress
 
         tx, ty = _heading_target(i, xi, yi, gx, gy, goal_is_b, map_index, route, world, grid)
         o = _heading_error(vxi, vyi, tx - xi, ty - yi)
@@ -432,7 +436,7 @@ class SandBatch:
         self.vx, self.vy = np.zeros(n), np.zeros(n)
         self.goal_a, self.goal_b = np.zeros((n, 2)), np.zeros((n, 2))
         self.goal_is_b = np.zeros(n, dtype=bool)
-        self.last_distance = np.zeros(n)
+        self.last_progress = np.zeros(n)
         self.goals_reached = np.zeros(n, dtype=np.int64)
         self.tick = np.zeros(n, dtype=np.int64)
         self.map_index = np.zeros(n, dtype=np.int64)
@@ -497,7 +501,7 @@ class SandBatch:
                 self.x[cars], self.y[cars] = float(start[0]), float(start[1])
                 self.heading[cars] = float(start[2]) % 360.0
         self.goal_is_b[cars] = False
-        self.last_distance[cars] = 0.0
+        self.last_progress[cars] = 0.0
         self.goals_reached[cars] = 0
         self.tick[cars] = 0
         # Arrays already returned are never written again: the reset cars' rows go into copies.
@@ -563,7 +567,7 @@ class SandBatch:
         """``_step_cars``' arguments after the actions: the cars' state, the map's tables and the
         arrays this tick's results go into (``self._obs``, ``self._term``, ``arrays``)."""
         return (self._rotations, self.x, self.y, self.heading, self.vx, self.vy,
-                self.goal_a, self.goal_b, self.goal_is_b, self.last_distance,
+                self.goal_a, self.goal_b, self.goal_is_b, self.last_progress,
                 self.goals_reached, self.tick, self._offsets, self._world, self._grid,
                 self._trig_heading, self._trig, self.maps.counts, self.maps.sand,
                 self.map_index, self._road, self._route, self._obs, self._term,
