@@ -121,3 +121,20 @@ def test_road_progress_refuses_what_it_cannot_measure():
         SandEnv(map="task3", heading_to="waypoint")
     with pytest.raises(ConfigError, match="route_lookahead"):
         SandEnv(map="task3", heading_to="route", route_lookahead=0)
+
+
+def test_the_same_map_reuses_its_tables_and_painting_measures_again():
+    """road_tables keeps the last few maps' tables (a run's worlds all ask for the same map);
+    a stroke painted into the map changes its content, so the next tick's tables are new."""
+    env = SandEnv(map="task1", progress="road", heading_to="route")
+    twin = SandEnv(map="task1", progress="road", heading_to="route")
+    assert twin.road is env.road and not env.road_fields[0].flags.writeable
+    before = env.road_fields[0]
+    env.reset(seed=0)
+    env.paint([(200.0, 0.0), (200.0, 500.0)], brush=20)  # a wall from the bottom edge
+    env.step(0)
+    assert env.road_fields[0] is not before
+    assert env.road_fields[1][150, 100] > twin.road_fields[1][150, 100] + 500  # B: round it
+    assert twin.road_fields[0] is before
+    env.close()
+    twin.close()

@@ -52,7 +52,7 @@ from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
 from traffic_dqn.sand_env.env import RANDOM_MAP, SandEnv
 from traffic_dqn.sand_env.random_maps import random_map
-from traffic_dqn.sand_env.road_distance import RoadTables, road_tables
+from traffic_dqn.sand_env.road_distance import road_tables
 
 #: per-car ``info`` arrays the kernels write, beside the car state (x, y, heading, tick, ...)
 _INFO_DTYPES = {"distance": np.float64, "on_obstacle": bool, "at_border": bool,
@@ -416,8 +416,7 @@ class SandBatch:
         rows = 2 * n_maps
         self._road = np.zeros((rows if cfg.progress == "road" else 0, w * h), dtype=np.float32)
         self._route = np.zeros((rows if cfg.heading_to == "route" else 0, w * h), dtype=np.int32)
-        # with "random", Sand-v0 starts on map random:0
-        self._fill_map(0, template.sand, template.road if cfg.uses_road else None)
+        self._fill_map(0, template.sand)  # with "random", Sand-v0 starts on map random:0
         template.close()
 
         self._rotations = np.array((0.0, d.turn_degrees, -d.turn_degrees))
@@ -447,16 +446,15 @@ class SandBatch:
         self._info_arrays = {key: np.zeros(n, dtype=dtype) for key, dtype in _INFO_DTYPES.items()}
 
     # --- maps --------------------------------------------------------------------------------
-    def _fill_map(self, index: int, sand: np.ndarray, road: RoadTables | None = None) -> None:
-        """Map ``index``'s lookups and, where the config uses them, its road tables (``road``
-        if computed before, as Sand-v0 computes them)."""
+    def _fill_map(self, index: int, sand: np.ndarray) -> None:
+        """Map ``index``'s lookups and, where the config uses them, its road tables (as Sand-v0
+        computes them; for the template's map, the ones it computed)."""
         sand = (np.asarray(sand) != 0).astype(np.uint8)
         self.maps.fill(index, sand, int(self.driving.border_margin))
         cfg = self.sand_config
         if cfg.uses_road:
-            if road is None:
-                road = road_tables(sand, self.map_goals, self.driving.flip_distance,
-                                   cfg.route_lookahead if cfg.heading_to == "route" else None)
+            road = road_tables(sand, self.map_goals, self.driving.flip_distance,
+                               cfg.route_lookahead if cfg.heading_to == "route" else None)
             for goal in range(2):
                 if self._road.shape[0]:
                     self._road[2 * index + goal] = road.fields[goal].ravel()

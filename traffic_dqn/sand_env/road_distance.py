@@ -22,8 +22,10 @@ the goal as the Euclidean one does.
 
 from __future__ import annotations
 
+import hashlib
 import heapq
 import math
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numba
@@ -114,18 +116,37 @@ class RoadTables:
     waypoints: tuple[np.ndarray, ...]
 
 
+#: the last tables computed in this process, by map content and arguments: a run's training
+#: world, its evaluation world and their Sand-v0 templates all ask for the same map's
+_RECENT: OrderedDict[tuple, RoadTables] = OrderedDict()
+_RECENT_SIZE = 4
+
+
 def road_tables(sand: np.ndarray, goals, flip_distance: float,
                 lookahead: int | None) -> RoadTables:
     """:class:`RoadTables` of ``sand`` for ``goals``: any way over the road beats any short cut
     through sand (a sand cell costs the map's width plus height), waypoints ``lookahead`` steps
     down the way (``None``: no waypoints). Float32 in both Sand-v0 and SandBatch, so that their
-    ``closer`` comparisons see the same numbers."""
-    width, height = np.shape(sand)
-    cost = road_costs(sand, sand_cost=width + height)
+    ``closer`` comparisons see the same numbers. The last few are kept (read-only arrays): the
+    same map and arguments again cost a hash of the map."""
+    cells = np.asarray(sand) != 0
+    key = (cells.shape, hashlib.blake2b(np.packbits(cells).tobytes()).digest(),
+           tuple(tuple(map(float, goal)) for goal in goals), float(flip_distance), lookahead)
+    if key in _RECENT:
+        _RECENT.move_to_end(key)
+        return _RECENT[key]
+    width, height = cells.shape
+    cost = road_costs(cells, sand_cost=width + height)
     exact = [distance_to(cost, goal, flip_distance) for goal in goals]
     ways = (tuple(waypoints(field, lookahead).astype(np.int32) for field in exact)
             if lookahead is not None else ())
-    return RoadTables(tuple(field.astype(np.float32) for field in exact), ways)
+    tables = RoadTables(tuple(field.astype(np.float32) for field in exact), ways)
+    for array in (*tables.fields, *tables.waypoints):
+        array.flags.writeable = False  # shared by every world that asks for this map
+    _RECENT[key] = tables
+    if len(_RECENT) > _RECENT_SIZE:
+        _RECENT.popitem(last=False)
+    return tables
 
 
 @numba.njit(cache=True, nogil=True)
