@@ -307,3 +307,22 @@ def test_the_transfer_study_runs_end_to_end_on_a_tiny_budget(tmp_path):
     assert (tmp_path / "docs" / "tiny_transfer_sumo_grid_default.png").is_file()
     rows = list(csv.DictReader((tmp_path / "out" / "summary.csv").open()))
     assert len(rows) == 8 and all(r["greedy_ticks"] == "100" for r in rows)
+
+
+@pytest.mark.parametrize("world", ["sand-map", "sand:task2"])
+def test_a_sand_arm_keeps_the_heading_input_its_recipe_names(tmp_path, world):
+    """A SUMO recipe that steers by the route trains its sand arm by the sand map's route."""
+    from traffic_dqn.backends import parse_env_table
+    from traffic_dqn.training.transfer import arm_world_recipe
+
+    by_route = load_recipe("sumo_grid_fast", ["env.heading_to=route", "env.route_lookahead=30"])
+    recipe = arm_world_recipe(by_route, world, tmp_path)
+    assert recipe.env["backend"] == "sand"
+    assert (recipe.env["heading_to"], recipe.env["route_lookahead"]) == ("route", 30)
+    env = parse_env_table(recipe.env).make_gym().unwrapped
+    try:
+        assert (env.sand_config.heading_to, env.sand_config.route_lookahead) == ("route", 30)
+    finally:
+        env.close()
+    by_goal = arm_world_recipe(load_recipe("sumo_grid_fast"), world, tmp_path)
+    assert by_goal.env["heading_to"] == "goal" and "route_lookahead" not in by_goal.env

@@ -212,10 +212,13 @@ def sand_map_recipe(found: ScenarioSandMap, map_path: str | os.PathLike,
 
 def sand_world_recipe(base: Recipe, world: dict[str, Any]) -> Recipe:
     """``base``'s training in the sand world ``world`` (an ``[env]`` table: ``backend = "sand"``,
-    ``map`` and the map's own keys): the recipe's car and reward keys and ``random_start`` stay
-    (in ``[env.eval]`` too), and cars spread one per worker process share one process."""
+    ``map`` and the map's own keys): the recipe's car and reward keys, ``random_start`` and the
+    heading input it names (``heading_to``, ``route_lookahead``: the sand map's keys of the same
+    meaning) stay (in ``[env.eval]`` too), and cars spread one per worker process share one
+    process."""
     data = base.to_dict()
-    keep = {f.name for f in dataclasses.fields(DrivingConfig)} | {"random_start"}
+    keep = ({f.name for f in dataclasses.fields(DrivingConfig)}
+            | {"random_start", "heading_to", "route_lookahead"})
     env = {k: v for k, v in data["env"].items() if k in keep}
     evaluation = {k: v for k, v in data["env"].get("eval", {}).items() if k in keep}
     data["env"] = {**world, **env, **({"eval": evaluation} if evaluation else {})}
