@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from traffic_dqn import driving
-from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS, DrivingConfig
+from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS, TRAFFIC_REWARD_TERMS, DrivingConfig
 
 BORDER = re.compile(r"^=+(?:\s+=+)+\s*$")
 
@@ -97,9 +97,13 @@ def test_the_shared_tables_are_the_spaces_and_rewards_of_every_backend(backend):
     assert tuple(float(sign + degrees) for sign, degrees in turns) == env._rotations
 
     assert tuple(term for term, *_ in REWARD_ROWS) == REWARD_TERMS
-    assert {term: float(value) for term, _, value in REWARD_ROWS} == env._term_rewards
+    shared = {term: float(value) for term, _, value in REWARD_ROWS}
     defaults = DrivingConfig()
-    assert env._term_rewards == {t: getattr(defaults, f"reward_{t}") for t in REWARD_TERMS}
+    assert shared == {t: getattr(defaults, f"reward_{t}") for t in REWARD_TERMS}
+    # a backend with traffic adds collision, at the obstacle's reward unless told otherwise
+    own = {"collision": shared["obstacle"]} if type(env).reports_collisions else {}
+    assert env._term_rewards == {**shared, **own}
+    assert type(env).reward_terms == (TRAFFIC_REWARD_TERMS if own else REWARD_TERMS)
 
 
 def test_each_backend_documents_only_its_differences_and_all_of_its_extra_info(backend):
@@ -108,7 +112,7 @@ def test_each_backend_documents_only_its_differences_and_all_of_its_extra_info(b
     assert not any(header[:2] == ["index", "name"] for header, _ in doc_tables(doc)), \
         "the shared observation and action tables belong in traffic_dqn.driving"
     differences = table(doc, "part")
-    documented_info = set()
+    documented_info, documented_terms = set(), set()
     for part, meaning in differences:
         assert meaning, part
         kind = re.fullmatch(r"(observation|action)\[(\d+)\]|reward\.(\w+)|info\.(\w+)"
@@ -119,9 +123,12 @@ def test_each_backend_documents_only_its_differences_and_all_of_its_extra_info(b
         elif kind.group(1) == "action":
             assert int(kind.group(2)) < env.action_space.n
         elif kind.group(3):
-            assert kind.group(3) in REWARD_TERMS
+            assert kind.group(3) in type(env).reward_terms
+            documented_terms.add(kind.group(3))
         elif kind.group(4):
             documented_info.add(kind.group(4))
+    assert set(type(env).reward_terms) - set(REWARD_TERMS) <= documented_terms, \
+        "a backend's own reward terms belong in its table"
     for info in infos:
         assert set(info) - set(INFO_KEYS) == documented_info
         assert set(INFO_KEYS) <= set(info)

@@ -17,7 +17,7 @@ from highway_env.vehicle.kinematics import Vehicle
 
 import traffic_dqn  # noqa: F401 - registers traffic_dqn/Highway-v0
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
+from traffic_dqn.driving import INFO_KEYS, TRAFFIC_REWARD_TERMS
 from traffic_dqn.highway.env import SCENARIOS, HighwayEnv
 
 STRAIGHT, LEFT, RIGHT = 0, 1, 2
@@ -60,7 +60,7 @@ def test_info_has_the_shared_keys_plus_collision_and_speed(scenario):
     for _ in range(30):
         _, reward, _, _, info = env.step(int(rng.integers(3)))
         assert keys <= set(info)
-        assert info["reward_term"] in REWARD_TERMS
+        assert info["reward_term"] in TRAFFIC_REWARD_TERMS
         assert reward == info["rewards"][info["reward_term"]]
         assert sum(v != 0 for v in info["rewards"].values()) == 1
         assert all(np.isscalar(info[k]) for k in keys - {"rewards"})
@@ -123,7 +123,7 @@ def hit_a_parked_vehicle(**config):
 def test_hitting_a_vehicle_is_an_obstacle_counted_once_and_the_wreck_is_cleared():
     env, parked, infos, hit = hit_a_parked_vehicle()
     assert not any(info["collision"] for info in infos[:hit])
-    assert infos[hit]["reward_term"] == "obstacle" and infos[hit]["on_obstacle"]
+    assert infos[hit]["reward_term"] == "collision" and infos[hit]["on_obstacle"]
     assert infos[hit]["speed"] == pytest.approx(OBSTACLE_SPEED_MPS)
     assert [info["collisions"] for info in infos[hit:]] == [1] * (len(infos) - hit)
     assert not infos[hit + 1]["collision"]
@@ -132,7 +132,7 @@ def test_hitting_a_vehicle_is_an_obstacle_counted_once_and_the_wreck_is_cleared(
 
 def test_without_clearing_a_wreck_stays_stopped_as_in_highway_env():
     env, parked, infos, hit = hit_a_parked_vehicle(clear_wrecks=False)
-    assert infos[hit]["reward_term"] == "obstacle"
+    assert infos[hit]["reward_term"] == "collision"
     assert parked in env.road.vehicles and parked.crashed and parked.speed == 0.0
     # highway-env's impact pushes the wreck on; the slowed car touches it again: a new contact.
     assert infos[-1]["collisions"] >= 1

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
+from traffic_dqn.driving import INFO_KEYS, TRAFFIC_REWARD_TERMS
 from traffic_dqn.sumo_env import multi
 from traffic_dqn.sumo_env.env import SumoEnv
 from traffic_dqn.sumo_env.multi import SumoBatch, footprints_touch
@@ -65,11 +65,11 @@ def test_arrays_and_info_follow_the_batch_world_contract(make_batch):
     assert terminated.dtype == truncated.dtype == bool
     assert truncated.all() and not terminated.any()  # max_ticks = 3
     assert (info["tick"] == 3).all()
-    terms = np.array(REWARD_TERMS)[info["reward_term"]]
-    assert set(info["rewards"]) == set(REWARD_TERMS)
+    terms = np.array(TRAFFIC_REWARD_TERMS)[info["reward_term"]]
+    assert set(info["rewards"]) == set(TRAFFIC_REWARD_TERMS)
     for k in range(8):
         assert info["rewards"][terms[k]][k] == reward[k]
-        assert sum(info["rewards"][t][k] for t in REWARD_TERMS) == reward[k]
+        assert sum(info["rewards"][t][k] for t in TRAFFIC_REWARD_TERMS) == reward[k]
     assert info["on_obstacle"].dtype == bool and info["collision"].dtype == bool
     assert (batch.step(np.zeros(8, dtype=np.int64))[4]["tick"] == 4).all()  # drives on
 
@@ -138,11 +138,11 @@ def test_egos_sense_and_touch_each_other(make_batch):
     obs, reward, _, _, info = batch.step(np.array([0, 0]))
     assert obs[0, 0] > clear + 0.3  # a 5 x 2.5 m ego covers 200 of the window's 400 cells
     assert not info["collision"].any()
-    # now beside where ego 0 is: they move alike and touch, and both pay the obstacle reward
+    # now beside where ego 0 is: they move alike and touch, and both pay the collision reward
     put(batch, 1, car.x - 2 * math.sin(rad), car.y + 2 * math.cos(rad), car.heading)
     obs, reward, _, _, info = batch.step(np.array([0, 0]))
     assert info["collision"].all() and (info["collisions"] == 1).all()
-    assert (np.array(REWARD_TERMS)[info["reward_term"]] == "obstacle").all()
+    assert (np.array(batch.reward_terms)[info["reward_term"]] == "collision").all()
     for _ in range(3):  # they stay in contact: SUMO removes neither (collision action none)
         info = batch.step(np.array([0, 0]))[4]
     assert info["collision"].all() and (info["collisions"] == 1).all()

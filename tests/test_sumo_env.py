@@ -16,7 +16,7 @@ from gymnasium.utils.env_checker import check_env
 
 import traffic_dqn  # noqa: F401 - registers traffic_dqn/Sumo-v0
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import INFO_KEYS
+from traffic_dqn.driving import INFO_KEYS, TRAFFIC_REWARD_TERMS
 from traffic_dqn.sumo_env.env import SumoEnv
 from traffic_dqn.sumo_env.scenario import SumoError, builtin_scenarios, networks_dir
 
@@ -138,15 +138,30 @@ def test_vehicle_ahead_raises_the_front_signal(make_env):
     assert not info["collision"]
 
 
-def test_contact_with_a_vehicle_costs_like_sand_and_can_end_the_episode(make_env):
-    env = make_env(vehicles=0, warmup_s=0.0, end_on_collision=True)
+@pytest.mark.parametrize("reward_collision", [None, -7.5])
+def test_contact_with_a_vehicle_is_the_collision_term_and_can_end_the_episode(
+        make_env, reward_collision):
+    """It costs like sand (the obstacle's reward, the obstacle's speed) unless reward_collision
+    says otherwise; driving off the road stays the obstacle term."""
+    env = make_env(vehicles=0, warmup_s=0.0, end_on_collision=True,
+                   reward_collision=reward_collision)
     env.reset(seed=0)
     place_stopped_vehicle(env, "wall", *ahead(env, 6.0), env.car.heading)  # where it moves to
     obs, reward, terminated, truncated, info = env.step(0)
     assert info["collision"] and info["collisions"] == 1
-    assert info["on_obstacle"] and info["reward_term"] == "obstacle"
-    assert reward == env.driving.reward_obstacle
+    assert info["on_obstacle"] and info["reward_term"] == "collision"
+    assert reward == (env.driving.reward_obstacle if reward_collision is None
+                      else reward_collision)
+    assert info["rewards"] == {**dict.fromkeys(TRAFFIC_REWARD_TERMS, 0.0), "collision": reward}
     assert terminated and not truncated
+
+    env.reset(seed=0)
+    for tick in range(60):  # a quarter turn, then straight across the street and off it
+        info = env.step(1 if tick < 5 else 0)[4]
+        if info["on_obstacle"]:
+            break
+    assert info["on_obstacle"] and not info["collision"]
+    assert info["reward_term"] == "obstacle" and info["rewards"]["obstacle"] == -1.0
 
 
 def test_traffic_reacts_to_the_car_on_its_lane(make_env):

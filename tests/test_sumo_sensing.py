@@ -4,8 +4,9 @@ ones recorded before the sensing was compiled.
 
 The reference traces (``data/sumo_batch_traces.json``) were recorded with the per-ego Python
 sensing of commit f836f6f (SUMO 1.28.0, numpy 2.4.6): one digest per tick of everything
-``reset`` and ``step`` return. Re-record them (``python tests/test_sumo_sensing.py``) only for
-a change meant to alter what the cars see or do.
+``reset`` and ``step`` return (their ``info`` as that code reported it: :func:`as_recorded`).
+Re-record them (``python tests/test_sumo_sensing.py``) only for a change meant to alter what
+the cars see or do.
 """
 
 from __future__ import annotations
@@ -135,16 +136,28 @@ def digest(*arrays_and_info) -> str:
     return h.hexdigest()[:16]
 
 
+def as_recorded(info: dict) -> dict:
+    """``info`` as the recorded code reported it: it had no ``collision`` term, its obstacle
+    term fired for a touch too (at the same reward, as the default ``reward_collision``)."""
+    collision = SumoBatch.reward_terms.index("collision")
+    rewards = dict(info["rewards"])
+    rewards["obstacle"] = rewards["obstacle"] + rewards.pop("collision")
+    term = np.where(info["reward_term"] == collision, SumoBatch.reward_terms.index("obstacle"),
+                    info["reward_term"])
+    return {**info, "rewards": rewards, "reward_term": term}
+
+
 def batch_trace(n_cars: int, ticks: int) -> list[str]:
     """Per tick, a digest of what a seeded SumoBatch returned; finished egos are reset as a
     trainer does (``mask``, no seed), and every 75 ticks a few are reset with a seed."""
     batch = SumoBatch(n_cars, "grid", vehicles=60, random_start=True, max_ticks=100)
     try:
         rng = np.random.default_rng(n_cars)
-        digests = [digest(*batch.reset(seed=n_cars))]
+        obs, info = batch.reset(seed=n_cars)
+        digests = [digest(obs, as_recorded(info))]
         for tick in range(1, ticks + 1):
             obs, reward, terminated, truncated, info = batch.step(rng.integers(3, size=n_cars))
-            digests.append(digest(obs, reward, terminated, truncated, info))
+            digests.append(digest(obs, reward, terminated, truncated, as_recorded(info)))
             done = terminated | truncated
             if tick % 75 == 0:
                 done |= rng.random(n_cars) < 0.25
@@ -152,7 +165,8 @@ def batch_trace(n_cars: int, ticks: int) -> list[str]:
             else:
                 seed = None
             if done.any():
-                digests.append(digest(*batch.reset(seed=seed, mask=done)))
+                obs, info = batch.reset(seed=seed, mask=done)
+                digests.append(digest(obs, as_recorded(info)))
     finally:
         batch.close()
     return digests

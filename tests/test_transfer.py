@@ -326,3 +326,14 @@ def test_a_sand_arm_keeps_the_heading_input_its_recipe_names(tmp_path, world):
         env.close()
     by_goal = arm_world_recipe(load_recipe("sumo_grid_fast"), world, tmp_path)
     assert by_goal.env["heading_to"] == "goal" and "route_lookahead" not in by_goal.env
+
+
+def test_the_sand_map_refuses_a_collision_reward_and_sand_arms_drop_it(tmp_path):
+    with pytest.raises(ConfigError, match="reward_collision = -5.0: SandEnv has no other "
+                                          "vehicles to touch"):
+        SandEnv(map="task1", reward_collision=-5.0)
+    recipe = load_recipe("sumo_grid_fast", ["env.reward_collision=-5"])
+    from traffic_dqn.training.transfer import arm_world_recipe
+
+    sand = arm_world_recipe(recipe, "sand:task1", tmp_path)
+    assert "reward_collision" not in sand.env

@@ -53,6 +53,12 @@ away       on the road, otherwise                                              -
 border     within ``border_margin`` of an edge (overrides the rows above)      -1.0
 =========  ==================================================================  =======
 
+Backends with traffic (``reports_collisions``: SUMO, highway-env) fire a fifth term,
+``collision``, in place of ``obstacle`` when the car touches another vehicle (it slows there as on
+any obstacle). Its reward ``reward_collision`` is ``reward_obstacle``'s unless set: the sand rules
+know one obstacle, and a recipe can make hitting a car dearer than touching the kerb. The sand map
+has no vehicles, so it refuses the key.
+
 Progress is the straight-line distance to the goal, as in the original, unless the backend
 measures it otherwise (the sand map's ``progress = "road"``: the way over the road). The
 remembered progress starts at 0, so the first reward of an episode is ``away`` (or worse), and on
@@ -81,6 +87,8 @@ from traffic_dqn.config import ConfigError, check_ranges, ranged
 from traffic_dqn.render import CAR, Box, Ego, Frame
 
 REWARD_TERMS = ("obstacle", "closer", "away", "border")
+#: the terms of a backend with traffic: the shared ones and touching another vehicle
+TRAFFIC_REWARD_TERMS = (*REWARD_TERMS, "collision")
 #: the car's rectangle in cells (the original's 20 x 10 widget); SUMO uses it as a footprint
 CAR_LENGTH, CAR_WIDTH = 20, 10
 
@@ -123,6 +131,7 @@ class DrivingConfig:
     reward_closer: float = 0.1
     reward_away: float = -0.2
     reward_border: float = -1.0
+    reward_collision: float | None = None  # None: reward_obstacle's (backends with traffic)
     max_ticks: int = ranged(10_000, ge=0)  # 0 = never truncate
 
     def __post_init__(self) -> None:
@@ -221,10 +230,21 @@ class DrivingEnv(gym.Env):
             "away": d.reward_away,
             "border": d.reward_border,
         }
+        if "collision" in self.reward_terms:
+            self._term_rewards["collision"] = (d.reward_obstacle if d.reward_collision is None
+                                               else d.reward_collision)
+        elif d.reward_collision is not None:
+            raise ConfigError(f"reward_collision = {d.reward_collision}: {type(self).__name__} "
+                              "has no other vehicles to touch; the key is for backends with "
+                              "traffic (sumo, highway): drop it here")
 
     # --- what a backend provides -------------------------------------------------------------
     def _obstacle_at(self, x: float, y: float) -> bool:
         raise NotImplementedError
+
+    def _touching_traffic(self) -> bool:
+        """The car touches another vehicle after this tick's move (backends with traffic)."""
+        return False
 
     def _signal(self, x: float, y: float) -> float:
         """Share of obstacle in the sensor window centred on (x, y), in [0, 1]; called only for
@@ -386,7 +406,7 @@ class DrivingEnv(gym.Env):
         rad = math.radians(car.heading)
         car.vx, car.vy = speed * math.cos(rad), speed * math.sin(rad)
         if on_obstacle:
-            term = "obstacle"
+            term = "collision" if self._touching_traffic() else "obstacle"
         elif progress < car.last_progress:
             term = "closer"
         else:
@@ -420,7 +440,7 @@ class DrivingEnv(gym.Env):
 
     def _info(self, term, on_obstacle, at_border, goal_reached, distance) -> dict[str, Any]:
         car = self.car
-        rewards = dict.fromkeys(REWARD_TERMS, 0.0)
+        rewards = dict.fromkeys(self.reward_terms, 0.0)
         if term:  # "" at reset: no reward yet
             rewards[term] = self._term_rewards[term]
         info = {

@@ -47,8 +47,9 @@ action[1]        a direct heading change, as on sand (not highway-env's bicycle 
                  steering action): left here is left on highway-env's screen too; the car is
                  a highway-env ``Vehicle`` whose pose the task sets every tick, so the other
                  vehicles see, follow and avoid it with their own models
-reward.obstacle  off the road, or the car touches another vehicle (highway-env's collision
-                 test)
+reward.obstacle  off the road
+reward.collision the car touches another vehicle (highway-env's collision test;
+                 ``reward_collision``)
 info.collision   the car touched a vehicle this tick
 info.collisions  collisions since reset, each contact counted once however many ticks it lasts
 info.speed       the car's speed, m/s
@@ -99,7 +100,7 @@ from highway_env.vehicle.graphics import VehicleGraphics
 from highway_env.vehicle.kinematics import Vehicle
 
 from traffic_dqn.config import ConfigError, unknown_key_message
-from traffic_dqn.driving import DrivingEnv, split_config
+from traffic_dqn.driving import TRAFFIC_REWARD_TERMS, DrivingEnv, split_config
 from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS, Frame
 
@@ -289,6 +290,7 @@ class HighwayEnv(DrivingEnv):
     world_key = "scenario"
     config_class = HighwayConfig
     reports_collisions = True
+    reward_terms = TRAFFIC_REWARD_TERMS
 
     def __init__(
         self, scenario: str = "highway", render_mode: str | None = None, **config: Any
@@ -460,6 +462,9 @@ class HighwayEnv(DrivingEnv):
         """DrivingEnv asks this at the car's position: off the road, or touching a vehicle."""
         pad = self._pad
         return self._collision or self.grid.blocked(math.floor(x) + pad, math.floor(y) + pad)
+
+    def _touching_traffic(self) -> bool:
+        return self._collision
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window

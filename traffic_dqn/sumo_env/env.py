@@ -29,7 +29,9 @@ observation[0]   a cell is an obstacle when it is off the road (off every lane a
 observation[3]   the target is set by ``heading_to``: ``route`` (default) a waypoint
                  ``route_lookahead`` cells down the fastest road route to the goal (SUMO's
                  findRoute; the shortest where speeds are equal), ``goal`` the goal itself
-reward.obstacle  the car is off the road, or touches another vehicle (1 cell/tick is 2.5 m/s)
+reward.obstacle  the car is off the road (off every lane and junction; 1 cell/tick is 2.5 m/s)
+reward.collision the car touches another vehicle (``reward_collision``; it slows as off the
+                 road)
 info.collision   the car's footprint overlaps another vehicle's this tick
 info.collisions  contacts since reset; a contact lasting several ticks counts once
 info.speed       the car's speed this tick, m/s
@@ -80,6 +82,7 @@ from traffic_dqn.config import ConfigError, from_dict
 from traffic_dqn.driving import (
     CAR_LENGTH,
     CAR_WIDTH,
+    TRAFFIC_REWARD_TERMS,
     DrivingConfig,
     DrivingEnv,
     split_config,
@@ -109,6 +112,7 @@ class SumoEnv(DrivingEnv):
     one_per_process = True  # libsumo: one simulation per process
     batch_world = "traffic_dqn.sumo_env.multi:SumoBatch"  # K cars share one simulation
     reports_collisions = True
+    reward_terms = TRAFFIC_REWARD_TERMS
     heading_choice = "heading_to"
     gui_key = "sumo_gui"
     map_picture = True  # the network's road raster
@@ -281,6 +285,9 @@ class SumoEnv(DrivingEnv):
         if (x, y, heading) == self._touch_pose:
             return self._touching
         return self._touches_vehicle(x, y, heading)
+
+    def _touching_traffic(self) -> bool:
+        return self._touching
 
     def _heading_target(self) -> tuple[float, float]:
         car = self.car

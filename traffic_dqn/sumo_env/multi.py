@@ -22,8 +22,9 @@ Keyword arguments: ``n_cars`` (1 to :data:`MAX_EGOS`), ``scenario`` and every ``
 Spaces, reward terms, ``info`` and termination are ``Sumo-v0``'s, one row per ego: observation
 float32 ``(N, 5)``, reward float32 ``(N,)``, ``terminated`` / ``truncated`` bool ``(N,)``;
 ``info`` holds every key of ``traffic_dqn.driving.INFO_KEYS`` as an ``(N,)`` array
-(``reward_term`` as the int64 index into ``REWARD_TERMS``, -1 at reset; ``rewards`` as a dict of
-term -> float32 ``(N,)``) plus ``collision`` (bool), ``collisions`` (int64) and ``speed`` (m/s).
+(``reward_term`` as the int64 index into ``SumoBatch.reward_terms``, -1 at reset; ``rewards`` as
+a dict of term -> float32 ``(N,)``) plus ``collision`` (bool), ``collisions`` (int64) and
+``speed`` (m/s).
 No auto-reset: a finished ego keeps its state (and keeps driving, as SUMO's traffic does)
 until ``reset(mask=...)``.
 
@@ -61,7 +62,7 @@ from typing import Any
 import numpy as np
 
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH, REWARD_TERMS
+from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH
 from traffic_dqn.sumo_env.env import CarSensors, SumoEnv
 from traffic_dqn.sumo_env.geometry import rectangles_touch
 from traffic_dqn.sumo_env.scenario import SumoError
@@ -126,6 +127,8 @@ def footprints_touch(a: tuple[float, float, float], b: tuple[float, float, float
 class SumoBatch:
     """K egos in one SUMO simulation, as a batch world (see the module docstring)."""
 
+    reward_terms = SumoEnv.reward_terms
+
     def __init__(self, n_cars: int, scenario: str = "grid", **config: Any) -> None:
         if isinstance(n_cars, bool) or not isinstance(n_cars, int | np.integer) \
                 or not 1 <= n_cars <= MAX_EGOS:
@@ -164,8 +167,8 @@ class SumoBatch:
         self._truncated = np.zeros(n_cars, dtype=bool)
         self._info = {key: np.zeros(n_cars, dtype=dtype) for key, dtype in INFO_DTYPES.items()}
         self._info["reward_term"] = np.full(n_cars, -1, dtype=np.int64)
-        self._rewards = {term: np.zeros(n_cars, dtype=np.float32) for term in REWARD_TERMS}
-        self._term_index = {term: i for i, term in enumerate(REWARD_TERMS)} | {"": -1}
+        self._rewards = {term: np.zeros(n_cars, dtype=np.float32) for term in self.reward_terms}
+        self._term_index = {term: i for i, term in enumerate(self.reward_terms)} | {"": -1}
 
     def _check_room(self, first: SumoEgo) -> None:
         if self.n_cars > 1 and not first.config.random_start:
@@ -277,7 +280,7 @@ class SumoBatch:
             self._info[key][chosen] = [info[key] for info in infos]
         self._info["reward_term"][chosen] = [self._term_index[info["reward_term"]]
                                              for info in infos]
-        for term in REWARD_TERMS:
+        for term in self.reward_terms:
             self._rewards[term][chosen] = [info["rewards"][term] for info in infos]
 
     def _info_copy(self) -> dict[str, Any]:

@@ -28,7 +28,6 @@ from typing import Any
 import numpy as np
 from pettingzoo import ParallelEnv
 
-from traffic_dqn.driving import REWARD_TERMS
 from traffic_dqn.sumo_env.multi import SumoBatch
 
 
@@ -87,6 +86,6 @@ def _agent_info(info: dict[str, Any], i: int) -> dict[str, Any]:
     """Ego i's row of the batch's info, as ``Sumo-v0`` reports it (plain Python values)."""
     row = {key: value[i].item() for key, value in info.items() if key != "rewards"}
     term = row["reward_term"]
-    row["reward_term"] = REWARD_TERMS[term] if term >= 0 else ""
+    row["reward_term"] = SumoBatch.reward_terms[term] if term >= 0 else ""
     row["rewards"] = {term: float(values[i]) for term, values in info["rewards"].items()}
     return row

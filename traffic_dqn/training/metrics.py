@@ -14,6 +14,7 @@ reward/share_obstacle       share of those ticks whose reward term was ``obstacl
 reward/share_closer         ... ``closer``
 reward/share_away           ... ``away``
 reward/share_border         ... ``border``
+reward/share_collision      ... ``collision`` (backends with traffic; 0 on sand)
 task/goals_reached          goals reached so far, all cars
 task/ticks_on_obstacle      ticks on an obstacle (sand) so far, all cars
 task/ticks_touching         ticks touching another vehicle so far, all cars
@@ -43,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from traffic_dqn.driving import REWARD_TERMS
+from traffic_dqn.driving import REWARD_TERMS, TRAFFIC_REWARD_TERMS
 from traffic_dqn.io import atomic_path, atomic_write_text
 
 METRIC_COLUMNS = (
@@ -52,7 +53,7 @@ METRIC_COLUMNS = (
     "time/wall_seconds",
     "time/ticks_per_second",
     "reward/score",
-    *(f"reward/share_{term}" for term in REWARD_TERMS),
+    *(f"reward/share_{term}" for term in TRAFFIC_REWARD_TERMS),
     "task/goals_reached",
     "task/ticks_on_obstacle",
     "task/ticks_touching",

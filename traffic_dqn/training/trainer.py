@@ -33,6 +33,7 @@ from torchrl.record.loggers import get_logger
 
 from traffic_dqn.backends import EnvSpec, parse_env_table
 from traffic_dqn.config import ConfigError, read_toml
+from traffic_dqn.driving import TRAFFIC_REWARD_TERMS
 from traffic_dqn.io import atomic_write_text
 from traffic_dqn.training import brain as brains
 from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_exploring_policy, make_qnet
@@ -341,6 +342,7 @@ class Learner:
             "time/wall_seconds": progress.wall_seconds,
             "time/ticks_per_second": rate,
             "reward/score": self.window.score(),
+            **{f"reward/share_{t}": 0.0 for t in TRAFFIC_REWARD_TERMS},  # a term it lacks
             **{f"reward/share_{t}": s for t, s in self.window.shares().items()},
             "task/goals_reached": progress.goals_reached,
             "task/ticks_on_obstacle": progress.ticks_on_obstacle,

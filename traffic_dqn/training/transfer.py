@@ -212,12 +212,12 @@ def sand_map_recipe(found: ScenarioSandMap, map_path: str | os.PathLike,
 
 def sand_world_recipe(base: Recipe, world: dict[str, Any]) -> Recipe:
     """``base``'s training in the sand world ``world`` (an ``[env]`` table: ``backend = "sand"``,
-    ``map`` and the map's own keys): the recipe's car and reward keys, ``random_start`` and the
-    heading input it names (``heading_to``, ``route_lookahead``: the sand map's keys of the same
-    meaning) stay (in ``[env.eval]`` too), and cars spread one per worker process share one
-    process."""
+    ``map`` and the map's own keys): the recipe's car and reward keys (but ``reward_collision``:
+    sand has no vehicles), ``random_start`` and the heading input it names (``heading_to``,
+    ``route_lookahead``: the sand map's keys of the same meaning) stay (in ``[env.eval]`` too),
+    and cars spread one per worker process share one process."""
     data = base.to_dict()
-    keep = ({f.name for f in dataclasses.fields(DrivingConfig)}
+    keep = ({f.name for f in dataclasses.fields(DrivingConfig)} - {"reward_collision"}
             | {"random_start", "heading_to", "route_lookahead"})
     env = {k: v for k, v in data["env"].items() if k in keep}
     evaluation = {k: v for k, v in data["env"].get("eval", {}).items() if k in keep}
