@@ -14,7 +14,8 @@ one_per_process       only one env may live in a process (libsumo: one simulatio
 reports_collisions    ``info`` has ``collision`` (touching another vehicle this tick) and
                       ``collisions`` (contacts since reset)
 reward_terms          its reward terms, one fires per tick (``info["reward_term"]``), in any order;
-                      named from ``driving.REWARD_TERMS`` (metrics.csv's columns are named so)
+                      named from ``driving.TRAFFIC_REWARD_TERMS`` (metrics.csv's columns are
+                      named so): the shared four, and ``collision`` where there is traffic
 obstacle_term         the term that means the car is on an obstacle
 heading_choice        the env key that picks what the heading input points at (``None``: always
                       the straight line to the goal)
