@@ -47,7 +47,7 @@ def test_task3s_strokes_make_detours_and_the_empty_map_none(map_name):
     """Road distance against the straight line to goal A's disc: on the empty map within the
     octile metric's 8.3 %, on task3 some road cells lie 200 cells of detour away."""
     env = SandEnv(map=map_name, progress="road")
-    road_a = env.road_fields[0]
+    road_a = env.road.fields[0]
     (gx, gy), reach = env.goal_a, env.driving.flip_distance
     x = np.arange(env.world_width)[:, None] + 0.5
     y = np.arange(env.world_height)[None, :] + 0.5
@@ -62,7 +62,7 @@ def test_each_goal_has_its_field_and_the_reward_follows_it():
     goal the car drove to this tick shrank (at the moved position, before the border clamp)."""
     env = SandEnv(map="task2", progress="road", random_start=True, max_ticks=0)
     straight = SandEnv(map="task2", random_start=True, max_ticks=0)
-    assert [f.shape for f in env.road_fields] == [(800, 600), (800, 600)]
+    assert [f.shape for f in env.road.fields] == [(800, 600), (800, 600)]
     _, info = env.reset(seed=4)
     straight.reset(seed=4)
     rng = np.random.default_rng(0)
@@ -77,7 +77,7 @@ def test_each_goal_has_its_field_and_the_reward_follows_it():
         if info["at_border"]:
             last = None  # the moved position is not the clamped one the info shows
             continue
-        progress = env.road_fields[goal][int(info["x"]), int(info["y"])]
+        progress = env.road.fields[goal][int(info["x"]), int(info["y"])]
         if last is not None and not info["on_obstacle"]:
             assert info["reward_term"] == ("closer" if progress < last else "away")
         last = progress
@@ -102,7 +102,7 @@ def test_the_heading_input_points_at_the_waypoint():
     gives for the car's cell, not to goal A."""
     env = SandEnv(map="task3", heading_to="route", route_lookahead=40)
     obs, info = env.reset(seed=0)
-    cell = env.route_waypoints[0][int(info["x"]) * env.world_height + int(info["y"])]
+    cell = env.road.waypoints[0][int(info["x"]) * env.world_height + int(info["y"])]
     wx, wy = cell // env.world_height + 0.5, cell % env.world_height + 0.5
     angle = -math.atan2(wy - info["y"], wx - info["x"]) / math.pi  # the car heads along +x
     assert obs[3] == pytest.approx(angle, abs=1e-6)
@@ -128,13 +128,13 @@ def test_the_same_map_reuses_its_tables_and_painting_measures_again():
     a stroke painted into the map changes its content, so the next tick's tables are new."""
     env = SandEnv(map="task1", progress="road", heading_to="route")
     twin = SandEnv(map="task1", progress="road", heading_to="route")
-    assert twin.road is env.road and not env.road_fields[0].flags.writeable
-    before = env.road_fields[0]
+    assert twin.road is env.road and not env.road.fields[0].flags.writeable
+    before = env.road.fields[0]
     env.reset(seed=0)
     env.paint([(200.0, 0.0), (200.0, 500.0)], brush=20)  # a wall from the bottom edge
     env.step(0)
-    assert env.road_fields[0] is not before
-    assert env.road_fields[1][150, 100] > twin.road_fields[1][150, 100] + 500  # B: round it
-    assert twin.road_fields[0] is before
+    assert env.road.fields[0] is not before
+    assert env.road.fields[1][150, 100] > twin.road.fields[1][150, 100] + 500  # B: round it
+    assert twin.road.fields[0] is before
     env.close()
     twin.close()

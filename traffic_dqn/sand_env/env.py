@@ -181,7 +181,6 @@ class SandEnv(DrivingEnv):
             tables = road_tables(self.sand, self.map_goals, self.driving.flip_distance,
                                  cfg.route_lookahead if cfg.heading_to == "route" else None)
         self.road = tables if cfg.uses_road else RoadTables((), ())
-        self.road_fields, self.route_waypoints = self.road.fields, self.road.waypoints
 
     def _on_map(self, key: str, point: tuple[float, ...] | None) -> tuple[float, ...] | None:
         """``point`` (x, y, ...) unchanged if it lies on the map; a ConfigError naming ``key``
@@ -252,13 +251,13 @@ class SandEnv(DrivingEnv):
     def _progress(self, distance: float) -> float:
         if self.sand_config.progress != "road":
             return distance
-        return float(self.road_fields[self.car.goal != self.goal_a][self._car_cell()])
+        return float(self.road.fields[self.car.goal != self.goal_a][self._car_cell()])
 
     def _heading_target(self) -> tuple[float, float]:
-        if not self.route_waypoints:
+        if not self.road.waypoints:
             return self.car.goal
         x, y = self._car_cell()
-        cell = self.route_waypoints[self.car.goal != self.goal_a][x * self.world_height + y]
+        cell = self.road.waypoints[self.car.goal != self.goal_a][x * self.world_height + y]
         return cell // self.world_height + 0.5, cell % self.world_height + 0.5
 
     def _signal(self, x: float, y: float) -> float:
