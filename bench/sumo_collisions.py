@@ -77,22 +77,20 @@ def vehicle_half(env) -> tuple[float, float]:
 def touched(env) -> list[tuple[str, tuple[float, float, float]]]:
     """The background vehicles the ego's footprint overlaps now: (id, footprint: centre x, y in
     cells, heading in radians), from SUMO's report around the ego (its context subscription)."""
-    from traffic_dqn.sumo_env.geometry import rectangles_touch
+    from traffic_dqn.sumo_env.geometry import footprints, rectangles_touch
 
     sumo, car = env.sim.sumo, env.car
     tc = sumo.constants
     vl, vw = vehicle_half(env)
     mine = (car.x, car.y, math.radians(car.heading), CAR_LENGTH / 2, CAR_WIDTH / 2)
-    found = []
-    for vid, values in sumo.vehicle.getContextSubscriptionResults(env.ego).items():
-        if vid == env.ego:
-            continue
-        heading = math.radians(90.0 - values[tc.VAR_ANGLE])  # SUMO: 0 = north, clockwise
-        fx, fy = env.roadmap.to_cells(*values[tc.VAR_POSITION])  # SUMO reports the front
-        footprint = (fx - vl * math.cos(heading), fy - vl * math.sin(heading), heading)
-        if rectangles_touch(mine, (*footprint, vl, vw)):
-            found.append((vid, footprint))
-    return found
+    nearby = {vid: values for vid, values in
+              sumo.vehicle.getContextSubscriptionResults(env.ego).items() if vid != env.ego}
+    rows = np.array([(*values[tc.VAR_POSITION], values[tc.VAR_ANGLE])
+                     for values in nearby.values()], dtype=np.float64).reshape(-1, 3)
+    # the sensing's own conversion: SUMO reports the front bumper and its angle
+    centres = footprints(rows, *env.roadmap.origin, env.roadmap.cell_size, vl)
+    return [(vid, tuple(footprint)) for vid, footprint in zip(nearby, centres.tolist(), strict=True)
+            if rectangles_touch(mine, (*footprint, vl, vw))]
 
 
 def classify(env, footprint: tuple[float, float, float]) -> str:
