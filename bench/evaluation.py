@@ -29,11 +29,11 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from traffic_dqn.backends import EnvSpec, parse_env_table
+from traffic_dqn.studies.transfer import evaluate_fresh
 from traffic_dqn.training import trainer
 from traffic_dqn.training.evaluate import GreedyDriver, greedy_rollout
 from traffic_dqn.training.pictures import qnet_from_brain, write_drive_picture
 from traffic_dqn.training.recipe import load_recipe, recipe_from_dict
-from traffic_dqn.training.transfer import evaluate_fresh
 
 EVAL_TICKS = 5000
 

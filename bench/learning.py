@@ -27,7 +27,8 @@ import sys
 from pathlib import Path
 
 from traffic_dqn.config import ConfigError
-from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
+from traffic_dqn.studies.statistics import format_table
+from traffic_dqn.studies.sweep import load_study, run_line, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -27,7 +27,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from traffic_dqn.training.sweep import PassStreak
+from traffic_dqn.studies.sweep import PassStreak
 
 EVAL_EVERY = 500
 EVAL_TICKS = 5000

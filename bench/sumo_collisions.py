@@ -210,7 +210,8 @@ def report(contacts: list[dict], total: dict) -> None:
 def study_levers(name: str, overrides: list[str], jobs: int, out: Path | None,
                  resume: bool) -> None:
     """Run the study, print its table, then every arm's contacts by kind (its seeds pooled)."""
-    from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
+    from traffic_dqn.studies.statistics import format_table
+    from traffic_dqn.studies.sweep import load_study, run_line, sweep
 
     study = load_study(name, overrides)
     if study.score is None:

@@ -29,8 +29,8 @@ from pathlib import Path
 def run_one(job: tuple[str, int, float, int, list[str], str | None]) -> dict:
     import torch
 
+    from traffic_dqn.studies.sweep import PassStreak
     from traffic_dqn.training.recipe import load_recipe
-    from traffic_dqn.training.sweep import PassStreak
     from traffic_dqn.training.trainer import Learner
 
     name, seed, budget_s, budget_ticks, extra, init = job

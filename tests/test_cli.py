@@ -91,7 +91,7 @@ def test_compare_overlays_runs_and_writes_the_numbers(runs, tmp_path):
 
 
 def test_compare_names_the_score_window_the_runs_used(runs, tmp_path):
-    from traffic_dqn.training.compare import _score_label
+    from traffic_dqn.studies.compare import _score_label
 
     both = [runs / "faithful-s0", runs / "task2_default"]
     assert _score_label(both) == "score: mean of the last 1,000 rewards"

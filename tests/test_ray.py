@@ -18,7 +18,7 @@ import torch
 
 pytest.importorskip("ray")  # the extra 'ray'; setup.sh installs it, so CI runs these
 
-from traffic_dqn.training.sweep import load_study, sweep  # noqa: E402
+from traffic_dqn.studies.sweep import load_study, sweep  # noqa: E402
 
 pytestmark = pytest.mark.slow
 ROOT = Path(__file__).resolve().parents[1]

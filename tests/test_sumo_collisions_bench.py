@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from traffic_dqn.studies.transfer import evaluate_fresh
 from traffic_dqn.training.recipe import load_recipe
-from traffic_dqn.training.transfer import evaluate_fresh
 
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow

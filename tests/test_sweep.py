@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from traffic_dqn.config import ConfigError
-from traffic_dqn.training.sweep import load_study, plan, sweep
+from traffic_dqn.studies.sweep import load_study, plan, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ["total_ticks=300", "logger.eval_every=100", "logger.eval_ticks=200",

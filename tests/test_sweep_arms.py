@@ -9,9 +9,13 @@ from pathlib import Path
 import pytest
 
 from traffic_dqn.config import ConfigError
+from traffic_dqn.studies.statistics import (
+    bootstrap_mean,
+    first_tick_reaching,
+    last_share_change,
+)
+from traffic_dqn.studies.sweep import Schedule, load_study, plan, sweep
 from traffic_dqn.training.brain import load_brain
-from traffic_dqn.training.sweep import Schedule, load_study, plan, sweep
-from traffic_dqn.training.transfer import bootstrap_mean, first_tick_reaching, last_share_change
 
 TINY = ["total_ticks=300", "logger.eval_every=1000000", "logger.progress=false",
         "logger.save_every=1000000000", "buffer.learning_starts=50", "logger.log_every=50",

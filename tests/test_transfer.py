@@ -25,11 +25,12 @@ from traffic_dqn.cli import main
 from traffic_dqn.config import ConfigError
 from traffic_dqn.sand_env.env import SandEnv
 from traffic_dqn.sand_env.maps import MapError, load_map, save_map
+from traffic_dqn.studies.recipes import learnt_heading, parse_target, transfer_recipe
+from traffic_dqn.studies.transfer import zero_shot
 from traffic_dqn.sumo_env.sand_map import scenario_sand_map
 from traffic_dqn.sumo_env.scenario import load_scenario
 from traffic_dqn.training.brain import BrainError, load_brain, save_brain
 from traffic_dqn.training.recipe import load_recipe
-from traffic_dqn.training.transfer import learnt_heading, parse_target, transfer_recipe, zero_shot
 
 ROOT = Path(__file__).resolve().parents[1]
 QUIET = ["--set", "logger.progress=false"]
@@ -313,7 +314,7 @@ def test_the_transfer_study_runs_end_to_end_on_a_tiny_budget(tmp_path):
 def test_a_sand_arm_keeps_the_heading_input_its_recipe_names(tmp_path, world):
     """A SUMO recipe that steers by the route trains its sand arm by the sand map's route."""
     from traffic_dqn.backends import parse_env_table
-    from traffic_dqn.training.transfer import arm_world_recipe
+    from traffic_dqn.studies.recipes import arm_world_recipe
 
     by_route = load_recipe("sumo_grid_fast", ["env.heading_to=route", "env.route_lookahead=30"])
     recipe = arm_world_recipe(by_route, world, tmp_path)
@@ -333,7 +334,27 @@ def test_the_sand_map_refuses_a_collision_reward_and_sand_arms_drop_it(tmp_path)
                                           "vehicles to touch"):
         SandEnv(map="task1", reward_collision=-5.0)
     recipe = load_recipe("sumo_grid_fast", ["env.reward_collision=-5"])
-    from traffic_dqn.training.transfer import arm_world_recipe
+    from traffic_dqn.studies.recipes import arm_world_recipe
 
     sand = arm_world_recipe(recipe, "sand:task1", tmp_path)
     assert "reward_collision" not in sand.env
+
+
+def test_the_sand_map_of_a_world_is_its_backends_declared_conversion(tmp_path):
+    """``world = "sand-map"`` asks the recipe's backend for its conversion (``sand_map``, read
+    through backends.py); a backend that declares none is one clear error naming those that do."""
+    from traffic_dqn.backends import BACKENDS
+    from traffic_dqn.studies.recipes import arm_world_recipe
+    from traffic_dqn.sumo_env.sand_map import world_sand_map
+
+    assert BACKENDS["sumo"].sand_map is world_sand_map
+    assert BACKENDS["sand"].sand_map is None and BACKENDS["highway"].sand_map is None
+    with pytest.raises(ConfigError, match=r"worlds have a sand map \(sumo\), but "
+                                          r"'task1_default' runs on 'sand'"):
+        arm_world_recipe(load_recipe("task1_default"), "sand-map", tmp_path)
+    recipe = arm_world_recipe(load_recipe("sumo_grid_default", ["env.cell_size=2"]), "sand-map",
+                              tmp_path)
+    assert recipe.env["map"] == str((tmp_path / "grid_sand.png").resolve())
+    coarse = load_map(recipe.env["map"], None, None)  # the raster keys reach the conversion
+    assert coarse.shape == scenario_sand_map("grid", cell_size=2).sand.shape
+    assert coarse.shape != scenario_sand_map("grid").sand.shape

@@ -31,6 +31,10 @@ gui_key               the env key that shows the world in the backend's own GUI 
                       (``sumo_gui``: sumo-gui); ``None``: it has none (watch rendered frames)
 map_picture           its whole world is one top-down picture of a fixed map (``frame(
                       whole_world=True)``), over which a run's ``drive.png`` draws the car's trace
+sand_map              ``"module:function"`` that makes the sand map of one of its worlds:
+                      ``function(world, env_kwargs)`` returns an object with ``save(path)`` and
+                      ``env_table(path)`` (the sand ``[env]`` table of the map saved there), for a
+                      study's ``world = "sand-map"`` arm (``None``: its worlds have none)
 ====================  ===========================================================================
 
 Adding a backend is one line in :data:`BACKENDS` (its name, Gymnasium id and the recipe a transfer
@@ -42,6 +46,9 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import functools
+import os
+from collections.abc import Callable
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
@@ -114,6 +121,12 @@ class Backend:
     def batch_world_class(self) -> type | None:
         """The env class's own native batch world (None: N scalar envs in turn)."""
         entry = vars(self.env_class).get("batch_world")
+        return None if entry is None else load_env_creator(entry)
+
+    @property
+    def sand_map(self) -> Callable[[str, dict[str, Any]], Any] | None:
+        """The env class's conversion of one of its worlds to a sand map (None: it has none)."""
+        entry = self.env_class.sand_map
         return None if entry is None else load_env_creator(entry)
 
     @property
@@ -220,6 +233,14 @@ def parse_env_table(table: dict[str, Any]) -> EnvSpec:
     backend.check_env_keys(table, "[env]")
     backend.check_env_keys({**table, **eval_kwargs}, "[env.eval]")
     return EnvSpec(backend.name, str(world), table, dict(eval_kwargs))
+
+
+def short_label(label: str) -> str:
+    """An env label with a file path shortened to the file's name (``sand:grid.png``)."""
+    backend, sep, world = label.partition(":")
+    if sep and ("/" in world or os.sep in world):
+        return f"{backend}:{Path(world).name}"
+    return label
 
 
 def env_spec_from_label(label: str, bare: str = "sand") -> EnvSpec:

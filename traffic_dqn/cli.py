@@ -132,7 +132,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
-    from traffic_dqn.training.compare import compare_runs
+    from traffic_dqn.studies.compare import compare_runs
 
     figure, table = compare_runs([Path(r) for r in args.runs], Path(args.output))
     print(f"figure: {figure}\nnumbers: {table}")
@@ -149,14 +149,10 @@ def cmd_app(args: argparse.Namespace) -> int:
 
 
 def cmd_transfer(args: argparse.Namespace) -> int:
+    from traffic_dqn.backends import short_label
+    from traffic_dqn.studies.recipes import transfer_recipe
+    from traffic_dqn.studies.transfer import evaluate_run, finetune, zero_shot
     from traffic_dqn.training.brain import brain_file, load_brain
-    from traffic_dqn.training.transfer import (
-        evaluate_run,
-        finetune,
-        short_label,
-        transfer_recipe,
-        zero_shot,
-    )
 
     path = brain_file(args.brain)
     brain = load_brain(path)
@@ -186,9 +182,9 @@ def cmd_transfer(args: argparse.Namespace) -> int:
 
 def cmd_sand_map(args: argparse.Namespace) -> int:
     from traffic_dqn.io import atomic_write_text
+    from traffic_dqn.studies.recipes import sand_map_recipe
     from traffic_dqn.sumo_env.sand_map import scenario_sand_map
     from traffic_dqn.training.recipe import to_toml
-    from traffic_dqn.training.transfer import sand_map_recipe
 
     scenario = args.scenario.removeprefix("sumo:")
     found = scenario_sand_map(scenario)
@@ -212,7 +208,8 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
+    from traffic_dqn.studies.statistics import format_table
+    from traffic_dqn.studies.sweep import load_study, run_line, sweep
 
     study = load_study(args.study, list(args.set or []))
     out = args.runs_dir / study.name

@@ -208,6 +208,7 @@ class DrivingEnv(gym.Env):
     batch_greedy_drive: ClassVar[bool] = False
     gui_key: ClassVar[str | None] = None
     map_picture: ClassVar[bool] = False
+    sand_map: ClassVar[str | None] = None
     seconds_per_tick: float
 
     driving: DrivingConfig

@@ -116,6 +116,7 @@ class SumoEnv(DrivingEnv):
     heading_choice = "heading_to"
     gui_key = "sumo_gui"
     map_picture = True  # the network's road raster
+    sand_map = "traffic_dqn.sumo_env.sand_map:world_sand_map"
 
     def __init__(
         self,

@@ -72,3 +72,13 @@ def scenario_sand_map(scenario: str | os.PathLike, **config: Any) -> ScenarioSan
         )
     finally:
         env.close()
+
+
+#: the recipe ``[env]`` keys that shape the road raster, and so the sand map
+RASTER_KEYS = ("cell_size", "margin_m")
+
+
+def world_sand_map(scenario: str, env_kwargs: dict[str, Any]) -> ScenarioSandMap:
+    """``SumoEnv``'s declared ``sand_map``: the sand map of ``scenario`` at the raster keys of a
+    recipe's ``[env]`` (:data:`RASTER_KEYS`; its other keys do not change the map)."""
+    return scenario_sand_map(scenario, **{k: env_kwargs[k] for k in RASTER_KEYS if k in env_kwargs})

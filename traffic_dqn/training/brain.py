@@ -70,7 +70,7 @@ _FIELD_TYPES = {
              "a tick count >= 0"),
     "recipe": (lambda v: isinstance(v, dict) and isinstance(v.get("env"), dict),
                "a recipe table with an [env] table"),
-    "env": (lambda v: isinstance(v, str), "an env label such as sand:task1"),
+    "env": (lambda v: isinstance(v, str), "an env label BACKEND:WORLD"),
     "origin": (lambda v: v is None or (isinstance(v, dict) and isinstance(v.get("env", ""), str)),
                "a table (its env a label) or None"),
     "loss": (lambda v: isinstance(v, dict), "a state dict"),

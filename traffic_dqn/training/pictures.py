@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from traffic_dqn.backends import EnvSpec, env_spec_from_label, parse_env_table
+from traffic_dqn.backends import BACKENDS, EnvSpec, env_spec_from_label, parse_env_table
 from traffic_dqn.training.brain import BrainError, brain_file, load, load_brain
 from traffic_dqn.training.evaluate import greedy_rollout
 
@@ -16,7 +16,7 @@ def brain_env_spec(brain: dict, env: str | None) -> EnvSpec:
         return env_spec_from_label(env)
     if "recipe" not in brain:
         raise BrainError("the brain does not record the env it trained in: pass "
-                         "--env BACKEND:WORLD, e.g. --env sand:task1")
+                         f"--env BACKEND:WORLD (backends: {', '.join(BACKENDS)})")
     return parse_env_table(brain["recipe"]["env"]).for_evaluation()
 
 

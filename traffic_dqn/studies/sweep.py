@@ -36,7 +36,7 @@ transfer study, ``train/studies/transfer.toml``)::
 A run of an arm with ``start_from`` or ``drive`` (a *dependent* run) starts once its parent run
 (the same recipe, grid point and seed) has finished, and gets the parent's brain from the
 driver (on Ray too); if the parent failed, so does it. Arms that drive a brain from another
-backend steer by the input it learnt from (:func:`~traffic_dqn.training.transfer.transfer_recipe`).
+backend steer by the input it learnt from (:func:`~traffic_dqn.studies.transfer.transfer_recipe`).
 
 A *group* is one recipe at one grid point; its members are the seeds (and arms). Each run writes its
 ordinary run folder ``runs/STUDY/RUN/`` plus ``result.json`` (the summary's row), and at the end
@@ -88,7 +88,6 @@ import json
 import re
 import shutil
 import signal
-import statistics
 import sys
 import tempfile
 import time
@@ -98,9 +97,23 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePath
 from typing import Any
 
+from traffic_dqn.backends import get_backend, parse_env_table, short_label
 from traffic_dqn.config import ConfigError, check_ranges, from_dict, ranged, read_toml
 from traffic_dqn.io import atomic_path, atomic_write_text
-from traffic_dqn.training.recipe import RECIPE_DIR
+from traffic_dqn.studies.recipes import (
+    SAND_WORLD_PREFIX,
+    SCENARIO_SAND_MAP,
+    arm_world_recipe,
+    transfer_recipe,
+)
+from traffic_dqn.studies.statistics import format_table
+from traffic_dqn.training.recipe import (
+    RECIPE_DIR,
+    apply_overrides,
+    load_recipe,
+    resolve_recipe_path,
+    to_toml,
+)
 
 STUDY_DIR = RECIPE_DIR / "studies"  # wherever the recipes are, their studies are beside
 RESULT_FILE = "result.json"
@@ -193,17 +206,16 @@ class Study:
         self._check_arms()
 
     def _check_arms(self) -> None:
-        from traffic_dqn.training.transfer import SCENARIO_SAND_MAP
-
         for name, arm in self.arms.items():
             where = f"study {self.name!r}: arms.{name}"
             if not re.fullmatch(r"[\w-]+", name):
                 raise ConfigError(f"{where}: an arm's name is part of its runs' folder names: "
                                   f"use letters, digits, _ and - only")
-            if arm.world not in ("", SCENARIO_SAND_MAP) and not arm.world.startswith("sand:"):
+            if (arm.world not in ("", SCENARIO_SAND_MAP)
+                    and not arm.world.startswith(SAND_WORLD_PREFIX)):
                 raise ConfigError(f"{where}.world = {arm.world!r}: give \"{SCENARIO_SAND_MAP}\" "
-                                  f"(the recipe's SUMO scenario as a sand map), \"sand:MAP\" or "
-                                  f"leave it out (the recipe's own world)")
+                                  f"(the recipe's world as a sand map), \"{SAND_WORLD_PREFIX}MAP\" "
+                                  f"or leave it out (the recipe's own world)")
             if arm.start_from and arm.drive:
                 raise ConfigError(f"{where}: give start_from (train on from a brain) or drive "
                                   f"(only drive it), not both")
@@ -259,8 +271,6 @@ def resolve_study_path(spec: str | Path) -> Path:
 
 
 def load_study(spec: str | Path, overrides: list[str] = ()) -> Study:
-    from traffic_dqn.training.recipe import apply_overrides
-
     path = resolve_study_path(spec)
     data = apply_overrides(read_toml(path, "study"), list(overrides))
     if isinstance(data.get("grid"), dict):  # optim.lr = [...] unquoted is a nested table
@@ -285,8 +295,6 @@ def _dotted(table: dict[str, Any], prefix: str = "") -> dict[str, Any]:
 
 
 def _value_text(value: Any) -> str:
-    from traffic_dqn.training.recipe import to_toml
-
     return to_toml({"v": value}).split("=", 1)[1].strip()
 
 
@@ -300,8 +308,6 @@ def _name_part(value: Any) -> str:
 def plan(study: Study) -> list[RunTask]:
     """Every run of the study, each recipe, grid point and arm checked as a recipe first; a
     dependent run comes after its parent."""
-    from traffic_dqn.training.recipe import load_recipe, resolve_recipe_path
-
     points = [dict(zip(study.grid, values, strict=True))
               for values in itertools.product(*study.grid.values())]
     tasks = []
@@ -374,10 +380,7 @@ def run_task(task: RunTask, parent_brain: bytes | None = None) -> dict[str, Any]
 def _recipe(task: RunTask, run_dir: Path, parent: Path | None):
     """The run's recipe: the study's with the arm's world; one that starts from or drives a
     brain from another backend steers by the input that brain learnt from."""
-    from traffic_dqn.backends import get_backend, parse_env_table
     from traffic_dqn.training.brain import load_brain
-    from traffic_dqn.training.recipe import load_recipe
-    from traffic_dqn.training.transfer import arm_world_recipe, transfer_recipe
 
     recipe = arm_world_recipe(load_recipe(task.recipe, list(task.overrides)), task.world,
                               run_dir)
@@ -394,7 +397,7 @@ def _scored(task: RunTask, brain: Path, recipe, fresh: bool = True) -> dict[str,
     process unless ``fresh`` is False (this process has run no simulation)."""
     if task.score is None:
         return {}
-    from traffic_dqn.training.transfer import evaluate_fresh, evaluate_run
+    from traffic_dqn.studies.transfer import evaluate_fresh, evaluate_run
 
     result = (evaluate_fresh if fresh else evaluate_run)(
         brain, recipe, ticks=task.score.ticks, episodes=task.score.episodes, seed=task.seed)
@@ -406,9 +409,6 @@ def _scored(task: RunTask, brain: Path, recipe, fresh: bool = True) -> dict[str,
 
 def _drive(task: RunTask, run_dir: Path, parent: Path | None) -> dict[str, Any]:
     """An arm that only drives: the parent's brain scored in this arm's env."""
-    from traffic_dqn.io import atomic_write_text
-    from traffic_dqn.training.recipe import to_toml
-
     if parent is None:
         raise ConfigError(f"{task.run_name} drives the brain of {task.parent}, which was not "
                           f"sent with it")
@@ -420,17 +420,14 @@ def _drive(task: RunTask, run_dir: Path, parent: Path | None) -> dict[str, Any]:
 
 
 def _env_label(recipe) -> str:
-    from traffic_dqn.backends import parse_env_table
-    from traffic_dqn.training.transfer import short_label
-
     return short_label(parse_env_table(recipe.env).label)
 
 
 def _train(task: RunTask, run_dir: Path, parent: Path | None = None) -> dict[str, Any]:
+    from traffic_dqn.studies.transfer import origin_of
     from traffic_dqn.training.brain import load_brain
     from traffic_dqn.training.pictures import write_drive_picture
     from traffic_dqn.training.trainer import Learner
-    from traffic_dqn.training.transfer import origin_of
 
     recipe = _recipe(task, run_dir, parent)
     criterion = task.criterion
@@ -722,72 +719,6 @@ SUMMARY_COLUMNS = ("group", "arm", "env", "recipe", "seed", "run", "status", "pa
                    "greedy_ticks", "error")
 
 
-def _median_of(values: list, runs: int, fmt: str) -> str:
-    done = [v for v in values if v is not None]
-    if not done:
-        return f"- (0/{runs})"
-    return f"{format(statistics.median(done), fmt)} ({len(done)}/{runs})"
-
-
-def table_rows(rows: list[dict[str, Any]], criterion: Criterion) -> list[dict[str, str]]:
-    """One line per group, the README's learning table: medians over its seeds with how many
-    runs got there, means of the final score and of the training speed."""
-    groups: dict[str, list[dict[str, Any]]] = {}
-    for row in rows:
-        groups.setdefault(row["group"], []).append(row)
-    lines = []
-    for group, members in groups.items():
-        ok = [r for r in members if r["status"] != "failed"]
-        n = len(members)
-        speed = [r["ticks"] / max(r["train_seconds"], 1e-9) for r in ok]
-        lines.append({
-            "group": group,
-            f"passes {criterion.passes_in_a_row} evaluations in a row at (runs)":
-                _median_of([r.get("passed_at") for r in ok], n, ",.0f"),
-            "training seconds to pass (runs)":
-                _median_of([r.get("train_seconds_to_pass") for r in ok], n, ",.1f"),
-            f"score first {criterion.score_mark} at (runs)":
-                _median_of([r.get("score_mark_at") for r in ok], n, ",.0f"),
-            "final score (mean)":
-                f"{statistics.mean(r['final_score'] for r in ok):+.3f}" if ok else "-",
-            "training ticks/s": f"{statistics.mean(speed):,.0f}" if ok else "-",
-            "total seconds": f"{sum(r.get('total_seconds') or 0 for r in members):,.0f}",
-            "failed": str(n - len(ok)),
-        })
-    return lines
-
-
-def format_table(rows: list[dict[str, Any]], study: Study, missing: list[str] = ()) -> str:
-    """The table as Markdown, with what its columns mean, the failed runs' errors and the runs
-    not run. A study with arms gets the arms' table
-    (:func:`~traffic_dqn.training.transfer.arms_table`)."""
-    text = [_learning_table(rows, study) if not study.arms else _arms_table(rows, study)]
-    text += [f"\nfailed: {r['run']}: {r['error']}" for r in rows if r["status"] == "failed"]
-    if missing:
-        text.append(f"\nmissing (not run: the sweep was stopped): {', '.join(missing)}; run "
-                    f"them with traffic-dqn sweep {study.name} --resume")
-    return "\n".join(text)
-
-
-def _arms_table(rows: list[dict[str, Any]], study: Study) -> str:
-    from traffic_dqn.training.transfer import arms_table
-
-    return arms_table(rows, study)
-
-
-def _learning_table(rows: list[dict[str, Any]], study: Study) -> str:
-    lines = table_rows(rows, study.criterion)
-    head = list(lines[0]) if lines else ["group"]
-    text = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 1)]
-    text += ["| " + " | ".join(line.values()) + " |" for line in lines]
-    text.append(
-        "\nTicks are summed over all cars; medians over seeds (runs that got there / runs). "
-        "Training seconds and ticks/s exclude evaluations; total seconds: the wall time of all "
-        "the group's runs, evaluations included. A score: the mean of the last 1,000 rewards, "
-        "counted once the window is full.")
-    return "\n".join(text)
-
-
 def run_line(row: dict[str, Any]) -> str:
     """One finished run in a line, as the sweep reports it when it comes in."""
     if row["status"] == "failed":
@@ -823,7 +754,7 @@ def write_summary(rows: list[dict[str, Any]], out: Path, study: Study,
 def write_figures(tasks: list[RunTask], rows: dict[str, dict[str, Any]], out: Path) -> list[Path]:
     """One ``compare`` figure per recipe: its grid points' (and arms') curves, each a band over
     seeds; arms that only drive have no curve."""
-    from traffic_dqn.training.compare import compare_runs
+    from traffic_dqn.studies.compare import compare_runs
 
     figures = []
     for recipe in dict.fromkeys(t.recipe for t in tasks):

@@ -17,12 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from traffic_dqn.backends import parse_env_table
+from traffic_dqn.backends import parse_env_table, short_label
 from traffic_dqn.config import ConfigError
 from traffic_dqn.io import atomic_path, atomic_write_text
 from traffic_dqn.training.metrics import read_csv
 from traffic_dqn.training.trainer import recipe_of_run
-from traffic_dqn.training.transfer import short_label
 
 X_AXES = (("tick", "tick (all cars)"), ("time/sim_seconds", "simulated seconds per car"))
 GRID_POINTS = 200
