@@ -112,6 +112,40 @@ def test_sigterm_saves_and_exits_like_ctrl_c(tmp_path, capsys):
     assert (run / "drive.png").is_file()
 
 
+IN_PROCESS_RUN = {
+    "cli": "from traffic_dqn.cli import main\n"
+           "main(['train', 'task1_faithful', '--runs-dir', {runs!r}, '--name', 'r',\n"
+           "      '--set', 'logger.progress=false', '--set', 'total_ticks=10000000',\n"
+           "      '--set', 'logger.save_every=50'])\n",
+    "train": "from traffic_dqn.training.recipe import load_recipe\n"
+             "from traffic_dqn.training.trainer import train\n"
+             "train(load_recipe('task1_faithful', ['logger.progress=false',\n"
+             "      'total_ticks=10000000', 'logger.save_every=50']), {runs!r} + '/r')\n",
+}
+
+
+@pytest.mark.parametrize("way", ["cli", pytest.param("train", marks=pytest.mark.slow)])
+def test_a_sigterm_ends_a_test_suite_whose_test_is_training(tmp_path, way):
+    """A process that runs training in-process (a test suite, a notebook) is stopped by SIGTERM
+    as it would be without us: the run saves, then the signal reaches the process's own handler
+    (here pytest's: none, so it ends), and no handler of ours is left behind."""
+    runs = tmp_path / "runs"
+    test_file = tmp_path / "test_long_training.py"
+    test_file.write_text("def test_trains_for_ever():\n"
+                         + "".join(f"    {line}\n" for line in
+                                   IN_PROCESS_RUN[way].format(runs=str(runs)).splitlines())
+                         + "    raise AssertionError('the SIGTERM did not end the suite')\n")
+    proc = subprocess.Popen([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
+                             str(test_file)], cwd=tmp_path, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=ENV)
+    STARTED.append(proc)
+    wait_for(lambda: (runs / "r" / "brain.pt").exists(), proc)
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=240)
+    assert proc.returncode == -signal.SIGTERM, (out, err)
+    assert load_brain(runs / "r" / "brain.pt")["tick"] > 0
+
+
 def test_ctrl_c_while_torch_imports_is_one_line_and_no_folder(tmp_path):
     proc = start_training(tmp_path / "runs", "--set", "total_ticks=100")
     maps = Path(f"/proc/{proc.pid}/maps")

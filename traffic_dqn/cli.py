@@ -338,7 +338,9 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, *, exiting: bool = False) -> int:
+    """Run one command; its exit status. ``exiting``: the process ends when this returns (the
+    ``traffic-dqn`` program), so a stop signal's handling need not hand the signal back."""
     stop = install_stop_signals()  # first: a Ctrl-C while torch imports is one line too
     try:
         args = build_parser().parse_args(argv)
@@ -353,7 +355,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"traffic-dqn {args.command}: error: {os_error_message(err)}", file=sys.stderr)
             return 2
     finally:
-        uninstall_stop_signals()
+        uninstall_stop_signals(exiting=exiting)
 
 
 def _interrupted(command: str, signum: signal.Signals) -> int:
@@ -363,5 +365,10 @@ def _interrupted(command: str, signum: signal.Signals) -> int:
     return 128 + signum
 
 
+def entry() -> None:
+    """The ``traffic-dqn`` program."""
+    sys.exit(main(exiting=True))
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

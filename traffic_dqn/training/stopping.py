@@ -79,17 +79,27 @@ def install_stop_signals() -> StopSignals:
     return _installed
 
 
-def uninstall_stop_signals() -> None:
-    """Put the previous handlers back; after a signal asked to stop, ignore both instead: the
-    process is on its way out, and a second Ctrl-C must not end it with a traceback."""
+def uninstall_stop_signals(exiting: bool = False) -> signal.Signals | None:
+    """Put the previous handlers back; returns the signal that asked to stop (None: none did).
+
+    After such a signal, ``exiting`` (the command-line program, about to exit) ignores both
+    signals instead: the process is on its way out, and a second Ctrl-C must not end it with a
+    traceback. A process that goes on (a test suite or a notebook that called the CLI's
+    ``main``) gets its own handlers back and then the signal itself, once the run has saved: the
+    stop was meant for it too (a SIGTERM ends a test suite, whatever test it was running)."""
     global _installed
-    if _installed is not None:
-        stopping = _installed.raised is not None or _installed.requested is not None
-        _installed.uninstall()
-        if stopping:
+    if _installed is None:
+        return None
+    stopping = _installed.raised or _installed.requested
+    _installed.uninstall()
+    _installed = None
+    if stopping is not None:
+        if exiting:
             for signum in STOP_SIGNALS:
                 signal.signal(signum, signal.SIG_IGN)
-        _installed = None
+        else:
+            signal.raise_signal(stopping)
+    return stopping
 
 
 @contextlib.contextmanager
@@ -115,6 +125,8 @@ def stop_between_steps() -> Iterator[StopSignals]:
         yield stop
     finally:
         stop.uninstall()
+    if stop.requested is not None:  # the run has saved: now the caller's own handler has it
+        signal.raise_signal(stop.requested)
 
 
 @contextlib.contextmanager
