@@ -9,12 +9,8 @@ them step by step.
 
 Same inputs as Sand-v0: ``SandBatch(n_cars, map, **config)`` takes exactly Sand-v0's keywords
 (checked by Sand-v0 itself, with the same errors), and car ``i`` reset with ``seed`` is Sand-v0
-reset with ``seed + i``. ``step`` returns arrays (one row per car) and never resets a car by itself:
-a finished car keeps its state until ``reset(mask=...)``.
-
-``info`` per step, one ``(N,)`` array per key of :data:`traffic_dqn.driving.INFO_KEYS`, except
-``reward_term`` (int64 index into :data:`~traffic_dqn.driving.REWARD_TERMS`, -1 at reset) and
-``rewards`` (term -> float32 ``(N,)``), plus ``collision`` (always False on sand).
+reset with ``seed + i``. Its arrays, ``info`` and resets are the batch-world contract's
+(:mod:`traffic_dqn.batch_world`: no autoreset, ``collision`` always False on sand).
 
 Why numba, and why it stays exact: the same rules as numpy array operations (the first version of
 this module) ran at 0.45 of a bare float32 numpy loop at 4,096 cars, because exactness needs
@@ -43,20 +39,20 @@ import dataclasses
 import math
 from typing import Any
 
-import gymnasium as gym
 import numba
 import numpy as np
 from gymnasium.utils import seeding
 
+from traffic_dqn.batch_world import INFO_DTYPES, BatchWorld
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS
+from traffic_dqn.driving import REWARD_TERMS
 from traffic_dqn.sand_env.env import RANDOM_MAP, SandEnv
 from traffic_dqn.sand_env.random_maps import random_map
 from traffic_dqn.sand_env.road_distance import road_tables
 
 #: per-car ``info`` arrays the kernels write, beside the car state (x, y, heading, tick, ...)
-_INFO_DTYPES = {"distance": np.float64, "on_obstacle": bool, "at_border": bool,
-                "goal_reached": bool, "goal_x": np.float64, "goal_y": np.float64}
+_INFO_DTYPES = {key: INFO_DTYPES[key] for key in ("distance", "on_obstacle", "at_border",
+                                                  "goal_reached", "goal_x", "goal_y")}
 
 
 class _MapTables:
@@ -383,27 +379,24 @@ class GreedyDrive:
     trace: np.ndarray | None = dataclasses.field(default=None, repr=False)  # (cars, ticks + 1, 2)
 
 
-class SandBatch:
-    """``n_cars`` Sand-v0 cars on one map (or on generated maps), stepped in one compiled loop.
+class SandBatch(BatchWorld):
+    """``n_cars`` Sand-v0 cars on one map (or on generated maps), stepped in one compiled loop:
+    a batch world (:mod:`traffic_dqn.batch_world`)."""
 
-    See the module docstring for the contract; ``reset`` and ``step`` return arrays with one row
-    per car, and ``info`` one array per key.
-    """
-
-    seconds_per_tick = 1 / 60  # the original's clock
+    seconds_per_tick = SandEnv.seconds_per_tick
+    reward_terms = SandEnv.reward_terms
 
     def __init__(self, n_cars: int, map: Any = "task1", **config: Any) -> None:  # noqa: A002
-        if isinstance(n_cars, bool) or not isinstance(n_cars, int | np.integer) or n_cars < 1:
-            raise ConfigError(f"SandBatch: n_cars must be a whole number >= 1, got {n_cars!r}")
+        n_cars = self.checked_n_cars(n_cars)
         if config.get("render_mode") is not None:
             raise ConfigError("SandBatch does not render: drop render_mode, or render one "
                               "traffic_dqn/Sand-v0 env with the same keys")
         config.pop("render_mode", None)
         # Sand-v0 itself reads the map and checks every key, so the errors are its own.
         template = SandEnv(map=map, **config)
-        self.n_cars = n = int(n_cars)
-        self.observation_space = gym.spaces.Box(-1.0, 1.0, shape=(5,), dtype=np.float32)
-        self.action_space = gym.spaces.Discrete(3)
+        self.n_cars = n = n_cars
+        self.observation_space = template.observation_space
+        self.action_space = template.action_space
         self.driving, self.sand_config = d, cfg = template.driving, template.sand_config
         self.width, self.height = w, h = template.world_width, template.world_height
         self.map_goals = template.map_goals
@@ -467,19 +460,7 @@ class SandBatch:
             self._fill_map(index, random_map(index, self.width, self.height))
 
     # --- reset -------------------------------------------------------------------------------
-    def reset(self, seed: int | None = None, mask: np.ndarray | None = None):
-        """Reset the cars in ``mask`` (all if None); car i with ``seed + i`` when seed is given.
-
-        Returns ``(obs (N, 5) float32, info)`` holding every car's current values.
-        """
-        if mask is None:
-            cars = np.arange(self.n_cars)
-        else:
-            mask = np.asarray(mask)
-            if mask.shape != (self.n_cars,) or mask.dtype != bool:
-                raise ValueError(f"mask must be a bool array of shape ({self.n_cars},), "
-                                 f"got {mask.dtype} {mask.shape}")
-            cars = np.flatnonzero(mask)
+    def _reset(self, seed: int | None, cars: np.ndarray):
         cfg = self.sand_config
         draws = self.random_maps or cfg.random_goals or cfg.random_start
         for i in cars.tolist():
@@ -541,15 +522,7 @@ class SandBatch:
         self.x[i], self.y[i], self.heading[i] = pose
 
     # --- step --------------------------------------------------------------------------------
-    def step(self, actions: np.ndarray):
-        """One tick for every car; returns ``(obs, reward, terminated, truncated, info)``."""
-        actions = np.asarray(actions)
-        if actions.shape != (self.n_cars,) or actions.dtype.kind not in "iu":
-            raise ValueError(f"actions must be an integer array of shape ({self.n_cars},), "
-                             f"got {actions.dtype} {actions.shape}")
-        if actions.min() < 0 or actions.max() > 2:
-            raise ValueError("actions must be 0 (straight), 1 (left) or 2 (right), got "
-                             f"values from {actions.min()} to {actions.max()}")
+    def _step(self, actions: np.ndarray):
         n = self.n_cars
         # fresh arrays each tick (the kernel fills every row), returned without copies
         self._obs, self._term = np.empty((n, 5), dtype=np.float32), np.empty(n, dtype=np.int64)
@@ -611,10 +584,7 @@ class SandBatch:
         info["x"], info["y"] = self.x.copy(), self.y.copy()
         info["heading"], info["tick"] = self.heading.copy(), self.tick.copy()
         info["collision"] = np.zeros(self.n_cars, dtype=bool)
-        return {key: info[key] for key in (*INFO_KEYS, "collision")}
-
-    def close(self) -> None:
-        """Nothing to release (no renderer, no files); here for the batch-world contract."""
+        return {key: info[key] for key in INFO_DTYPES}
 
 
 __all__ = ["GreedyDrive", "SandBatch", "pack_network"]

@@ -30,11 +30,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import REWARD_TERMS
 from traffic_dqn.sand_env.batch import SandBatch
-
-#: reward_term as Sand-v0 names it, by SandBatch's index (-1, at reset, is the last: "")
-_TERM_NAMES = np.array([*REWARD_TERMS, ""], dtype=object)
 
 
 class SandVectorEnv(VectorEnv):
@@ -56,11 +52,13 @@ class SandVectorEnv(VectorEnv):
         self.single_action_space = self.world.action_space
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
-        d = self.world.driving
+        terms = self.world.reward_terms
+        # reward_term as Sand-v0 names it, by the world's index (-1, at reset, is the last: "")
+        self._term_names = np.array([*terms, ""], dtype=object)
         # float64 rewards, as Sand-v0 returns Python floats (0.1, not float32(0.1))
-        self._term_rewards = np.array(
-            [getattr(d, f"reward_{term}") for term in REWARD_TERMS] + [0.0], dtype=np.float64
-        )
+        d = self.world.driving
+        self._term_rewards = np.array([getattr(d, f"reward_{term}") for term in terms] + [0.0],
+                                      dtype=np.float64)
         self._finished = np.zeros(self.num_envs, dtype=bool)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -75,9 +73,9 @@ class SandVectorEnv(VectorEnv):
             raise ValueError(f"seed must be an int (env i gets seed + i) or None, got {seed!r}")
         if mask is not None:
             mask = np.asarray(mask)
-            if mask.dtype != bool or mask.shape != (self.num_envs,) or not mask.any():
-                raise ValueError(f"options['reset_mask'] must be a bool array of shape "
-                                 f"({self.num_envs},) with at least one True value")
+            if not len(self.world.cars(mask, "options['reset_mask']")):
+                raise ValueError("options['reset_mask'] resets no env: give at least one True "
+                                 "value")
         obs, info = self.world.reset(seed=seed, mask=mask)
         if mask is None:
             self._finished[:] = False
@@ -125,13 +123,13 @@ class SandVectorEnv(VectorEnv):
         def masked(values: np.ndarray) -> np.ndarray:
             return values if everyone else np.where(rows, values, np.zeros((), values.dtype))
 
-        names = _TERM_NAMES[term]
+        names = self._term_names[term]
         gym_info: dict[str, Any] = {
             "reward_term": names if everyone else np.where(rows, names, None),
             "_reward_term": rows.copy(),
         }
         rewards: dict[str, Any] = {}
-        for k, name in enumerate(REWARD_TERMS):
+        for k, name in enumerate(self.world.reward_terms):
             rewards[name] = masked(np.where(term == k, self._term_rewards[k], 0.0))
             rewards[f"_{name}"] = rows.copy()
         gym_info.update(rewards=rewards, _rewards=rows.copy())

@@ -19,14 +19,10 @@ Keyword arguments: ``n_cars`` (1 to :data:`MAX_EGOS`), ``scenario`` and every ``
 (:class:`~traffic_dqn.sumo_env.scenario.SumoConfig` and
 :class:`~traffic_dqn.driving.DrivingConfig`), validated by the same code with the same errors.
 
-Spaces, reward terms, ``info`` and termination are ``Sumo-v0``'s, one row per ego: observation
-float32 ``(N, 5)``, reward float32 ``(N,)``, ``terminated`` / ``truncated`` bool ``(N,)``;
-``info`` holds every key of ``traffic_dqn.driving.INFO_KEYS`` as an ``(N,)`` array
-(``reward_term`` as the int64 index into ``SumoBatch.reward_terms``, -1 at reset; ``rewards`` as
-a dict of term -> float32 ``(N,)``) plus ``collision`` (bool), ``collisions`` (int64) and
-``speed`` (m/s).
-No auto-reset: a finished ego keeps its state (and keeps driving, as SUMO's traffic does)
-until ``reset(mask=...)``.
+Spaces, reward terms, ``info`` and termination are ``Sumo-v0``'s, one row per ego, as the
+batch-world contract has them (:mod:`traffic_dqn.batch_world`), and ``info`` adds ``collisions``
+(int64) and ``speed`` (m/s, float64). No autoreset: a finished ego keeps its state (and keeps
+driving, as SUMO's traffic does) until ``reset(mask=...)``.
 
 Starts and goals, per ego
     Every ego shuttles between the scenario's goals A and B, first to A. With one ego it starts
@@ -61,6 +57,7 @@ from typing import Any
 
 import numpy as np
 
+from traffic_dqn.batch_world import CAR_INFO_KEYS, INFO_DTYPES, BatchWorld
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH
 from traffic_dqn.sumo_env.env import CarSensors, SumoEnv
@@ -71,13 +68,9 @@ from traffic_dqn.sumo_env.simulation import Simulation
 MAX_EGOS = 64
 #: draws of a random start before an ego is declared unplaceable among the others
 START_DRAWS = 200
-#: info keys beyond INFO_KEYS, as SumoEnv reports them, and their array types
-SUMO_INFO = {"collision": bool, "collisions": np.int64, "speed": np.float64}
-INFO_DTYPES = {
-    "distance": np.float64, "on_obstacle": bool, "at_border": bool, "goal_reached": bool,
-    "goals_reached": np.int64, "goal_x": np.float64, "goal_y": np.float64, "x": np.float64,
-    "y": np.float64, "heading": np.float64, "tick": np.int64, **SUMO_INFO,
-}
+#: the info arrays of each ego's value as SumoEnv reports it: the contract's and SUMO's own
+EGO_INFO_DTYPES = {**{key: INFO_DTYPES[key] for key in CAR_INFO_KEYS},
+                   "collisions": np.int64, "speed": np.float64}
 
 
 class SumoEgo(SumoEnv):
@@ -124,21 +117,19 @@ def footprints_touch(a: tuple[float, float, float], b: tuple[float, float, float
                             (b[0], b[1], math.radians(b[2]), *half))
 
 
-class SumoBatch:
+class SumoBatch(BatchWorld):
     """K egos in one SUMO simulation, as a batch world (see the module docstring)."""
 
     reward_terms = SumoEnv.reward_terms
 
     def __init__(self, n_cars: int, scenario: str = "grid", **config: Any) -> None:
-        if isinstance(n_cars, bool) or not isinstance(n_cars, int | np.integer) \
-                or not 1 <= n_cars <= MAX_EGOS:
-            raise ConfigError(f"n_cars must be a whole number from 1 to {MAX_EGOS}, "
-                              f"got {n_cars!r}")
+        n_cars = self.checked_n_cars(n_cars, MAX_EGOS)
         if "render_mode" in config:
             raise ConfigError("SumoBatch draws no frames; render one car with "
                               "gymnasium.make('traffic_dqn/Sumo-v0', render_mode=...)")
-        self.n_cars = n_cars = int(n_cars)
-        ids = tuple(f"ego{i}" for i in range(n_cars))
+        self.n_cars = n_cars
+        #: the egos' SUMO vehicle ids (as sumo-gui shows them), ego i's at index i
+        self.ego_ids = ids = tuple(f"ego{i}" for i in range(n_cars))
         first = SumoEgo(ids[0], ids, None, scenario, **config)
         self.egos = [first]
         try:
@@ -165,7 +156,7 @@ class SumoBatch:
         self._reward = np.zeros(n_cars, dtype=np.float32)
         self._terminated = np.zeros(n_cars, dtype=bool)
         self._truncated = np.zeros(n_cars, dtype=bool)
-        self._info = {key: np.zeros(n_cars, dtype=dtype) for key, dtype in INFO_DTYPES.items()}
+        self._info = {key: np.zeros(n_cars, dtype=dtype) for key, dtype in EGO_INFO_DTYPES.items()}
         self._info["reward_term"] = np.full(n_cars, -1, dtype=np.int64)
         self._rewards = {term: np.zeros(n_cars, dtype=np.float32) for term in self.reward_terms}
         self._term_index = {term: i for i, term in enumerate(self.reward_terms)} | {"": -1}
@@ -187,15 +178,16 @@ class SumoBatch:
             )
 
     # --- the batch-world contract ------------------------------------------------------------
-    def reset(self, seed: int | None = None, mask: np.ndarray | None = None
-              ) -> tuple[np.ndarray, dict[str, Any]]:
-        chosen = self._chosen(mask)
+    def _reset(self, seed: int | None, cars: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
+        chosen = cars.tolist()
         every = len(chosen) == self.n_cars
         if not every and not (self._started and self.sim.running):
             raise ValueError(
                 "reset(mask=...) of some egos needs the egos in step with a running "
                 "simulation: reset every ego first (mask=None), also after a SumoError"
             )
+        if not chosen:
+            return self._obs.copy(), self._info_copy()
         with self._failing():
             staying = set(range(self.n_cars)) - set(chosen)
             placed = [(e.car.x, e.car.y, e.car.heading) for i, e in enumerate(self.egos)
@@ -215,14 +207,13 @@ class SumoBatch:
                                   (self.egos[i]._finish_reset() for i in chosen)])
         return self._obs.copy(), self._info_copy()
 
-    def step(self, actions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                     dict[str, Any]]:
+    def _step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                                  dict[str, Any]]:
         if not self._started:
             raise ValueError("step() before reset(), or after a SumoError: reset every ego "
                              "first (mask=None)")
-        actions = self._actions(actions)
         with self._failing():
-            for ego, action in zip(self.egos, actions, strict=True):
+            for ego, action in zip(self.egos, actions.tolist(), strict=True):
                 ego._move(action)
             tick = self.egos[0].car.tick
             self.sim.place_all([ego.sumo_pose() for ego in self.egos], tick)
@@ -247,25 +238,6 @@ class SumoBatch:
             self._started = False
             raise
 
-    def _chosen(self, mask) -> list[int]:
-        if mask is None:
-            return list(range(self.n_cars))
-        mask = np.asarray(mask)
-        if mask.shape != (self.n_cars,) or mask.dtype != bool:
-            raise ValueError(f"mask must be a bool array of shape ({self.n_cars},), "
-                             f"got {mask.dtype} {mask.shape}")
-        return np.flatnonzero(mask).tolist()
-
-    def _actions(self, actions) -> list[int]:
-        actions = np.asarray(actions)
-        if actions.shape != (self.n_cars,) or not np.issubdtype(actions.dtype, np.integer):
-            raise ValueError(f"actions must be an int array of shape ({self.n_cars},), "
-                             f"got {actions.dtype} {actions.shape}")
-        if ((actions < 0) | (actions > 2)).any():
-            raise ValueError("actions must be 0 (straight), 1 (left) or 2 (right), got "
-                             f"{sorted(set(actions.tolist()) - {0, 1, 2})}")
-        return actions.tolist()
-
     def _record(self, chosen: list[int] | slice, results: list[tuple]) -> None:
         """Write each chosen ego's (obs, reward, terminated, truncated, info) into the arrays
         (``slice(None)``: every ego)."""
@@ -276,7 +248,7 @@ class SumoBatch:
         self._reward[chosen] = reward
         self._terminated[chosen] = terminated
         self._truncated[chosen] = truncated
-        for key in INFO_DTYPES:
+        for key in EGO_INFO_DTYPES:
             self._info[key][chosen] = [info[key] for info in infos]
         self._info["reward_term"][chosen] = [self._term_index[info["reward_term"]]
                                              for info in infos]

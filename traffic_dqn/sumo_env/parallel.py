@@ -38,7 +38,7 @@ class SumoParallelEnv(ParallelEnv):
 
     def __init__(self, n_cars: int = 2, scenario: str = "grid", **config: Any) -> None:
         self.batch = SumoBatch(n_cars, scenario, **config)
-        self.possible_agents = list(self.batch.sim.ego_ids)
+        self.possible_agents = list(self.batch.ego_ids)
         self.agents: list[str] = []
         self.render_mode = None
         self._index = {agent: i for i, agent in enumerate(self.possible_agents)}
@@ -53,7 +53,7 @@ class SumoParallelEnv(ParallelEnv):
         obs, info = self.batch.reset(seed=seed)
         self.agents = list(self.possible_agents)
         return ({agent: obs[i] for i, agent in enumerate(self.agents)},
-                {agent: _agent_info(info, i) for i, agent in enumerate(self.agents)})
+                {agent: self._agent_info(info, i) for i, agent in enumerate(self.agents)})
 
     def step(self, actions: dict[str, int]):
         missing = [agent for agent in self.agents if agent not in actions]
@@ -73,7 +73,7 @@ class SumoParallelEnv(ParallelEnv):
             {agent: float(reward[i]) for agent, i in live},
             {agent: bool(terminated[i]) for agent, i in live},
             {agent: bool(truncated[i]) for agent, i in live},
-            {agent: _agent_info(info, i) for agent, i in live},
+            {agent: self._agent_info(info, i) for agent, i in live},
         )
         self.agents = [agent for agent, i in live if not (terminated[i] or truncated[i])]
         return result
@@ -81,11 +81,12 @@ class SumoParallelEnv(ParallelEnv):
     def close(self) -> None:
         self.batch.close()
 
+    def _agent_info(self, info: dict[str, Any], i: int) -> dict[str, Any]:
+        """Ego i's row of the batch's info, as ``Sumo-v0`` reports it (plain Python values)."""
+        row = {key: value[i].item() for key, value in info.items() if key != "rewards"}
+        term = row["reward_term"]
+        row["reward_term"] = self.batch.reward_terms[term] if term >= 0 else ""
+        row["rewards"] = {term: float(values[i]) for term, values in info["rewards"].items()}
+        return row
 
-def _agent_info(info: dict[str, Any], i: int) -> dict[str, Any]:
-    """Ego i's row of the batch's info, as ``Sumo-v0`` reports it (plain Python values)."""
-    row = {key: value[i].item() for key, value in info.items() if key != "rewards"}
-    term = row["reward_term"]
-    row["reward_term"] = SumoBatch.reward_terms[term] if term >= 0 else ""
-    row["rewards"] = {term: float(values[i]) for term, values in info["rewards"].items()}
-    return row
+

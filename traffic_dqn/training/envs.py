@@ -22,108 +22,34 @@ sim_seconds      float  simulated seconds this tick lasted for this backend
 from __future__ import annotations
 
 import dataclasses
-import operator
-from typing import Any
 
-import numpy as np
 import torch
 from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
 from traffic_dqn.backends import EnvSpec
+from traffic_dqn.batch_world import BatchWorld, GymBatch
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import INFO_KEYS
 
 
-class GymBatch:
-    """The batch world of any backend: ``n_cars`` scalar Gymnasium envs stepped in turn.
-
-    It follows the batch-world contract that :class:`DrivingBatchEnv` wraps (and that
-    ``traffic_dqn.sand_env.batch.SandBatch`` follows with array operations): one car's spaces,
-    ``reset(seed, mask)`` and ``step(actions)`` on arrays of all cars, no auto-reset, and every key
-    of :data:`traffic_dqn.driving.INFO_KEYS` as an ``(n_cars,)`` array (``reward_term`` as an index
-    into the backend's ``reward_terms``, -1 at reset; ``rewards`` as term -> array) plus
-    ``collision``.
-    """
-
-    def __init__(self, spec: EnvSpec, n_cars: int) -> None:
-        backend = spec.declared
-        if backend.one_per_process and n_cars > 1:
-            raise ConfigError(
-                f"backend {spec.backend!r} runs one simulation per process: set "
-                f"collector.envs = 1 and collector.workers = {n_cars} instead"
-            )
-        self.n_cars = n_cars
-        self.envs = [spec.make_gym() for _ in range(n_cars)]
-        self.observation_space = self.envs[0].observation_space
-        self.action_space = self.envs[0].action_space
-        self.seconds_per_tick = float(self.envs[0].unwrapped.seconds_per_tick)
-        self.reward_terms = backend.reward_terms
-        self._term_index = {name: i for i, name in enumerate(backend.reward_terms)}
-        self._term_row = operator.itemgetter(*backend.reward_terms)
-        self._reports_collisions = backend.reports_collisions
-        self._obs = np.zeros((n_cars, *self.observation_space.shape), dtype=np.float32)
-        self._infos: list[dict[str, Any]] = [{} for _ in range(n_cars)]
-
-    def reset(
-        self, seed: int | None = None, mask: np.ndarray | None = None
-    ) -> tuple[np.ndarray, dict[str, Any]]:
-        """Reset the cars in ``mask`` (all if None); car i is seeded with ``seed + i``."""
-        for i, env in enumerate(self.envs):
-            if mask is not None and not mask[i]:
-                continue
-            self._obs[i], self._infos[i] = env.reset(seed=None if seed is None else seed + i)
-        return self._obs.copy(), self._stack_infos()
-
-    def step(
-        self, actions: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
-        n = self.n_cars
-        rewards = np.empty(n, dtype=np.float32)
-        terminated = np.empty(n, dtype=bool)
-        truncated = np.empty(n, dtype=bool)
-        for i, (env, action) in enumerate(zip(self.envs, actions.tolist(), strict=True)):
-            self._obs[i], rewards[i], terminated[i], truncated[i], self._infos[i] = \
-                env.step(action)
-        return self._obs.copy(), rewards, terminated, truncated, self._stack_infos()
-
-    def _stack_infos(self) -> dict[str, Any]:
-        # itemgetter and zip(*rows) keep the per-car work in C: 1,024 cars' infos cost ~1 ms
-        infos = self._infos
-        terms, *others = zip(*map(_INFO_ROW, infos), strict=True)
-        columns: dict[str, Any] = dict(zip(_OTHER_KEYS, map(np.array, others), strict=True))
-        columns["reward_term"] = np.fromiter((self._term_index.get(t, -1) for t in terms),
-                                             np.int64, len(infos))
-        per_term = zip(*(self._term_row(info["rewards"]) for info in infos), strict=True)
-        columns["rewards"] = {term: np.array(values, dtype=np.float32)
-                              for term, values in zip(self.reward_terms, per_term, strict=True)}
-        columns["collision"] = (np.array([info["collision"] for info in infos], dtype=bool)
-                                if self._reports_collisions else np.zeros(len(infos), bool))
-        return columns
-
-    def close(self) -> None:
-        for env in self.envs:
-            env.close()
-        self.envs = []
-
-
-#: the info keys GymBatch stacks as they are; _INFO_ROW reads reward_term, then these
-_OTHER_KEYS = tuple(k for k in INFO_KEYS if k not in ("reward_term", "rewards"))
-_INFO_ROW = operator.itemgetter("reward_term", *_OTHER_KEYS)
-
-
-def make_batch_world(spec: EnvSpec, n_cars: int):
+def make_batch_world(spec: EnvSpec, n_cars: int) -> BatchWorld:
     """The batch world for ``n_cars`` cars of ``spec``'s backend: the one place that picks it.
 
     The backend's native batch world (``batch_world``) for more than one car; one car drives a
     scalar env, which steps a single car faster (sand: about 150,000 steps/s against 41,000) and
     is the env the app edits.
     """
-    native = spec.declared.batch_world_class
+    backend = spec.declared
+    native = backend.batch_world_class
     if native is not None and n_cars > 1:
-        return native(n_cars, **{spec.declared.world_key: spec.world}, **spec.kwargs)
-    return GymBatch(spec, n_cars)
+        return native(n_cars, **{backend.world_key: spec.world}, **spec.kwargs)
+    if backend.one_per_process and n_cars > 1:
+        raise ConfigError(
+            f"backend {spec.backend!r} runs one simulation per process: set "
+            f"collector.envs = 1 and collector.workers = {n_cars} instead"
+        )
+    return GymBatch(spec.make_gym, n_cars)
 
 
 class DrivingBatchEnv(EnvBase):
@@ -151,8 +77,7 @@ class DrivingBatchEnv(EnvBase):
                 shape=(n_envs, *obs_space.shape),
                 dtype=torch.float32,
             ),
-            reward_term=Categorical(len(spec.declared.reward_terms), shape=shape,
-                                    dtype=torch.int64),
+            reward_term=Categorical(len(world.reward_terms), shape=shape, dtype=torch.int64),
             goal_reached=Categorical(2, shape=shape, dtype=torch.bool),
             collision=Categorical(2, shape=shape, dtype=torch.bool),
             sim_seconds=Unbounded(shape=shape, dtype=torch.float32),
