@@ -11,8 +11,8 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.vector import AutoresetMode
-from test_contract import table  # the reST table reader that holds the scalar envs' tables
 
+from tests.test_contract import table  # the reST table reader of the scalar envs' tables
 from traffic_dqn import batch_world
 from traffic_dqn.batch_world import INFO_DTYPES, BatchWorld, GymBatch
 from traffic_dqn.config import ConfigError
