@@ -7,10 +7,8 @@ Coordinates
     the top down, so reading and writing a PNG flips ``y``.
 
 Painting
-    The original stamped a 20 x 20 square of sand centred on the pointer once per mouse event, so
-    a fast stroke left gaps and a stroke within 10 cells of the left or bottom border stamped
-    nothing (a negative slice start). :func:`stamp_stroke` stamps at every cell along the whole
-    polyline and clips the brush at the borders instead.
+    With the original's 20-cell brush, stamped along every stroke without gaps (:mod:`.painting`,
+    whose :data:`BRUSH`, :func:`stamp` and :func:`stamp_stroke` this module names too).
 
 Map sources accepted by :func:`load_map`
     * a built-in name, one of :data:`BUILTIN_MAPS`: ``task1`` (empty), ``task2`` (S-shaped
@@ -49,7 +47,6 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -58,6 +55,9 @@ from PIL import Image
 from traffic_dqn.config import read_toml
 from traffic_dqn.errors import TrafficDqnError
 from traffic_dqn.io import atomic_path
+from traffic_dqn.sand_env.painting import BRUSH, DEFAULT_HEIGHT, DEFAULT_WIDTH, stamp, stamp_stroke
+from traffic_dqn.sand_env.random_maps import PREFIX as RANDOM_PREFIX
+from traffic_dqn.sand_env.random_maps import random_map
 
 __all__ = [
     "BRUSH",
@@ -76,11 +76,6 @@ class MapError(TrafficDqnError, ValueError):
 
 
 BUILTIN_MAPS: tuple[str, ...] = ("task1", "task2", "task3", "complex")
-BRUSH = 20
-"""Side of the square sand brush in cells, as in the original."""
-
-DEFAULT_WIDTH = 800
-DEFAULT_HEIGHT = 600
 BUILTIN_DIR = Path(__file__).parent / "maps"
 
 ROAD_MAX_CHANNEL = 64
@@ -93,50 +88,6 @@ ARRAY_SOURCE = "the map array"
 """How messages name a map given as a numpy array (it has no file name)."""
 SOURCE_KEYS = ("width", "height", "brush", "stroke")
 STROKE_KEYS = ("points", "brush")
-
-
-def stamp(sand: np.ndarray, x: float, y: float, brush: int = BRUSH, value: int = 1) -> None:
-    """Set the ``brush`` x ``brush`` square centred on cell ``(x, y)`` to ``value``, clipped.
-
-    The square covers ``x - brush // 2`` up to ``x - brush // 2 + brush - 1`` (the original's
-    ``sand[x - 10 : x + 10]`` for the 20-cell brush); ``brush=1`` sets the single cell.
-    """
-    if brush < 1:
-        raise ValueError(f"brush must be at least 1 cell, got {brush}")
-    width, height = sand.shape
-    left = math.floor(x) - brush // 2
-    bottom = math.floor(y) - brush // 2
-    # Clip both ends: a negative start would make numpy count from the far end (the original's bug).
-    x0, x1 = max(left, 0), min(left + brush, width)
-    y0, y1 = max(bottom, 0), min(bottom + brush, height)
-    if x0 < x1 and y0 < y1:
-        sand[x0:x1, y0:y1] = value
-
-
-def stamp_stroke(
-    sand: np.ndarray,
-    points: Iterable[Sequence[float]],
-    brush: int = BRUSH,
-    value: int = 1,
-) -> None:
-    """Stamp the brush along the polyline through ``points``, at most one cell apart, so no gaps.
-
-    A single point stamps once; no points stamp nothing. Parts off the map are clipped.
-    """
-    vertices = np.asarray(list(points), dtype=float).reshape(-1, 2)
-    if len(vertices) == 0:
-        return
-    centres = [vertices[:1]]
-    for start, end in zip(vertices[:-1], vertices[1:], strict=True):
-        steps = max(1, math.ceil(np.abs(end - start).max()))
-        fractions = np.arange(1, steps + 1)[:, None] / steps
-        centres.append(start + fractions * (end - start))
-    cells = np.floor(np.concatenate(centres)).astype(np.int64)
-    # Close vertices give repeated cells; stamping a cell again changes nothing.
-    keep = np.ones(len(cells), dtype=bool)
-    keep[1:] = np.any(cells[1:] != cells[:-1], axis=1)
-    for x, y in cells[keep]:
-        stamp(sand, int(x), int(y), brush, value)
 
 
 def builtin_map(name: str, width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEIGHT) -> np.ndarray:
@@ -172,11 +123,9 @@ def load_map(
         )
     if isinstance(spec, str) and spec in BUILTIN_MAPS:
         return builtin_map(spec, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
-    from traffic_dqn.sand_env import random_maps  # it paints with this module's strokes
-
-    index = random_maps.parse_random_source(spec)
+    index = parse_random_source(spec)
     if index is not None:
-        return random_maps.random_map(index, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
+        return random_map(index, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
     path = Path(spec)
     suffix = path.suffix.lower()
     if suffix not in MAP_SUFFIXES:
@@ -191,6 +140,17 @@ def load_map(
     if suffix == ".npy":
         return _load_npy(path, width, height)
     return _load_stroke_source(path, width or DEFAULT_WIDTH, height or DEFAULT_HEIGHT)
+
+
+def parse_random_source(spec: object) -> int | None:
+    """The index in a ``"random:<index>"`` map source, ``None`` for any other source."""
+    if not isinstance(spec, str) or not spec.startswith(RANDOM_PREFIX):
+        return None
+    digits = spec[len(RANDOM_PREFIX):]
+    if not digits.isdigit():
+        raise MapError(f"{spec!r}: a generated map is named 'random:<index>' with a whole number "
+                       f"index >= 0, e.g. 'random:17' (or 'random' for a new map each episode)")
+    return int(digits)
 
 
 def save_map(sand: np.ndarray, path: str | os.PathLike[str]) -> Path:

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from traffic_dqn.sand_env.maps import BRUSH, DEFAULT_HEIGHT, DEFAULT_WIDTH, stamp_stroke
+from traffic_dqn.sand_env.painting import BRUSH, DEFAULT_HEIGHT, DEFAULT_WIDTH, stamp_stroke
 
 #: strokes per map, drawn uniformly from this range (the paper's maps have 0-11)
 STROKES = (3, 10)
@@ -31,7 +31,7 @@ STROKES = (3, 10)
 CLEAR_GOAL, CLEAR_START = 60, 40
 #: side of the coarse grid cells the road-path check walks on
 PATH_CELL = 4
-#: prefix of a map source naming one generated map, e.g. ``"random:17"``
+#: prefix of a map source naming one generated map, e.g. ``"random:17"`` (read by maps.load_map)
 PREFIX = "random:"
 
 
@@ -50,19 +50,6 @@ def random_map(index: int, width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEI
         if _connected(candidate, width, height):
             sand = candidate
     return sand
-
-
-def parse_random_source(spec: object) -> int | None:
-    """The index in a ``"random:<index>"`` map source, ``None`` for any other source."""
-    if not isinstance(spec, str) or not spec.startswith(PREFIX):
-        return None
-    digits = spec[len(PREFIX):]
-    if not digits.isdigit():
-        from traffic_dqn.sand_env.maps import MapError
-
-        raise MapError(f"{spec!r}: a generated map is named 'random:<index>' with a whole number "
-                       f"index >= 0, e.g. 'random:17' (or 'random' for a new map each episode)")
-    return int(digits)
 
 
 def _stroke(rng: np.random.Generator, width: int, height: int) -> np.ndarray:
