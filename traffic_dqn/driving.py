@@ -78,7 +78,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal
 
 import gymnasium as gym
 import numpy as np
@@ -91,6 +91,11 @@ REWARD_TERMS = ("obstacle", "closer", "away", "border")
 TRAFFIC_REWARD_TERMS = (*REWARD_TERMS, "collision")
 #: the car's rectangle in cells (the original's 20 x 10 widget); SUMO uses it as a footprint
 CAR_LENGTH, CAR_WIDTH = 20, 10
+#: what the heading input (observation[3]) points at, the env key ``heading_to`` of the backends
+#: that offer the choice (``heading_choice``): ``"goal"``, the straight line to the goal (the
+#: original), or ``"route"``, a waypoint ``route_lookahead`` down the shortest way over the road;
+#: the config code checks it as every ``Literal``, with one error text
+HeadingTo = Literal["goal", "route"]
 
 #: ``info`` keys every backend reports each step, and what they mean (tested against the envs).
 #: Values are scalars (or the flat ``rewards`` dict) so that vectorised envs can stack them.

@@ -48,7 +48,7 @@ from typing import Any
 import numpy as np
 
 from traffic_dqn.config import ConfigError, check_ranges, ranged
-from traffic_dqn.driving import DrivingConfig, DrivingEnv, split_config
+from traffic_dqn.driving import DrivingConfig, DrivingEnv, HeadingTo, split_config
 from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sand_env import maps
 from traffic_dqn.sand_env.random_maps import random_map
@@ -67,8 +67,9 @@ class SandConfig:
     Goals and start must lie on the map. ``random_maps``: with ``map = "random"``, each reset
     draws one of the generated maps ``random:0`` .. ``random:<random_maps - 1>`` from the reset
     seed (:mod:`~traffic_dqn.sand_env.random_maps`). ``progress``: what ``closer`` measures,
-    one of :data:`PROGRESS`; ``heading_to``: what the heading input points at, one of
-    :data:`HEADING_TO`, the waypoint ``route_lookahead`` steps down the way. Both ``"road"``
+    one of :data:`PROGRESS`; ``heading_to``: what the heading input points at
+    (:data:`~traffic_dqn.driving.HeadingTo`), the waypoint ``route_lookahead`` steps down the
+    way. Both ``"road"``
     and ``"route"`` use the road tables of the map's own goals A and B (no ``random_goals``):
     computed with the map (about 0.4 s for 800 x 600, again after painting), with ``map =
     "random"`` for each generated map the first time a reset draws it (3.8 MB each).
@@ -82,7 +83,7 @@ class SandConfig:
     random_goals: bool = False
     random_maps: int = 64
     progress: str = "straight"
-    heading_to: str = "goal"
+    heading_to: HeadingTo = "goal"
     route_lookahead: int = ranged(40, ge=1)
 
     def __post_init__(self) -> None:
@@ -90,9 +91,6 @@ class SandConfig:
             raise ConfigError(f"random_maps must be at least 1, got {self.random_maps}")
         if self.progress not in PROGRESS:
             raise ConfigError(f"progress = {self.progress!r}: give one of {list(PROGRESS)}")
-        if self.heading_to not in HEADING_TO:
-            raise ConfigError(f"heading_to = {self.heading_to!r}: give one of "
-                              f"{list(HEADING_TO)}")
         check_ranges(self, "env")
         if self.random_goals and self.uses_road:
             raise ConfigError(f"{self.uses_road} measures the way to the map's own goals A and B; "
@@ -114,11 +112,6 @@ RANDOM_MAP = "random"
 PROGRESS = {
     "straight": "the straight-line distance to the goal (the original)",
     "road": "the shortest way to the goal over the road (road_distance.py)",
-}
-#: what the heading input points at (SandConfig.heading_to), as SUMO's key of that name
-HEADING_TO = {
-    "goal": "the goal (the original)",
-    "route": "a waypoint route_lookahead steps down the shortest way to the goal over the road",
 }
 
 

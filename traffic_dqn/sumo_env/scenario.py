@@ -17,9 +17,10 @@ import signal
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 from traffic_dqn.config import ConfigError, from_dict, read_toml, shipped_folder
+from traffic_dqn.driving import HeadingTo
 from traffic_dqn.errors import TrafficDqnError
 
 
@@ -49,7 +50,7 @@ class SumoConfig:
     warmup_s: float = 60.0
     reset_jitter_s: float = 10.0
     margin_m: float = 20.0
-    heading_to: Literal["route", "goal"] = "route"
+    heading_to: HeadingTo = "route"
     route_lookahead: float = 40.0
     end_on_collision: bool = False
     random_start: bool = False
