@@ -22,7 +22,7 @@ from traffic_dqn.app import session
 from traffic_dqn.app.saving import BackgroundSave
 from traffic_dqn.backends import parse_env_table
 from traffic_dqn.config import ConfigError
-from traffic_dqn.sand_env import maps
+from traffic_dqn.sand_env import BRUSH, BUILTIN_MAPS, MapError, builtin_map, save_map
 from traffic_dqn.training.brain import BrainError, load
 from traffic_dqn.training.recipe import Recipe
 from traffic_dqn.training.run_folder import RunFolder, RunFolderInUse
@@ -109,7 +109,7 @@ class AppModel:
         self.fast = fast
         self.frame_seconds = FAST_FRAME_SECONDS  # how long a fast frame learns
         self.paused = False
-        self.brush = maps.BRUSH
+        self.brush = BRUSH
         self.curve = ScoreCurve()
         self.status: tuple[str, bool] = (
             "left-drag paints sand, right-drag erases: the car learns around it", False)
@@ -142,20 +142,20 @@ class AppModel:
 
     def choose_map(self, name: str) -> None:
         try:
-            self.env.swap_map(maps.builtin_map(name))
-        except (maps.MapError, ConfigError) as err:
+            self.env.swap_map(builtin_map(name))
+        except (MapError, ConfigError) as err:
             self.say(f"cannot use map {name}: {err}", error=True)
             return
         self.map_name = name
         self.say(f"map {name}")
 
     def next_map(self) -> None:
-        names = maps.BUILTIN_MAPS
+        names = BUILTIN_MAPS
         now = names.index(self.map_name) if self.map_name in names else -1
         self.choose_map(names[(now + 1) % len(names)])
 
     def short_map_name(self) -> str:
-        name = Path(self.map_name).name if self.map_name not in maps.BUILTIN_MAPS else self.map_name
+        name = Path(self.map_name).name if self.map_name not in BUILTIN_MAPS else self.map_name
         return name if len(name) <= 9 else name[:8] + "~"
 
     def set_brush(self, step: int) -> None:
@@ -260,7 +260,7 @@ class AppModel:
             except BrainError:
                 self.env.swap_map(old_sand)
                 raise
-        except (BrainError, maps.MapError, ConfigError) as err:
+        except (BrainError, MapError, ConfigError) as err:
             self.say(f"load failed, nothing changed: {err}", error=True)
             return False
         self.map_name = str(map_path)
@@ -293,7 +293,7 @@ class AppModel:
         self.wait_for_save()
         try:
             if save_run:
-                maps.save_map(self.env.sand, self.run_dir / session.SAVE_MAP)
+                save_map(self.env.sand, self.run_dir / session.SAVE_MAP)
                 self.learner.close()
             else:
                 self.learner.collector.shutdown()

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from traffic_dqn.config import ConfigError
-from traffic_dqn.sand_env import maps
+from traffic_dqn.sand_env import BUILTIN_MAPS, MapError, load_map, save_map
 from traffic_dqn.training.brain import save_brain
 from traffic_dqn.training.recipe import Recipe, apply_overrides, load_recipe, recipe_from_dict
 
@@ -61,7 +61,7 @@ def app_recipe(spec: str | os.PathLike = DEFAULT_RECIPE, map_spec: str | None = 
 
 def map_label(spec: str | os.PathLike) -> str:
     """A built-in name as it is, a file as its absolute path."""
-    if isinstance(spec, str) and spec in maps.BUILTIN_MAPS:
+    if isinstance(spec, str) and spec in BUILTIN_MAPS:
         return spec
     return str(Path(spec).expanduser().resolve())
 
@@ -69,13 +69,13 @@ def map_label(spec: str | os.PathLike) -> str:
 def read_map(spec: str | os.PathLike) -> np.ndarray:
     """Load a map as the sand env reads it: a ``.png`` or ``.npy`` file at its own size (a SUMO
     network's sand map is larger than 800 x 600), a built-in map or stroke source at 800 x 600."""
-    sand = maps.load_map(spec, None, None)
+    sand = load_map(spec, None, None)
     width, height = sand.shape
     if width * height > MAX_MAP_CELLS:
-        raise maps.MapError(f"{spec}: the map is {width} x {height} cells, more than the app "
+        raise MapError(f"{spec}: the map is {width} x {height} cells, more than the app "
                             f"handles ({MAX_MAP_CELLS:,} cells); scale it down")
     if min(width, height) < MIN_MAP_SIDE:
-        raise maps.MapError(f"{spec}: the map is {width} x {height} cells; the sand env needs "
+        raise MapError(f"{spec}: the map is {width} x {height} cells; the sand env needs "
                             f"at least {MIN_MAP_SIDE} x {MIN_MAP_SIDE}")
     return sand
 
@@ -84,5 +84,5 @@ def write_save(folder: str | os.PathLike, brain: dict, sand: np.ndarray) -> tupl
     """Write ``brain.pt`` and ``map.png`` into ``folder``, each atomically."""
     folder = Path(folder)
     brain_path = save_brain(folder / SAVE_BRAIN, brain)
-    map_path = maps.save_map(sand, folder / SAVE_MAP)
+    map_path = save_map(sand, folder / SAVE_MAP)
     return brain_path, map_path

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from traffic_dqn.app.model import AppModel
 from traffic_dqn.app.view import AppView, Button
-from traffic_dqn.sand_env import maps
+from traffic_dqn.sand_env import BUILTIN_MAPS
 
 FPS = 60  # real time: the original's 60 ticks per second, one tick a frame
 
@@ -107,7 +107,7 @@ class App:
             pg.K_ESCAPE: self.quit,
         }
         if key in numbers:
-            model.choose_map(maps.BUILTIN_MAPS[numbers[key]])
+            model.choose_map(BUILTIN_MAPS[numbers[key]])
         elif key in actions:
             actions[key]()
 

@@ -47,7 +47,7 @@ class ScenarioSandMap:
         return {"backend": "sand", "map": str(map_path), **self.env_keys()}
 
     def save(self, path: str | os.PathLike) -> Path:
-        from traffic_dqn.sand_env.maps import save_map
+        from traffic_dqn.sand_env import save_map
 
         return save_map(self.sand, path)
 
