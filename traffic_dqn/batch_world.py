@@ -89,7 +89,7 @@ INFO_DTYPES: dict[str, type] = {
 #: the keys whose arrays hold each car's value as its scalar env reports it (all but the reward's)
 CAR_INFO_KEYS = tuple(key for key in INFO_DTYPES if key not in ("reward_term", "rewards"))
 
-Returns = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]
+StepResult = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]
 
 
 class BatchWorld(abc.ABC):
@@ -116,7 +116,7 @@ class BatchWorld(abc.ABC):
         """
         return self._reset(seed, self.cars(mask))
 
-    def step(self, actions: np.ndarray) -> Returns:
+    def step(self, actions: np.ndarray) -> StepResult:
         """One tick of every car: ``(observation, reward, terminated, truncated, info)``."""
         actions = np.asarray(actions)
         if actions.shape != (self.n_cars,) or actions.dtype.kind not in "iu":
@@ -137,7 +137,7 @@ class BatchWorld(abc.ABC):
         """:meth:`reset` of the cars whose indices are ``cars`` (ascending, int64)."""
 
     @abc.abstractmethod
-    def _step(self, actions: np.ndarray) -> Returns:
+    def _step(self, actions: np.ndarray) -> StepResult:
         """:meth:`step` with checked ``actions`` (integers of shape ``(n_cars,)``)."""
 
     def cars(self, mask: np.ndarray | None, name: str = "mask") -> np.ndarray:
@@ -186,7 +186,7 @@ class GymBatch(BatchWorld):
                 seed=None if seed is None else seed + i)
         return self._obs.copy(), self._stack_infos()
 
-    def _step(self, actions: np.ndarray) -> Returns:
+    def _step(self, actions: np.ndarray) -> StepResult:
         n = self.n_cars
         rewards = np.empty(n, dtype=np.float32)
         terminated = np.empty(n, dtype=bool)
