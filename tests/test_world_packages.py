@@ -31,9 +31,16 @@ def module_names() -> dict[str, Path]:
 
 
 def imports_of(path: Path, modules: dict[str, Path]) -> set[str]:
-    """The package's modules that ``path`` imports, at the top or inside a function."""
+    """The package's modules that ``path`` imports, at the top or inside a function (not those
+    under ``if TYPE_CHECKING:``, which never run)."""
+    tree = ast.parse(path.read_text())
+    typing_only = {id(inner) for node in ast.walk(tree)
+                   if isinstance(node, ast.If) and getattr(node.test, "id", "") == "TYPE_CHECKING"
+                   for inner in ast.walk(node)}
     found = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+    for node in ast.walk(tree):
+        if id(node) in typing_only:
+            continue
         if isinstance(node, ast.ImportFrom) and node.module in modules:
             submodules = {f"{node.module}.{alias.name}" for alias in node.names} & set(modules)
             found |= submodules or {node.module}

@@ -21,7 +21,8 @@ heading_choice        the env key that picks what the heading input points at (`
                       the straight line to the goal)
 seconds_per_tick      simulated seconds one tick lasts (an instance attribute where it is
                       configurable)
-batch_world           ``"module:Class"`` of a native batch world that steps N cars of exactly
+batch_world           ``"module:Class"`` of a native batch world (a
+                      :class:`~traffic_dqn.batch_world.BatchWorld`) that steps N cars of exactly
                       this class's rules at once (``None``: N scalar envs in turn); read only
                       where the class itself declares it, since a subclass may change the rules
 batch_greedy_drive    its batch world drives greedy evaluations itself (``drive_greedy``, compiled:
