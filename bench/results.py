@@ -1,0 +1,78 @@
+"""Where a benchmark's figures go: one JSON file per script under ``docs/results/``.
+
+Every ``bench/NAME.py`` takes ``--results PATH`` (default ``docs/results/NAME.json``) and writes
+
+    {"bench": NAME, "command": "python bench/NAME.py ARGS", "rows": [...], "notes": ...,
+     "measured": {"date": ..., "cores": ..., "load_before": ..., "load_after": ...}, ...}
+
+atomically (a reader never sees half a file). ``rows`` are plain dicts, one per table row;
+``python bench/tables.py`` turns them into the tables of ``docs/``. The command recorded is the
+one that made the file, without its ``--results``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import os
+import shlex
+import sys
+from pathlib import Path
+
+from traffic_dqn.io import atomic_write_text
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS_DIR = ROOT / "docs" / "results"
+_LOAD_AT_START = os.getloadavg()[0]
+
+
+def add_results_argument(parser: argparse.ArgumentParser, name: str) -> None:
+    """``--results PATH``, by default ``docs/results/NAME.json``."""
+    parser.add_argument("--results", type=Path, default=RESULTS_DIR / f"{name}.json",
+                        help=f"write the figures here as JSON (default docs/results/{name}.json)")
+
+
+def command_line(name: str, argv: list[str]) -> str:
+    """``python bench/NAME.py ARGS`` with ``--results`` and its value left out."""
+    kept, skip = [], False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg == "--results":
+            skip = True
+        elif not arg.startswith("--results="):
+            kept.append(arg)
+    return shlex.join(["python", f"bench/{name}.py", *kept])
+
+
+def write_results(path: Path, name: str, rows: list[dict], notes: str = "",
+                  argv: list[str] | None = None, **extra) -> Path:
+    """Write ``rows`` (and ``extra`` keys) as NAME's result file at ``path``; return ``path``."""
+    result = {
+        "bench": name,
+        "command": command_line(name, sys.argv[1:] if argv is None else argv),
+        "rows": rows,
+        "notes": notes,
+        "measured": {"date": datetime.date.today().isoformat(), "cores": os.cpu_count(),
+                     "load_before": round(_LOAD_AT_START, 1),
+                     "load_after": round(os.getloadavg()[0], 1)},
+        **extra,
+    }
+    atomic_write_text(path, json.dumps(result, indent=1, default=str) + "\n")
+    print(f"results: {path}", file=sys.stderr)
+    return path
+
+
+def markdown_rows(table: str) -> list[dict]:
+    """The rows of the first markdown table in ``table`` as dicts, header cell -> cell text."""
+    lines = [line.strip() for line in table.splitlines()]
+    start = next(i for i, line in enumerate(lines) if line.startswith("|"))
+    header = [cell.strip() for cell in lines[start].strip("|").split("|")]
+    rows = []
+    for line in lines[start + 2:]:
+        if not line.startswith("|"):
+            break
+        cells = [cell.strip() for cell in line.strip("|").split("|")]
+        rows.append(dict(zip(header, cells, strict=True)))
+    return rows
