@@ -28,6 +28,8 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
+from results import add_results_argument, write_results
+
 from traffic_dqn.backends import EnvSpec, parse_env_table
 from traffic_dqn.training import trainer
 from traffic_dqn.training.evaluate import GreedyDriver, greedy_rollout
@@ -89,7 +91,9 @@ def main() -> int:
     parser.add_argument("--rounds", type=int, default=7, help="timed evaluations of each kind")
     parser.add_argument("--runs", type=int, default=2, help="task1_fast trainings of each kind")
     parser.add_argument("--episodes", type=int, default=10, help="episodes of the [score]")
+    add_results_argument(parser, "evaluation")
     args = parser.parse_args()
+    rows: list[dict] = []
     out = Path(tempfile.mkdtemp(prefix="bench_evaluation_"))
     print(f"load average before: {Path('/proc/loadavg').read_text().split()[:3]}")
 
@@ -106,7 +110,11 @@ def main() -> int:
         evals = statistics.median(r[1] for r in runs[kind])
         medians[kind] = wall
         print(f"  {label:<28}{wall:>9.2f}{evals:>18.2f}{evals / wall:>8.0%}")
+        rows.append({"what": "train task1_fast", "evaluation": label, "wall_s": wall,
+                     "in_evaluations_s": evals, "share": evals / wall})
     same = len({r[2] for r in runs["old"] + runs["new"]}) == 1
+    for row in rows:
+        row["same"] = same
     print(f"  new / old wall: {medians['new'] / medians['old']:.2f}; eval.csv the same in every "
           f"run: {'yes' if same else 'NO'}")
 
@@ -127,6 +135,8 @@ def main() -> int:
                 results[kind] = drive()
                 times[kind].append(time.perf_counter() - started)
         old, new = min(times["old"]), min(times["new"])
+        rows.append({"what": f"one evaluation, {world}", "old_s": old, "new_s": new,
+                     "old_over_new": old / new, "same": results["old"] == results["new"]})
         print(f"  {world:<8}{1e3 * old:>12.1f}{1e3 * new:>13.2f}{old / new:>11.1f}  "
               f"{'yes' if results['old'] == results['new'] else 'NO'} "
               f"({results['new'].goals_reached} goals)")
@@ -145,6 +155,12 @@ def main() -> int:
     print(f"  fresh process + rollout (old) {old:.2f} s; in process, compiled (new) {new:.3f} s; "
           f"old / new {old / new:.0f}; same counts: "
           f"{'yes' if old_result == new_result else 'NO'}")
+    rows.append({"what": f"[score], {args.episodes} episodes", "old_s": old, "new_s": new,
+                 "old_over_new": old / new, "same": old_result == new_result})
+    write_results(args.results, "evaluation", rows,
+                  notes=f"old: the Gymnasium rollout; new: the compiled drive in the batch "
+                  f"world; evaluations of {EVAL_TICKS:,} ticks; best of {args.rounds} (one "
+                  f"evaluation), median of {args.runs} (training); same run, interleaved")
     print(f"load average after: {Path('/proc/loadavg').read_text().split()[:3]}")
     return 0
 

@@ -19,6 +19,7 @@ import time
 import warnings
 
 import gymnasium as gym
+from results import add_results_argument, write_results
 
 import traffic_dqn  # noqa: F401 - registers traffic_dqn/Highway-v0
 from traffic_dqn.highway.env import SCENARIOS
@@ -43,11 +44,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=5.0, help="wall-clock seconds per row")
     parser.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), choices=SCENARIOS)
+    add_results_argument(parser, "highway_speed")
     args = parser.parse_args(argv)
     warnings.filterwarnings("ignore", category=DeprecationWarning)  # highway-env's old ids
 
     print(f"random actions, no rendering, about {args.seconds:g} s per row")
     print(f"{'env':44} {'steps/s':>9} {'sim s / s':>10} {'episodes':>9}")
+    results = []
     for name in args.scenarios:
         scenario = SCENARIOS[name]
         ours = gym.make("traffic_dqn/Highway-v0", scenario=name)
@@ -59,7 +62,11 @@ def main(argv: list[str] | None = None) -> int:
         for label, env, seconds_per_step in rows:
             rate, episodes = steps_per_second(env, args.seconds)
             print(f"{label:44} {rate:>9,.0f} {rate * seconds_per_step:>10,.1f} {episodes:>9}")
+            results.append({"scenario": name, "env": label, "steps_per_s": rate,
+                            "sim_seconds_per_s": rate * seconds_per_step, "episodes": episodes})
             env.close()
+    write_results(args.results, "highway_speed", results, argv=argv,
+                  notes=f"random actions, no rendering, about {args.seconds:g} s per row")
     return 0
 
 

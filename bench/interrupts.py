@@ -80,7 +80,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--trials", type=int, default=6)
     parser.add_argument("--only", default="", help="run the cases whose label has this text")
+    # imported here: tests load this file by its path, for group_ends, without bench/ on sys.path
+    from results import add_results_argument, write_results
+
+    add_results_argument(parser, "interrupts")
     args = parser.parse_args()
+    rows = []
     rng = random.Random(0)
     cases = {
         "terminal Ctrl-C, sumo_grid_default (2 workers), 2-30 s after launch":
@@ -106,6 +111,11 @@ def main() -> None:
         print(f"{label}: {len(problems)} of {args.trials} ended badly, {saved} stopped while "
               f"training and saved, the rest before training started"
               + (f" ({'; '.join(problems)})" if problems else ""), flush=True)
+        rows.append({"case": label, "trials": args.trials, "ended_badly": len(problems),
+                     "saved_while_training": saved, "problems": problems})
+    write_results(args.results, "interrupts", rows,
+                  notes="bad: a hang, an exit status other than 0 / 130 / 143, a traceback, a "
+                  "worker outliving the run by 20 s, or a trained run without its files")
 
 
 if __name__ == "__main__":

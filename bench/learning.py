@@ -22,12 +22,13 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import sys
 from pathlib import Path
 
+from results import add_results_argument, write_results
+
 from traffic_dqn.config import ConfigError
-from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
+from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep, table_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -44,7 +45,7 @@ def main() -> int:
     parser.add_argument("--set", action="append", default=[], help="recipe override, all runs")
     parser.add_argument("--out", type=Path, help="folder for the runs (default runs/learning)")
     parser.add_argument("--resume", action="store_true", help="run only the missing runs")
-    parser.add_argument("--json", help="also write every run's figures to this file")
+    add_results_argument(parser, "learning")
     args = parser.parse_args()
 
     try:
@@ -61,8 +62,10 @@ def main() -> int:
         print(f"learning: error: {err}", file=sys.stderr)
         return 2
     results = done["rows"]
-    if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=1))
+    write_results(args.results, "learning", table_rows(results, study.criterion),
+                  notes=f"budget {args.budget:,} ticks, seeds 0-{args.seeds - 1}; {args.jobs} "
+                  "runs in parallel; ticks are exact (sand runs reproduce), seconds and ticks/s "
+                  "are not", runs=results, missing=done["missing_runs"])
 
     print(f"\nbudget {args.budget:,} ticks, {args.seeds} seeds\n")
     print(format_table(results, study))

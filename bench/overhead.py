@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from results import add_results_argument, write_results
 from tensordict import TensorDict
 
 from traffic_dqn.backends import parse_env_table
@@ -216,7 +217,7 @@ def _random_sample(recipe: Recipe, n: int) -> TensorDict:
                  "terminated": torch.zeros(n, 1, dtype=torch.bool)}}, [n])
 
 
-def losses(recipe: Recipe, batch_sizes: list[int]) -> None:
+def losses(recipe: Recipe, batch_sizes: list[int]) -> list[dict]:
     """ms per gradient step (loss, backward, Adam) of TorchRL's DQNLoss, LeanDQNLoss, plain."""
     from torchrl.data import Categorical
     from torchrl.objectives import DQNLoss
@@ -224,6 +225,7 @@ def losses(recipe: Recipe, batch_sizes: list[int]) -> None:
     cfg = recipe.loss
     print(f"\nms per gradient step ({cfg.loss_function}, double DQN {cfg.double_dqn}, target "
           f"{cfg.target_update}): {'batch':>6s} {'DQNLoss':>8s} {'lean':>8s} {'plain':>8s}")
+    rows = []
     for n in batch_sizes:
         sample = _random_sample(recipe, n)
         qnet, target, optimizer, loss_fn = _plain_nets(recipe)
@@ -243,12 +245,16 @@ def losses(recipe: Recipe, batch_sizes: list[int]) -> None:
                  _ms_per_call(partial(plain_gradient_step, recipe, qnet, target, optimizer,
                                       loss_fn, plain_batch), 100)]
         print(f"{'':78s} {n:>6d} {timed[0]:>8.3f} {timed[1]:>8.3f} {timed[2]:>8.3f}")
+        rows.append({"batch": n, "dqn_loss_ms": timed[0], "lean_ms": timed[1],
+                     "plain_ms": timed[2]})
+    return rows
 
 
-def threads(recipe: Recipe, batch_sizes: list[int]) -> None:
+def threads(recipe: Recipe, batch_sizes: list[int]) -> list[dict]:
     """ms per gradient step of LeanDQNLoss with 1 and 2 torch threads (the recipe's ``threads``)."""
     print("\nms per gradient step (LeanDQNLoss, backward, Adam), best of 3: batch, 1 thread, "
           "2 threads")
+    rows = []
     for n in batch_sizes:
         sample = _random_sample(recipe, n)
         qnet, _, optimizer, _ = _plain_nets(recipe)
@@ -260,7 +266,10 @@ def threads(recipe: Recipe, batch_sizes: list[int]) -> None:
                 torch.set_num_threads(count)
                 times.append(_ms_per_call(step, 100))
         print(f"  {n:>6d} {min(timed[1]):>8.3f} {min(timed[2]):>8.3f}", flush=True)
+        rows.append({"batch": n, "one_thread_ms": min(timed[1]),
+                     "two_threads_ms": min(timed[2])})
     torch.set_num_threads(1)
+    return rows
 
 
 def parts(recipe: Recipe) -> None:
@@ -312,6 +321,7 @@ def main() -> None:
                         help="also time one gradient step with 1 and 2 torch threads")
     parser.add_argument("--parts", action="store_true",
                         help="also time each piece of our training step")
+    add_results_argument(parser, "overhead")
     args = parser.parse_args()
     torch.set_num_threads(1)
     quiet = ["logger.progress=false", "logger.save_every=100000000", "logger.eval_every=0",
@@ -320,22 +330,34 @@ def main() -> None:
     print(f"{args.recipe}: replay ratio {base.optim.replay_ratio}, batch "
           f"{base.buffer.batch_size}, {base.loss.n_steps}-step returns, one thread")
     print(f"{'cars':>5s} {'ours car-ticks/s':>17s} {'plain car-ticks/s':>18s} {'ratio':>6s}")
+    rows = []
     for cars in args.cars:
         recipe = load_recipe(args.recipe, [*quiet, f"collector.envs={cars}",
                                            f"collector.frames_per_batch={cars}", *args.set])
         ours, plain = compare(recipe, args.seconds, args.repeats)
         print(f"{cars:>5d} {ours:>17,.0f} {plain:>18,.0f} {ours / plain:>6.2f}", flush=True)
+        rows.append({"cars": cars, "as_shipped": False, "ours_car_ticks_per_s": ours,
+                     "plain_car_ticks_per_s": plain, "ratio": ours / plain})
     ours, plain = compare(base, args.seconds, args.repeats)
+    rows.append({"cars": base.collector.envs, "as_shipped": True, "ours_car_ticks_per_s": ours,
+                 "plain_car_ticks_per_s": plain, "ratio": ours / plain})
     goals = [f">= {GOAL_RATE:,} car-ticks/s {'met' if ours >= GOAL_RATE else 'NOT met'}",
              f"ratio >= {GOAL_RATIO} {'met' if ours / plain >= GOAL_RATIO else 'NOT met'}"]
     print(f"\n{args.recipe} as it is ({base.collector.envs} cars, "
           f"{base.collector.frames_per_batch} ticks a batch): ours {ours:,.0f}, plain "
           f"{plain:,.0f} car-ticks/s, ratio {ours / plain:.2f}; goals: {', '.join(goals)}",
           flush=True)
+    extra = {}
     if args.losses:
-        losses(base, [100, 1024, 4096])
+        extra["losses"] = losses(base, [100, 1024, 4096])
     if args.threads:
-        threads(base, [512, 1024, 4096])
+        extra["threads"] = threads(base, [512, 1024, 4096])
+    write_results(args.results, "overhead", rows,
+                  notes=f"recipe {args.recipe}; training car-ticks/s, evaluation excluded; each "
+                  f"loop trains {args.seconds:g} s once learning starts, best of {args.repeats}, "
+                  "the loops alternating in one run",
+                  recipe=args.recipe, goals={"car_ticks_per_s": GOAL_RATE, "ratio": GOAL_RATIO},
+                  **extra)
     if args.parts:
         for cars in args.cars:
             parts(load_recipe(args.recipe, [*quiet, f"collector.envs={cars}",

@@ -27,6 +27,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from results import add_results_argument, write_results
+
 from traffic_dqn.training.sweep import PassStreak
 
 EVAL_EVERY = 500
@@ -134,6 +136,7 @@ def main() -> None:
                         help="the peer's epsilon decay (default: 600 on task1, 1,200 elsewhere)")
     parser.add_argument("--jobs", type=int, default=2, help="runs in parallel (processes)")
     parser.add_argument("--no-peer", action="store_true", help="only our recipes")
+    add_results_argument(parser, "peers")
     args = parser.parse_args()
     try:
         import stable_baselines3  # noqa: F401
@@ -167,6 +170,7 @@ def main() -> None:
     print(f"{'task':8s} {'learner':9s} {'ticks to pass':>16s} {'train s to pass':>16s} "
           f"{'total s':>8s} {'ticks/s':>9s}")
     learners = ([] if args.no_peer else [PEER]) + list(args.presets)
+    table = []
     for task in args.tasks:
         for learner in learners:
             rs = [r for r in results if r["task"] == task and r["learner"] == learner]
@@ -176,6 +180,18 @@ def main() -> None:
             print(f"{task:8s} {learner:9s} {_median([r['passed_at'] for r in rs], ',.0f'):>16s} "
                   f"{_median([r['passed_wall'] for r in rs], '.2f'):>16s} "
                   f"{statistics.median(r['total_seconds'] for r in rs):>8.1f} {rate:>9,.0f}")
+            passed = [r for r in rs if r["passed_at"] is not None]
+            table.append({
+                "task": task, "learner": learner, "seeds": len(rs), "passes": len(passed),
+                "ticks_to_pass":
+                    statistics.median(r["passed_at"] for r in passed) if passed else None,
+                "train_s_to_pass":
+                    statistics.median(r["passed_wall"] for r in passed) if passed else None,
+                "total_s": statistics.median(r["total_seconds"] for r in rs),
+                "ticks_per_s": rate})
+    write_results(args.results, "peers", table, runs=results,
+                  notes=f"medians over the seeds that passed; budget {args.budget:,} ticks; "
+                  f"{args.jobs} runs in parallel in one pool, so both learners see the same load")
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ import dataclasses
 import time
 
 import torch
+from results import add_results_argument, write_results
 
 
 def car_ticks_per_second(recipe, batches: int) -> float:
@@ -60,6 +61,7 @@ def main() -> None:
     parser.add_argument("--ticks", type=int, default=16, help="ticks per car in a batch")
     parser.add_argument("--batches", type=int, default=20)
     parser.add_argument("--set", action="append", default=[], help="recipe override")
+    add_results_argument(parser, "ray_collector")
     args = parser.parse_args()
 
     from traffic_dqn.training.distributed import import_ray, ray_init_config
@@ -72,6 +74,7 @@ def main() -> None:
     print(f"{args.recipe}: {args.envs} car(s) per worker, {args.ticks} ticks per car a batch, "
           f"{args.batches} batches, weights pushed every batch")
     print(f"{'workers':>7s} {'local car-ticks/s':>18s} {'ray car-ticks/s':>16s} {'ray/local':>9s}")
+    rows = []
     try:
         for workers in args.workers:
             rates = {}
@@ -83,8 +86,15 @@ def main() -> None:
                     dataclasses.replace(base, collector=collector), args.batches)
             print(f"{workers:>7d} {rates['local']:>18,.0f} {rates['ray']:>16,.0f} "
                   f"{rates['ray'] / rates['local']:>9.2f}", flush=True)
+            rows.append({"recipe": args.recipe, "workers": workers, "cars_per_worker": args.envs,
+                         "local_car_ticks_per_s": rates["local"],
+                         "ray_car_ticks_per_s": rates["ray"],
+                         "ray_over_local": rates["ray"] / rates["local"]})
     finally:
         ray.shutdown()
+    write_results(args.results, "ray_collector", rows,
+                  notes=f"{args.ticks} ticks per car a batch, {args.batches} batches, weights "
+                  "pushed every batch; collection only, no learning; same run")
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ from collections.abc import Callable
 
 import gymnasium as gym
 import numpy as np
+from results import add_results_argument, write_results
 
 import traffic_dqn  # noqa: F401 - registers traffic_dqn/Sand-v0
 from traffic_dqn.sand_env.batch import SandBatch
@@ -144,6 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--ticks", type=int, default=20, help="ticks per timed burst")
     parser.add_argument("--rounds", type=int, default=15, help="bursts; the best one counts")
     parser.add_argument("--map", default="task3", help="map of every contender")
+    add_results_argument(parser, "sand_speed")
     args = parser.parse_args(argv)
     rng = np.random.default_rng(0)
     # biased to straight so cars cross the map, touch sand and walls
@@ -178,14 +180,22 @@ def main(argv: list[str] | None = None) -> int:
           f"{args.ticks} ticks ({scalar_ticks:,} steps for the scalar envs); wall clock, and "
           "this process's CPU time (what other processes' load takes out of the wall figure)")
     print(f"{'contender':34} {'steps/s wall':>14} {'/ bare':>7} {'steps/s CPU':>14} {'/ bare':>7}")
+    rows = []
     for name in contenders:
         n = int(name.split("N=")[1].split()[0].replace(",", "")) if "N=" in name else None
         bare = f"bare numpy N={n:,}" if n else ""
         row = f"{name:34}"
-        for rates in (wall, cpu):
+        cells: dict = {"contender": name}
+        for clock, rates in (("wall", wall), ("cpu", cpu)):
             ratio = rates[name] / rates[bare] if bare in rates and bare != name else None
             row += f" {rates[name]:>14,.0f} " + (f"{ratio:6.2f}x" if ratio else " " * 7)
+            cells |= {f"steps_per_s_{clock}": rates[name], f"over_bare_{clock}": ratio}
         print(row)
+        rows.append(cells)
+    write_results(args.results, "sand_speed", rows, argv=argv,
+                  notes=f"map {args.map}; best of {args.rounds} interleaved bursts; over_bare: "
+                  "the ratio to the bare numpy loop with as many cars, in the same run",
+                  targets={"scalar": SCALAR_TARGET, "batch_4096": BATCH_TARGET})
     for label, key, target in (("scalar SandEnv", "SandEnv (scalar)", SCALAR_TARGET),
                                ("SandBatch at 4,096 cars", "SandBatch N=4,096", BATCH_TARGET)):
         verdict = "meets" if wall[key] >= target else "is BELOW"

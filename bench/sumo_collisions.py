@@ -40,6 +40,7 @@ from collections import Counter, defaultdict
 from pathlib import Path
 
 import numpy as np
+from results import add_results_argument, write_results
 
 from traffic_dqn.backends import parse_env_table
 from traffic_dqn.config import ConfigError
@@ -166,8 +167,11 @@ def drive(run: Path, episodes: int, ticks: int, seed: int | None,
     return contacts, total
 
 
-def report(contacts: list[dict], total: dict) -> None:
+def report(contacts: list[dict], total: dict) -> dict:
+    """Print the contacts by kind; return the totals and a row per kind for the result file."""
     per_1k = 1000 / max(total["ticks"], 1)
+    summary = {**total, "collisions_per_1k": total["collisions"] * per_1k,
+               "goals_per_1k": total["goals"] * per_1k, "kinds": []}
     print(f"{total['ticks']} ticks: {total['collisions']} contacts "
           f"({total['collisions'] * per_1k:.1f} / 1,000 ticks), {total['goals']} goals "
           f"({total['goals'] * per_1k:.2f} / 1,000), ego centre off-road "
@@ -197,6 +201,10 @@ def report(contacts: list[dict], total: dict) -> None:
               f"{med([r['front_max_before'] for r in rows]):>10} "
               f"{med([r['any_max_before'] for r in rows]):>8} "
               f"{med([r['vehicle_speed'] for r in rows]):>8}")
+        summary["kinds"].append({
+            "kind": kind, "contacts": n, "share": n / len(contacts),
+            **{key: sum(r[key] for r in rows) / n
+               for key in ("recontact", "off_lane", "junction")}})
     blind = sum(r["any_max_before"] <= 0.0 for r in contacts)
     print(f"\nsensor columns: medians of the vehicle part of the obstacle share, the tick before "
           f"the contact (front, the largest of three) and the largest over the {LOOKBACK} ticks "
@@ -205,11 +213,14 @@ def report(contacts: list[dict], total: dict) -> None:
     actions = Counter(a for r in contacts for a in r["actions_before"])
     print(f"actions in the {LOOKBACK} ticks before contacts (0 straight, 1 left, 2 right): "
           f"{dict(sorted(actions.items()))}")
+    summary["unseen"] = blind
+    return summary
 
 
 def study_levers(name: str, overrides: list[str], jobs: int, out: Path | None,
-                 resume: bool) -> None:
-    """Run the study, print its table, then every arm's contacts by kind (its seeds pooled)."""
+                 resume: bool) -> list[dict]:
+    """Run the study, print its table, then every arm's contacts by kind (its seeds pooled);
+    return a row per arm."""
     from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
 
     study = load_study(name, overrides)
@@ -221,6 +232,7 @@ def study_levers(name: str, overrides: list[str], jobs: int, out: Path | None,
                  report=lambda row: print(run_line(row), flush=True))
     print("\n" + format_table(done["rows"], study, done["missing_runs"]))
     by_arm: dict[str, list[dict]] = defaultdict(list)
+    arm_rows = []
     for row in done["rows"]:
         if row["status"] != "failed":
             by_arm[row["arm"]].append(row)
@@ -233,7 +245,8 @@ def study_levers(name: str, overrides: list[str], jobs: int, out: Path | None,
             totals.append(total)
         pooled = {key: sum(t[key] for t in totals) for key in totals[0]}
         print(f"\n### arm {arm}: {len(rows)} seeds")
-        report(contacts, pooled)
+        arm_rows.append({"arm": arm, "seeds": len(rows), **report(contacts, pooled)})
+    return arm_rows
 
 
 def main() -> int:
@@ -250,14 +263,19 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=2, help="--study: runs in parallel")
     parser.add_argument("--out", type=Path, help="--study: the runs' folder (runs/<name>)")
     parser.add_argument("--resume", action="store_true", help="--study: only missing runs")
+    add_results_argument(parser, "sumo_collisions")
     args = parser.parse_args()
     if (args.brain is None) == (args.study is None):
         parser.error("give a brain (a run folder) or --study, not both")
     try:
         if args.study:
-            study_levers(args.study, args.overrides, args.jobs, args.out, args.resume)
+            rows = study_levers(args.study, args.overrides, args.jobs, args.out, args.resume)
+            notes = f"study {args.study}: each arm's brains driven as its [score] drives them"
         else:
-            report(*drive(args.brain, args.episodes, args.ticks, args.seed, args.overrides))
+            rows = [report(*drive(args.brain, args.episodes, args.ticks, args.seed,
+                                  args.overrides))]
+            notes = f"{args.episodes} episodes of {args.ticks} ticks of one brain"
+        write_results(args.results, "sumo_collisions", rows, notes=notes)
     except ConfigError as err:
         print(f"sumo_collisions: error: {err}", file=sys.stderr)
         return 2

@@ -30,6 +30,7 @@ import argparse
 import time
 
 import numpy as np
+from results import add_results_argument, write_results
 
 from traffic_dqn.sumo_env.env import SumoEnv
 from traffic_dqn.sumo_env.multi import SumoBatch
@@ -151,6 +152,7 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=2000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--resets", type=int, default=20)
+    add_results_argument(parser, "sumo_speed")
     options = parser.parse_args()
 
     print(f"scenario {options.scenario}, best of {options.repeats}; shared machine: expect up "
@@ -158,10 +160,15 @@ def main() -> None:
     header = ("vehicles", "env", "car-steps/s", "(running)", "SUMO step", "bare steps/s",
               "(running)", "env/bare", "reset() ms", "new seed ms")
     print(" | ".join(f"{h:>16}" for h in header))
-    scalar_ratios, goal_rate = [], None
+    scalar_ratios, goal_rate, rows = [], None, []
 
     def show(vehicles, name, env_run, bare_run, resets=("", "")):
         ((rate, rate_cpu), left, sumo_share), ((bare, bare_cpu), bare_left) = env_run, bare_run
+        rows.append({"vehicles": vehicles, "env": name, "steps_per_s": rate,
+                     "steps_per_cpu_s": rate_cpu, "sumo_step_share": sumo_share,
+                     "bare_steps_per_s": bare, "over_bare": rate / bare,
+                     "reset_ms": float(resets[0]) if resets[0] else None,
+                     "new_seed_ms": float(resets[1]) if resets[1] else None})
         # for a batch, env/bare is car-steps of the batch per step of the bare loop
         cells = (vehicles, name, f"{rate:,.0f} ({rate_cpu:,.0f})", left, f"{sumo_share:.0%}",
                  f"{bare:,.0f} ({bare_cpu:,.0f})", bare_left,
@@ -187,6 +194,12 @@ def main() -> None:
               f"{'met' if goal_rate[0] >= goal else 'NOT met'} ({goal_rate[0]:,.0f} per wall "
               f"second, {goal_rate[1]:,.0f} per CPU second; SUMO's own step {goal_sumo:.0%} of "
               "the time)")
+    write_results(options.results, "sumo_speed", rows,
+                  notes=f"scenario {options.scenario}, best of {options.repeats}; a batch's "
+                  "steps_per_s are car-steps (K per SUMO step); over_bare: against SUMO's bare "
+                  "simulationStep loop on the same simulation, in the same run",
+                  goal={"cars": BATCH_GOAL[0], "vehicles": BATCH_GOAL[1],
+                        "car_steps_per_s": BATCH_GOAL[2]})
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from results import add_results_argument, write_results
 
 from traffic_dqn.backends import parse_env_table
 from traffic_dqn.training.envs import make_batch_world
@@ -104,6 +105,7 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=2)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    add_results_argument(parser, "sumo_training")
     options = parser.parse_args()
     torch.set_num_threads(options.threads)
     recipe = load_recipe(options.recipe, [f"total_ticks={options.ticks}", "logger.eval_every=0",
@@ -127,8 +129,17 @@ def main() -> None:
     print(f"goal >= {TRAINING_GOAL:,} training car-ticks/s: "
           f"{'met' if train_rate[0] >= TRAINING_GOAL else 'NOT met'}")
     ticks = recipe.logger.eval_ticks
-    for name, seconds in evaluation_costs(learner).items():
+    costs = evaluation_costs(learner)
+    for name, seconds in costs.items():
         print(f"evaluation of {ticks:,} ticks, {name}: {seconds:.2f} s")
+    rows = [{"recipe": recipe.name, "cars": c.envs, "workers": c.workers,
+             "env_only_car_steps_per_s": env_rate and env_rate[0],
+             "training_car_ticks_per_s": train_rate[0],
+             "training_over_env_only": env_rate and train_rate[0] / env_rate[0]}]
+    write_results(options.results, "sumo_training", rows,
+                  notes=f"{options.ticks:,} car-ticks, best of {options.repeats}, evaluations "
+                  "off while training; env only and training alternate in one run",
+                  evaluation={"ticks": ticks, "seconds": costs}, goal=TRAINING_GOAL)
 
 
 if __name__ == "__main__":

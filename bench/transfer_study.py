@@ -19,9 +19,11 @@ intervals) and, per scenario, the goals of issue 13 as met or not:
 
     python bench/transfer_study.py                      # the study, 2 local processes
     python bench/transfer_study.py --resume             # only the runs not finished
-    python bench/transfer_study.py --docs docs          # also copy the table and figures there
+    python bench/transfer_study.py --docs docs/results  # also copy the table and figures there
     python bench/transfer_study.py STUDY.toml --out /tmp/study   # another study file
-    python bench/transfer_study.py --table --docs docs  # table and figures of the runs there
+    python bench/transfer_study.py --table --docs docs/results  # those of the runs in --out
+
+The arms table's rows also go to ``--results`` (default ``docs/results/transfer_study.json``).
 """
 
 from __future__ import annotations
@@ -32,6 +34,8 @@ import shutil
 import sys
 import time
 from pathlib import Path
+
+from results import add_results_argument, markdown_rows, write_results
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.training.sweep import format_table, load_study, run_line, sweep
@@ -100,6 +104,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--docs", type=Path, help="copy the table and figures to this folder")
     parser.add_argument("--table", action="store_true",
                         help="the table and figures of the runs finished in --out; run nothing")
+    add_results_argument(parser, "transfer_study")
     args = parser.parse_args(argv)
     if args.table:
         return print_table(args)
@@ -115,13 +120,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"transfer_study: error: {err}", file=sys.stderr)
         return 2
     minutes = (time.perf_counter() - started) / 60
-    text = format_table(done["rows"], study, done["missing_runs"])
-    text += "\n\n" + "\n".join(verdicts(done["rows"], study))
-    text += (f"\n  the whole study within {BUDGET_MINUTES} min: "
-             f"{'met' if minutes <= BUDGET_MINUTES else 'NOT met'} ({minutes:.1f} min"
-             f"{', resumed: earlier runs not counted' if args.resume else ''}; {os.cpu_count()} "
-             f"cores, load average {os.getloadavg()[0]:.1f} at the end)")
-    publish(text, done["figures"], out, study.name, args.docs)
+    table = format_table(done["rows"], study, done["missing_runs"])
+    goals = verdicts(done["rows"], study)
+    goals.append(f"  the whole study within {BUDGET_MINUTES} min: "
+                 f"{'met' if minutes <= BUDGET_MINUTES else 'NOT met'} ({minutes:.1f} min"
+                 f"{', resumed: earlier runs not counted' if args.resume else ''}; "
+                 f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end)")
+    publish(table, goals, done["figures"], out, study.name, args)
     return 130 if done["interrupted"] else 0
 
 
@@ -142,20 +147,29 @@ def print_table(args: argparse.Namespace) -> int:
     found = {t.run_name: finished_row(out / t.run_name) for t in tasks}
     rows = [row for row in found.values() if row is not None]
     missing = [name for name, row in found.items() if row is None]
-    text = format_table(rows, study, missing) + "\n\n" + "\n".join(verdicts(rows, study))
     figures = write_figures(tasks, {r["run"]: r for r in rows}, out)
-    publish(text, figures, out, study.name, args.docs)
+    publish(format_table(rows, study, missing), verdicts(rows, study), figures, out, study.name,
+            args)
     return 0
 
 
-def publish(text: str, figures: list[Path], out: Path, name: str, docs: Path | None) -> None:
-    """Print the table, write it to ``out/table.md`` and copy it and the figures to ``docs``."""
-    table = out / "table.md"
-    table.write_text(text + "\n")
-    print("\n" + text + f"\n\ntable: {table}\nfigures: " + ", ".join(str(f) for f in figures))
+def publish(table: str, goals: list[str], figures: list[Path], out: Path, name: str,
+            args: argparse.Namespace) -> None:
+    """Print the table and the goals, write them to ``out/table.md``, the table's rows and the
+    goals to ``args.results``, and copy the table and the figures to ``args.docs``."""
+    text = table + "\n\n" + "\n".join(goals)
+    table_file = out / "table.md"
+    table_file.write_text(text + "\n")
+    print("\n" + text + f"\n\ntable: {table_file}\nfigures: "
+          + ", ".join(str(f) for f in figures))
+    write_results(args.results, "transfer_study", markdown_rows(table), study=name,
+                  notes=" ".join(line for line in table.splitlines()
+                                 if line.strip() and not line.startswith("|")),
+                  goals=[line.strip() for line in goals])
+    docs = args.docs
     if docs:
         docs.mkdir(parents=True, exist_ok=True)
-        shutil.copy(table, docs / f"{name}.md")
+        shutil.copy(table_file, docs / f"{name}.md")
         for figure in figures:
             for source in (figure, figure.with_suffix(".csv")):
                 shutil.copy(source, docs / f"{name}_{source.name}")

@@ -25,6 +25,8 @@ import statistics
 import tempfile
 from pathlib import Path
 
+from results import add_results_argument, write_results
+
 
 def run_one(job: tuple[str, int, float, int, list[str], str | None]) -> dict:
     import torch
@@ -74,6 +76,7 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=1, help="runs in parallel (processes)")
     parser.add_argument("--set", action="append", default=[], help="recipe override, all runs")
     parser.add_argument("--init", help="start from this brain ({seed}: the run's seed)")
+    add_results_argument(parser, "wall_to_pass")
     args = parser.parse_args()
     jobs = [(r, s, args.budget_seconds, args.budget_ticks, args.set, args.init)
             for r in args.recipes for s in range(args.seeds)]
@@ -90,6 +93,7 @@ def main() -> None:
           + (f"; from {args.init}" if args.init else ""))
     print(f"{'recipe':16s} {'passed':>7s} {'ticks to pass':>14s} {'train s to pass':>16s} "
           f"{'ticks/s':>9s}")
+    table = []
     for name in args.recipes:
         rs = [r for r in results if r["recipe"] == name]
         passed = sum(r["passed_tick"] is not None for r in rs)
@@ -97,6 +101,15 @@ def main() -> None:
               f"{_median([r['passed_tick'] for r in rs]):>14s} "
               f"{_median([r['passed_wall_s'] for r in rs]):>16s} "
               f"{statistics.median(r['ticks_per_s'] for r in rs):>9,.0f}")
+        by_seed = sorted(rs, key=lambda r: r["seed"])
+        table.append({"recipe": name, "seeds": len(rs), "passes": passed,
+                      "ticks_to_pass": [r["passed_tick"] for r in by_seed],
+                      "train_s_to_pass": [r["passed_wall_s"] for r in by_seed],
+                      "ticks_per_s": statistics.median(r["ticks_per_s"] for r in rs)})
+    write_results(args.results, "wall_to_pass", table, runs=results,
+                  notes=f"budget {args.budget_seconds:g} s of training per run; {args.jobs} runs "
+                  "in parallel; per seed 0, 1, ...; ticks are exact, seconds are not"
+                  + (f"; fine-tuned from {args.init}" if args.init else ""))
 
 
 if __name__ == "__main__":

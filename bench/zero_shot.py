@@ -25,6 +25,8 @@ import statistics
 import tempfile
 from pathlib import Path
 
+from results import add_results_argument, write_results
+
 EVAL_TICKS = 5000
 
 
@@ -84,6 +86,7 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=1, help="runs in parallel (processes)")
     parser.add_argument("--set", action="append", default=[], help="recipe override, all runs")
     parser.add_argument("--keep", help="keep each seed's run folder (brain.pt) in KEEP/seedN")
+    add_results_argument(parser, "zero_shot")
     args = parser.parse_args()
     jobs = [(args.recipe, s, args.maps, args.set, args.check_every, args.keep)
             for s in range(args.seeds)]
@@ -105,12 +108,22 @@ def main() -> None:
           f"{statistics.median(w for _, w, _ in finals):.1f} s")
     print(f"{'map':12s} {'passes':>7s} {'goals (median)':>15s} {'off-road % (median)':>20s}"
           f"  per seed (goals / off-road %)")
+    table = []
     for name in args.maps:
         drives = [d[name] for _, _, d in finals]
         per_seed = ", ".join(f"{g}/{100 * bad:.1f}" for _, g, bad in drives)
         print(f"{name:12s} {sum(p for p, _, _ in drives):>3d} / {len(drives):<1d} "
               f"{statistics.median(g for _, g, _ in drives):>15.0f} "
               f"{100 * statistics.median(bad for _, _, bad in drives):>20.2f}  {per_seed}")
+        table.append({"map": name, "seeds": len(drives),
+                      "passes": sum(p for p, _, _ in drives),
+                      "goals": [g for _, g, _ in drives],
+                      "off_road_share": [bad for _, _, bad in drives]})
+    write_results(args.results, "zero_shot", table, recipe=args.recipe,
+                  training={"ticks": statistics.median(t for t, _, _ in finals),
+                            "seconds": statistics.median(w for _, w, _ in finals)},
+                  notes="final brains, one greedy drive of 5,000 ticks from the centre per map "
+                  "(deterministic: the verdicts are exact); per seed 0, 1, ...")
 
 
 if __name__ == "__main__":

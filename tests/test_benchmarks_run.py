@@ -1,7 +1,9 @@
-"""The training benchmarks still run end to end (tiny budgets; their figures are not checked)."""
+"""The training benchmarks still run end to end (tiny budgets; their figures are not checked)
+and write their result files (``--results``, here under ``tmp_path``: never ``docs/results/``)."""
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -19,25 +21,39 @@ def _run(*args: str) -> str:
     return proc.stdout
 
 
+def _result(path, bench: str) -> list[dict]:
+    """The rows of ``bench``'s result file at ``path``, after checking its shape."""
+    result = json.loads(path.read_text())
+    assert result["bench"] == bench and result["command"].startswith(f"python bench/{bench}.py ")
+    assert "--results" not in result["command"] and result["rows"]
+    return result["rows"]
+
+
 def test_learning_benchmark_prints_its_table(tmp_path):
     out = _run("bench/learning.py", "--tasks", "task1", "--presets", "faithful", "--seeds", "1",
-               "--budget", "1500", "--jobs", "1", "--out", str(tmp_path))
+               "--budget", "1500", "--jobs", "1", "--out", str(tmp_path),
+               "--results", str(tmp_path / "learning.json"))
     assert "| passes 3 evaluations in a row at (runs) |" in out
     assert "| task1_faithful |" in out
+    (row,) = _result(tmp_path / "learning.json", "learning")
+    assert row["group"] == "task1_faithful"
 
 
-def test_overhead_benchmark_prints_the_ratio():
+def test_overhead_benchmark_prints_the_ratio(tmp_path):
     out = _run("bench/overhead.py", "--recipe", "task1_faithful", "--cars", "1", "4",
-               "--seconds", "0.05", "--repeats", "1")
+               "--seconds", "0.05", "--repeats", "1", "--results", str(tmp_path / "o.json"))
     lines = out.splitlines()
     header = next(i for i, line in enumerate(lines) if line.split()[:1] == ["cars"])
     assert lines[header].split()[-1] == "ratio"
     for row, cars in zip(lines[header + 1:header + 3], ("1", "4"), strict=True):
         assert row.split()[0] == cars and float(row.split()[-1]) > 0
+    rows = _result(tmp_path / "o.json", "overhead")
+    assert [row["cars"] for row in rows] == [1, 4, 1] and rows[-1]["as_shipped"]
 
 
-def test_sumo_training_benchmark_prints_training_beside_env_only():
+def test_sumo_training_benchmark_prints_training_beside_env_only(tmp_path):
     out = _run("bench/sumo_training.py", "--ticks", "1024", "--repeats", "1",
+               "--results", str(tmp_path / "s.json"),
                *(arg for key in ("env.vehicles=20", "env.warmup_s=5", "collector.envs=8",
                                  "collector.frames_per_batch=32", "buffer.learning_starts=100",
                                  "logger.eval_ticks=50") for arg in ("--set", key)))
@@ -45,6 +61,8 @@ def test_sumo_training_benchmark_prints_training_beside_env_only():
              if line.split()[:1] in (["env"], ["training"])}
     assert "car-steps/s" in rates["env"] and "of env only" in rates["training"]
     assert out.count("evaluation of 50 ticks") == 3
+    (row,) = _result(tmp_path / "s.json", "sumo_training")
+    assert row["training_car_ticks_per_s"] > 0 and row["cars"] == 8
 
 
 def test_zero_shot_brain_fine_tunes_in_wall_to_pass(tmp_path):
@@ -52,18 +70,25 @@ def test_zero_shot_brain_fine_tunes_in_wall_to_pass(tmp_path):
                "--set", "total_ticks=2048", "--set", "collector.envs=64",
                "--set", "collector.frames_per_batch=64", "--set", "env.random_maps=4",
                "--check-every", "1024",
-               "--keep", str(tmp_path))
+               "--keep", str(tmp_path), "--results", str(tmp_path / "zero_shot.json"))
     rows = {line.split()[0]: line.split() for line in out.splitlines()[-2:]}
     assert set(rows) == {"task1", "task3"} and rows["task3"][2] == "/"  # "0 / 1" or "1 / 1"
+    assert [row["map"] for row in _result(tmp_path / "zero_shot.json", "zero_shot")] == \
+        ["task1", "task3"]
     brain = tmp_path / "seed0" / "brain.pt"
     assert brain.is_file()
     out = _run("bench/wall_to_pass.py", "--recipes", "task3_fast", "--seeds", "1",
                "--budget-ticks", "4096", "--init", str(tmp_path / "seed{seed}" / "brain.pt"),
-               "--set", "collector.envs=64", "--set", "collector.frames_per_batch=64")
+               "--set", "collector.envs=64", "--set", "collector.frames_per_batch=64",
+               "--results", str(tmp_path / "wall.json"))
     assert f"from {tmp_path}" in out and "task3_fast" in out.splitlines()[-1]
+    (row,) = _result(tmp_path / "wall.json", "wall_to_pass")
+    assert row["recipe"] == "task3_fast" and len(row["ticks_to_pass"]) == 1
 
 
-def test_evaluation_benchmark_prints_old_beside_new():
-    out = _run("bench/evaluation.py", "--runs", "1", "--rounds", "1", "--episodes", "2")
+def test_evaluation_benchmark_prints_old_beside_new(tmp_path):
+    out = _run("bench/evaluation.py", "--runs", "1", "--rounds", "1", "--episodes", "2",
+               "--results", str(tmp_path / "e.json"))
     assert "eval.csv the same in every run: yes" in out
     assert out.count("yes") >= 4 and "NO" not in out  # each comparison counted the same
+    assert all(row["same"] for row in _result(tmp_path / "e.json", "evaluation"))

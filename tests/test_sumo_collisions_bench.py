@@ -3,6 +3,7 @@ one of them into a kind."""
 
 from __future__ import annotations
 
+import json
 import re
 import subprocess
 import sys
@@ -35,7 +36,7 @@ def test_the_contacts_are_the_studys_and_every_one_has_a_kind(tmp_path):
     dense = "env.vehicles=200"  # a barely trained car leaves the road; in dense traffic it
     # still touches some vehicles
     out = _run("bench/sumo_collisions.py", str(run), "--episodes", "3", "--ticks", "1000",
-               "--set", dense)
+               "--set", dense, "--results", str(tmp_path / "collisions.json"))
     ticks, contacts = map(int, re.match(r"(\d+) ticks: (\d+) contacts", out).groups())
     scored = evaluate_fresh(run / "brain.pt", load_recipe(run / "config.toml", [dense]),
                             ticks=1000, episodes=3, seed=2)  # the sweep's [score]: run's seed
@@ -46,3 +47,6 @@ def test_the_contacts_are_the_studys_and_every_one_has_a_kind(tmp_path):
                         r"unknown) +\d", line)]
     counts = [int(next(w for w in row if w.isdigit())) for row in rows]
     assert sum(counts) == contacts
+    (result,) = json.loads((tmp_path / "collisions.json").read_text())["rows"]
+    assert result["collisions"] == contacts
+    assert sum(kind["contacts"] for kind in result["kinds"]) == contacts

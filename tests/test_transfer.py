@@ -10,6 +10,7 @@ from __future__ import annotations
 import contextlib
 import csv
 import io
+import json
 import math
 import os
 import subprocess
@@ -292,7 +293,8 @@ def test_the_transfer_study_runs_end_to_end_on_a_tiny_budget(tmp_path):
     study.write_text(TINY_STUDY)
     proc = subprocess.run(
         [sys.executable, str(ROOT / "bench" / "transfer_study.py"), str(study),
-         "--out", str(tmp_path / "out"), "--docs", str(tmp_path / "docs")],
+         "--out", str(tmp_path / "out"), "--docs", str(tmp_path / "docs"),
+         "--results", str(tmp_path / "transfer.json")],
         capture_output=True, text=True, timeout=900, env={**os.environ, "SDL_VIDEODRIVER": "dummy"})
     assert proc.returncode == 0, proc.stderr[-2000:]
     for arm in ("scratch (2) | sumo:grid", "sand (2) | sand:grid_sand.png",
@@ -305,6 +307,9 @@ def test_the_transfer_study_runs_end_to_end_on_a_tiny_budget(tmp_path):
         assert goal in proc.stdout, goal
     assert (tmp_path / "docs" / "tiny_transfer.md").read_text().startswith("| group | arm |")
     assert (tmp_path / "docs" / "tiny_transfer_sumo_grid_default.png").is_file()
+    result = json.loads((tmp_path / "transfer.json").read_text())
+    assert [row["arm"] for row in result["rows"]][:2] == ["scratch (2)", "sand (2)"]
+    assert any(goal.startswith("scratch plateaus: ") for goal in result["goals"])
     rows = list(csv.DictReader((tmp_path / "out" / "summary.csv").open()))
     assert len(rows) == 8 and all(r["greedy_ticks"] == "100" for r in rows)
 
