@@ -1,9 +1,11 @@
-"""The sand env against SPEC.md, row by row, through its public API.
+"""The sand env against the original's numbers (docs/original.md), row by row, through its
+public API.
 
-Each test names the SPEC table and row it checks. Maps are built here as numpy arrays (``sand[x,
-y]``, y up) so the tests do not depend on the built-in maps' shapes. Where a test needs an exact
-pose it uses :func:`place`, which writes the car's fields and lets one tick with zero velocity read
-the world at that pose (the only place the tests touch ``env.unwrapped.car``).
+Each test names the table of docs/original.md and the row it checks. Maps are built here as
+numpy arrays (``sand[x, y]``, y up) so the tests do not depend on the built-in maps' shapes.
+Where a test needs an exact pose it uses :func:`place`, which writes the car's fields and lets
+one tick with zero velocity read the world at that pose (the only place the tests touch
+``env.unwrapped.car``).
 """
 
 from __future__ import annotations
@@ -80,7 +82,7 @@ def heading_to(frm, to) -> float:
 
 
 def brute_signal(sand: np.ndarray, px: float, py: float, window: int = 20) -> float:
-    """SPEC Sensors: sand in the window centred on the sensor / window**2; 1.0 near a border."""
+    """Sensors: sand in the window centred on the sensor / window**2; 1.0 near a border."""
     width, height = sand.shape
     half = window // 2
     if px < half or py < half or px > width - (window - half) or py > height - (window - half):
@@ -90,7 +92,7 @@ def brute_signal(sand: np.ndarray, px: float, py: float, window: int = 20) -> fl
 
 
 def expected_o(vx: float, vy: float, dx: float, dy: float) -> float:
-    """SPEC Observation's o, computed another way: minus the CCW angle from v to d, / 180."""
+    """Observation: o computed another way: minus the CCW angle from v to d, / 180."""
     ccw = math.degrees(math.atan2(dy, dx) - math.atan2(vy, vx))
     ccw = (ccw + 180.0) % 360.0 - 180.0  # [-180, 180)
     return -ccw / 180.0  # (-1, 1]
@@ -321,7 +323,7 @@ def test_sensor_reads_1_within_10_cells_of_a_border():
 
 
 def test_sensor_odd_window_stays_on_the_map():
-    """Not a SPEC row (the original's window is 20): an odd ``sensor_window`` reads the window
+    """Not a row of the original (its window is 20): an odd ``sensor_window`` reads the window
     ``int(x) - w // 2 .. int(x) - w // 2 + w - 1`` and 1.0 wherever that would leave the map."""
     sand = blob_map(3)
     env = SandEnv(map=sand, sensor_window=21)
@@ -710,9 +712,10 @@ def test_pygame_not_imported_without_rendering():
     assert result.returncode == 0, result.stderr
 
 
-# --- everything at once: an independent SPEC simulator -----------------------------------------
+# --- everything at once: an independent simulator of the original -----------------------------
 def spec_reference(sand: np.ndarray, actions) -> list[tuple[list[float], float]]:
-    """SPEC.md's tick written out directly (numpy sums, Kivy's angle), as (observation, reward).
+    """The original's tick written out directly (numpy sums, Kivy's angle), as (observation,
+    reward).
 
     The heading is kept modulo 360 like the env; that changes no decision, only the float bits.
     """
@@ -753,7 +756,7 @@ def spec_reference(sand: np.ndarray, actions) -> list[tuple[list[float], float]]
 
 
 def test_matches_an_independent_spec_simulation():
-    """All rows together: 3,000 ticks on a sandy map agree with the SPEC written out directly."""
+    """All rows together: 3,000 ticks on a sandy map agree with the original's tick."""
     sand = blob_map(11, strokes=250)
     rng = np.random.default_rng(11)
     env = SandEnv(map=sand, max_ticks=0)

@@ -259,7 +259,7 @@ def test_user_scenario_file_with_its_own_network(tmp_path, make_env):
 
 def test_broken_network_files_give_a_clear_error(tmp_path):
     grid = (networks_dir() / "grid" / "grid.net.xml").read_text()
-    # The case that segfaults SUMO (NOTES.md): no version, cut off mid-edge. The check runs in
+    # The case that segfaults SUMO itself: no version, cut off mid-edge. The check runs in
     # a separate process, so this test process survives to see the error.
     crashing = tmp_path / "crashing.net.xml"
     crashing.write_text(grid.replace(' version="1.20"', "")[: grid.index('<edge id="A0A1"') + 30])

@@ -1,8 +1,9 @@
 """The driving task every backend shares: the car, its three sensors, the goal shuttle, the reward.
 
-The original program's rules (``SPEC.md``) are written here once. A backend (the sand map, a SUMO
-road network, ...) subclasses :class:`DrivingEnv` and says only what its world is: where the
-obstacles are, what a sensor reads, how big the world is, and what happens after the car moves.
+The original program's rules (``docs/original.md``) are written here once. A backend (the sand
+map, a SUMO road network, ...) subclasses :class:`DrivingEnv` and says only what its world is:
+where the obstacles are, what a sensor reads, how big the world is, and what happens after the
+car moves.
 Everything is in world *cells* (one sand-map pixel); a backend with metres converts at its edge.
 
 One tick, in the original's order:
@@ -113,7 +114,7 @@ INFO_KEYS = {
 
 @dataclass(frozen=True)
 class DrivingConfig:
-    """The car, its sensors and its reward: SPEC.md's numbers are the defaults.
+    """The car, its sensors and its reward: the original's numbers are the defaults.
 
     ``max_ticks`` truncates an episode (the original task never ended); 0 means never. Every
     number is finite; the ranges stand beside the keys.
@@ -362,10 +363,10 @@ class DrivingEnv(gym.Env):
         car.signals = tuple(self._sensor_reading(px, py) for px, py in points)
 
     def _sensor_reading(self, x: float, y: float) -> float:
-        """SPEC: a sensor whose window leaves the world reads 1.0; else the backend's signal."""
+        """A sensor whose window leaves the world reads 1.0 (the original); else the backend's."""
         window = self.driving.sensor_window
         # The window covers int(x) - half .. int(x) - half + window - 1; for the original's 20
-        # cells both reaches are 10 (SPEC: "closer than 10 cells to any border reads 1.0"), for
+        # cells both reaches are 10 (the original: "closer than 10 cells to any border: 1.0"), for
         # an odd window the far side reaches one cell further and must stay in the world too.
         half = window // 2
         far = window - half

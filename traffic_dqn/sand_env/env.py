@@ -2,8 +2,9 @@
 
 A car drives over an 800 x 600 map of cells; painted cells are sand. It shuttles between goal A
 (top-left) and goal B (bottom-right), steering left, straight or right, with three sand sensors and
-the heading to the goal as its only inputs. Every number is the original's (``SPEC.md``); they live
-in :class:`~traffic_dqn.driving.DrivingConfig` (car, sensors, reward) and :class:`SandConfig` (map).
+the heading to the goal as its only inputs. Every number is the original's
+(``docs/original.md``); they live in :class:`~traffic_dqn.driving.DrivingConfig` (car, sensors,
+reward) and :class:`SandConfig` (map).
 
 Coordinates: ``sand[x, y]``, y grows up, origin bottom-left; headings in degrees counter-clockwise
 from +x.

@@ -1,6 +1,6 @@
 """Generated sand maps that look like the paper's: a few wandering 20-cell strokes.
 
-The paper's maps (``/work/shared/seed/*_game.png``, traced in ``maps/*.toml``) are hand-painted
+The paper's maps (its screenshots, traced in ``maps/*.toml``) are hand-painted
 polylines with the original's 20 x 20 brush: three to eleven strokes, many of them running in from
 a border, bending gently, some long enough to form corridors. :func:`random_map` paints strokes
 like these, and keeps the task drivable:
