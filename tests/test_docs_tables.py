@@ -1,0 +1,76 @@
+"""The docs hold no figure by hand: every measurement table in README.md and docs/ is what
+``bench/tables.py`` makes from the committed result files, and every result file has the shape
+``bench/results.py`` writes. Nothing in the repository names a path outside it."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _bench_tables():
+    spec = importlib.util.spec_from_file_location("bench_tables", ROOT / "bench" / "tables.py")
+    module = sys.modules["bench_tables"] = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)  # registered first: its dataclass looks itself up there
+    return module
+
+
+tables = _bench_tables()
+
+
+@pytest.mark.parametrize("doc", tables.doc_files(), ids=lambda p: p.name)
+def test_the_docs_tables_are_the_result_files(doc):
+    text = doc.read_text()
+    assert tables.rebuild(text) == text, f"{doc.name} is out of date: run python bench/tables.py"
+
+
+def test_every_marked_table_is_known_and_measurements_has_them_all():
+    marked = [m[1] for doc in tables.doc_files() for m in tables.MARKED.findall(doc.read_text())]
+    assert set(marked) <= set(tables.TABLES)
+    measurements = (ROOT / "docs" / "measurements.md").read_text()
+    assert {m[1] for m in tables.MARKED.findall(measurements)} == set(tables.TABLES)
+
+
+def test_a_table_without_its_result_file_prints_no_figure(tmp_path):
+    made = tables.render("sand_speed", results_dir=tmp_path)
+    assert "|" not in made and "python bench/sand_speed.py" in made
+    assert not re.search(r"\d", made.replace("sand_speed", ""))
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "docs" / "results").glob("*.json")),
+                         ids=lambda p: p.name)
+def test_every_result_file_has_the_shape_the_benchmarks_write(path):
+    result = json.loads(path.read_text())
+    assert result["bench"] == path.stem
+    assert result["command"].startswith(f"python bench/{path.stem}.py")
+    assert (ROOT / "bench" / f"{path.stem}.py").is_file()
+    assert isinstance(result["rows"], list) and result["rows"]
+    assert isinstance(result["notes"], str)
+
+
+# the recipes in train/ are reworded on their own branch; they join this check at the merge
+OUTSIDE = re.compile(r"\.\./shared|/work\/|shared\/seed|\bSPEC\.md\b|\bNOTES\.md\b")
+
+
+def test_nothing_in_the_repository_names_a_path_outside_it():
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True,
+                           check=True).stdout.split()
+    named = []
+    for name in files:
+        path = ROOT / name
+        if name.startswith("train/") or not path.is_file() or path.suffix in (".png", ".npy"):
+            continue
+        try:
+            text = path.read_text()
+        except UnicodeDecodeError:
+            continue
+        named += [f"{name}: {m[0]}" for m in OUTSIDE.finditer(text)]
+    assert not named
