@@ -46,7 +46,7 @@ def share(value) -> str:
 
 
 def ms(value) -> str:
-    return "" if value is None else f"{value:.2f}"
+    return "" if value is None else f"{value:,.2f}" if value < 100 else f"{value:,.0f}"
 
 
 def seconds(value) -> str:
@@ -61,6 +61,8 @@ def text(value) -> str:
     if isinstance(value, list):
         return " / ".join("-" if v is None else f"{v:,}" if isinstance(v, int)
                           else f"{v:.2g}" if isinstance(v, float) else str(v) for v in value)
+    if isinstance(value, int) and not isinstance(value, bool):
+        return f"{value:,}"
     return "" if value is None else str(value)
 
 
@@ -123,11 +125,12 @@ TABLES: dict[str, Table] = {
                                                "steps per CPU second")),
     "sumo_speed": Table("sumo_speed", (
         ("vehicles", "vehicles", text), ("env", "env", text),
-        ("car-steps/s", "steps_per_s", count), ("SUMO's own step", "sumo_step_share", share),
+        ("car-steps/s", "steps_per_s", count), ("per CPU second", "steps_per_cpu_s", count),
+        ("SUMO's own step", "sumo_step_share", share),
         ("bare simulationStep loop, steps/s", "bare_steps_per_s", count),
         ("/ bare", "over_bare", ratio), ("reset() ms", "reset_ms", ms),
         ("new seed ms", "new_seed_ms", ms)),
-        "python bench/sumo_speed.py", numeric=("car-steps/s", "SUMO's own step",
+        "python bench/sumo_speed.py", numeric=("car-steps/s", "per CPU second", "SUMO's own step",
                                                "bare simulationStep loop, steps/s", "/ bare",
                                                "reset() ms", "new seed ms")),
     "sumo_training": Table("sumo_training", (
