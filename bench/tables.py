@@ -60,7 +60,7 @@ def yes_no(value) -> str:
 def text(value) -> str:
     if isinstance(value, list):
         return " / ".join("-" if v is None else f"{v:,}" if isinstance(v, int)
-                          else f"{v:.2g}" if isinstance(v, float) else str(v) for v in value)
+                          else f"{v:,.1f}" if isinstance(v, float) else str(v) for v in value)
     if isinstance(value, int) and not isinstance(value, bool):
         return f"{value:,}"
     return "" if value is None else str(value)

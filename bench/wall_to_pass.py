@@ -107,8 +107,8 @@ def main() -> None:
                       "train_s_to_pass": [r["passed_wall_s"] for r in by_seed],
                       "ticks_per_s": statistics.median(r["ticks_per_s"] for r in rs)})
     write_results(args.results, "wall_to_pass", table, runs=results,
-                  notes=f"budget {args.budget_seconds:g} s of training per run; {args.jobs} runs "
-                  "in parallel; per seed 0, 1, ...; ticks are exact, seconds are not"
+                  notes=f"budget {args.budget_seconds:g} s of training per run; runs in "
+                  f"parallel: {args.jobs}; per seed 0, 1, ...; ticks are exact, seconds are not"
                   + (f"; fine-tuned from {args.init}" if args.init else ""))
 
 
