@@ -7,7 +7,7 @@ Every backend drives its cars in a batch world: the sand map in one compiled loo
 (``traffic_dqn.training.envs``), and the Gymnasium and PettingZoo views wrap it
 (``SandVectorEnv``, ``SumoParallelEnv``). :class:`BatchWorld` holds it: the members, the checks
 of ``mask`` and ``actions`` (written once, here) and this table, which
-``tests/test_batch_world.py`` holds every backend's batch world to:
+``tests/worlds/test_batch_world.py`` holds every backend's batch world to:
 
 ====================  =======  ===========  ===================================================
 part                  dtype    shape        meaning

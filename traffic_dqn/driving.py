@@ -70,8 +70,8 @@ Termination: never; the original task is continuous. Truncation: after ``max_tic
 
 Each backend's module docstring says what differs there in one table, its rows named
 ``observation[i]``, ``action[i]``, ``reward.TERM``, ``info.KEY`` (the keys it adds to ``info``),
-``termination`` or ``truncation``; ``tests/test_contract.py`` checks those tables against every
-backend's spaces, reward terms and ``info``.
+``termination`` or ``truncation``; ``tests/worlds/test_contract.py`` checks those tables against
+every backend's spaces, reward terms and ``info``.
 """
 
 from __future__ import annotations

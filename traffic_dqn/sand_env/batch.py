@@ -4,8 +4,8 @@
 (the cars do not see each other) and steps them all in one call of a numba-compiled kernel: no
 Python per car per tick. The rules are Sand-v0's (``traffic_dqn/driving.py``'s ``DrivingEnv.step``
 and ``SandEnv``'s sensors), written a second time, line for line, in :func:`_step_cars`;
-``tests/test_sand_batch.py`` drives N batched cars and N scalar envs side by side and compares
-them step by step.
+``tests/worlds/test_sand_batch.py`` drives N batched cars and N scalar envs side by side and
+compares them step by step.
 
 Same inputs as Sand-v0: ``SandBatch(n_cars, map, **config)`` takes exactly Sand-v0's keywords
 (checked by Sand-v0 itself, with the same errors), and car ``i`` reset with ``seed`` is Sand-v0
@@ -24,8 +24,8 @@ is sqrt(dx**2 + dy**2)). The first call compiles the kernels (seconds); numba ca
 Greedy evaluation drives here too: :meth:`SandBatch.drive_greedy` resets the cars and drives
 them for T ticks choosing argmax Q of an MLP (Linear, ReLU, Tanh; float64 weights) at every
 tick, all in one compiled call that steps them with :func:`_step_cars`, and returns what
-``traffic_dqn.training.evaluate.EvalResult`` counts; ``tests/test_greedy_drive.py`` compares it
-with Sand-v0 rollouts.
+``traffic_dqn.training.evaluate.EvalResult`` counts; ``tests/learning/test_greedy_drive.py``
+compares it with Sand-v0 rollouts.
 
 Memory: each map's sensor table (sand count of the window at every low corner, ``uint16``) and
 its cells (``uint8``), about 1.4 MB for 800 x 600; with ``map = "random"`` each car draws one of

@@ -7,8 +7,8 @@
 
 It behaves like ``gymnasium.vector.SyncVectorEnv`` over ``num_envs`` Sand-v0 envs (seeds
 ``seed + i``, the same observations, rewards, flags and ``info`` with its ``_key`` masks, the same
-autoreset), only faster; ``tests/test_sand_vector.py`` checks it against that, step by step, in
-each autoreset mode:
+autoreset), only faster; ``tests/worlds/test_sand_vector.py`` checks it against that, step by
+step, in each autoreset mode:
 
 * ``NEXT_STEP`` (the default): the step after an episode ends resets those envs (reward 0,
   not terminated, not truncated, ``info`` of the reset);

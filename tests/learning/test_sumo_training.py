@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.test_sumo_reproducible import assert_same_but_the_clock, train_in_subprocess
+from tests.helpers import assert_same_but_the_clock, train_in_subprocess
 from traffic_dqn.config import ConfigError
 from traffic_dqn.sumo_env.multi import SumoBatch
 from traffic_dqn.training.evaluate import greedy_rollout
@@ -54,17 +54,14 @@ def test_several_egos_need_random_starts(tmp_path):
     assert not (tmp_path / "run").exists()
 
 
-def _train(runs_dir, name: str, *settings: str) -> list[dict[str, str]]:
-    return train_in_subprocess(runs_dir, "sumo_grid_fast", name, *LIGHT, *settings)
-
-
 @pytest.mark.slow
 def test_a_seeded_sumo_batch_training_run_reproduces_its_metrics(tmp_path):
     """16 egos in the training process's simulation, an evaluation in the middle."""
     settings = ("collector.envs=16", "collector.frames_per_batch=64", "total_ticks=6400",
                 "buffer.learning_starts=500", "logger.log_every=1024",
                 "logger.eval_every=3200", "logger.eval_ticks=100")
-    first, second = _train(tmp_path, "a", *settings), _train(tmp_path, "b", *settings)
+    first, second = (train_in_subprocess(tmp_path, "sumo_grid_fast", name, *LIGHT, *settings)
+                     for name in "ab")
     assert len(first) == 7
     assert int(first[-1]["task/ticks_on_obstacle"]) > 0
     assert_same_but_the_clock(first, second)
@@ -74,9 +71,10 @@ def test_a_seeded_sumo_batch_training_run_reproduces_its_metrics(tmp_path):
 @pytest.mark.slow
 def test_worker_processes_each_drive_a_batch_of_egos(tmp_path):
     """collector.workers = 2, envs = 3: two simulations of three egos, in two processes."""
-    rows = _train(tmp_path, "w", "collector.workers=2", "collector.envs=3",
-                  "collector.frames_per_batch=6", "total_ticks=300", "buffer.learning_starts=50",
-                  "logger.log_every=150", "logger.eval_every=300", "logger.eval_ticks=50")
+    rows = train_in_subprocess(
+        tmp_path, "sumo_grid_fast", "w", *LIGHT, "collector.workers=2", "collector.envs=3",
+        "collector.frames_per_batch=6", "total_ticks=300", "buffer.learning_starts=50",
+        "logger.log_every=150", "logger.eval_every=300", "logger.eval_ticks=50")
     assert [int(row["tick"]) for row in rows] == [150, 300]
     assert float(rows[-1]["time/sim_seconds"]) == pytest.approx(300 / 6 * 0.1)
     (evaluated,) = read_csv(tmp_path / "w" / "eval.csv")

@@ -5,7 +5,7 @@ ones recorded before the sensing was compiled.
 The reference traces (``data/sumo_batch_traces.json``) were recorded with the per-ego Python
 sensing of commit f836f6f (SUMO 1.28.0, numpy 2.4.6): one digest per tick of everything
 ``reset`` and ``step`` return (their ``info`` as that code reported it: :func:`as_recorded`).
-Re-record them (``python tests/test_sumo_sensing.py``) only for a change meant to alter what
+Re-record them (``python -m tests.worlds.test_sumo_sensing``) only for a change meant to alter what
 the cars see or do.
 """
 
@@ -15,16 +15,16 @@ import hashlib
 import json
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from tests.helpers import DATA
 from traffic_dqn.grid import ObstacleGrid
 from traffic_dqn.sumo_env.geometry import cpython_hypot, sense
 from traffic_dqn.sumo_env.multi import SumoBatch
 
-REFERENCE = Path(__file__).parent / "data" / "sumo_batch_traces.json"
+REFERENCE = DATA / "sumo_batch_traces.json"
 #: (egos, ticks): K = 8 and K = 32 on the grid with 60 vehicles, episodes of 100 ticks
 TRACES = ((8, 300), (32, 200))
 

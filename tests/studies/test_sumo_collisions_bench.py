@@ -5,38 +5,28 @@ from __future__ import annotations
 
 import json
 import re
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
+from tests.helpers import run_python
 from traffic_dqn.studies.transfer import evaluate_fresh
 from traffic_dqn.training.recipe import load_recipe
 
-ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 
-def _run(*args: str) -> str:
-    proc = subprocess.run([sys.executable, *args], capture_output=True, text=True, cwd=ROOT,
-                          timeout=600, check=False)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    return proc.stdout
-
-
 def test_the_contacts_are_the_studys_and_every_one_has_a_kind(tmp_path):
-    _run("-m", "traffic_dqn.cli", "train", "sumo_grid_fast", "--name", "run", "--seed", "2",
-         "--runs-dir", str(tmp_path),
-         *(arg for key in ("logger.progress=false", "env.warmup_s=5", "collector.envs=8",
-                           "collector.frames_per_batch=32", "total_ticks=2048",
-                           "buffer.learning_starts=500", "logger.eval_every=100000")
-           for arg in ("--set", key)))
+    run_python("-m", "traffic_dqn.cli", "train", "sumo_grid_fast", "--name", "run", "--seed", "2",
+               "--runs-dir", str(tmp_path),
+               *(arg for key in ("logger.progress=false", "env.warmup_s=5", "collector.envs=8",
+                                 "collector.frames_per_batch=32", "total_ticks=2048",
+                                 "buffer.learning_starts=500", "logger.eval_every=100000")
+                 for arg in ("--set", key)))
     run = tmp_path / "run"
     dense = "env.vehicles=200"  # a barely trained car leaves the road; in dense traffic it
     # still touches some vehicles
-    out = _run("bench/sumo_collisions.py", str(run), "--episodes", "3", "--ticks", "1000",
-               "--set", dense, "--results", str(tmp_path / "collisions.json"))
+    out = run_python("bench/sumo_collisions.py", str(run), "--episodes", "3", "--ticks", "1000",
+                     "--set", dense, "--results", str(tmp_path / "collisions.json"))
     ticks, contacts = map(int, re.match(r"(\d+) ticks: (\d+) contacts", out).groups())
     scored = evaluate_fresh(run / "brain.pt", load_recipe(run / "config.toml", [dense]),
                             ticks=1000, episodes=3, seed=2)  # the sweep's [score]: run's seed

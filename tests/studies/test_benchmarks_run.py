@@ -4,21 +4,12 @@ and write their result files (``--results``, here under ``tmp_path``: never ``do
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+from tests.helpers import run_python
+
 pytestmark = pytest.mark.slow
-
-
-def _run(*args: str) -> str:
-    proc = subprocess.run([sys.executable, *args], capture_output=True, text=True, cwd=ROOT,
-                          timeout=600)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return proc.stdout
 
 
 def _result(path, bench: str) -> list[dict]:
@@ -30,9 +21,9 @@ def _result(path, bench: str) -> list[dict]:
 
 
 def test_learning_benchmark_prints_its_table(tmp_path):
-    out = _run("bench/learning.py", "--tasks", "task1", "--presets", "faithful", "--seeds", "1",
-               "--budget", "1500", "--jobs", "1", "--out", str(tmp_path),
-               "--results", str(tmp_path / "learning.json"))
+    out = run_python("bench/learning.py", "--tasks", "task1", "--presets", "faithful",
+                     "--seeds", "1", "--budget", "1500", "--jobs", "1", "--out", str(tmp_path),
+                     "--results", str(tmp_path / "learning.json"))
     assert "| passes 3 evaluations in a row at (runs) |" in out
     assert "| task1_faithful |" in out
     (row,) = _result(tmp_path / "learning.json", "learning")
@@ -40,8 +31,8 @@ def test_learning_benchmark_prints_its_table(tmp_path):
 
 
 def test_overhead_benchmark_prints_the_ratio(tmp_path):
-    out = _run("bench/overhead.py", "--recipe", "task1_faithful", "--cars", "1", "4",
-               "--seconds", "0.05", "--repeats", "1", "--results", str(tmp_path / "o.json"))
+    out = run_python("bench/overhead.py", "--recipe", "task1_faithful", "--cars", "1", "4",
+                     "--seconds", "0.05", "--repeats", "1", "--results", str(tmp_path / "o.json"))
     lines = out.splitlines()
     header = next(i for i, line in enumerate(lines) if line.split()[:1] == ["cars"])
     assert lines[header].split()[-1] == "ratio"
@@ -52,11 +43,12 @@ def test_overhead_benchmark_prints_the_ratio(tmp_path):
 
 
 def test_sumo_training_benchmark_prints_training_beside_env_only(tmp_path):
-    out = _run("bench/sumo_training.py", "--ticks", "1024", "--repeats", "1",
-               "--results", str(tmp_path / "s.json"),
-               *(arg for key in ("env.vehicles=20", "env.warmup_s=5", "collector.envs=8",
-                                 "collector.frames_per_batch=32", "buffer.learning_starts=100",
-                                 "logger.eval_ticks=50") for arg in ("--set", key)))
+    out = run_python("bench/sumo_training.py", "--ticks", "1024", "--repeats", "1",
+                     "--results", str(tmp_path / "s.json"),
+                     *(arg for key in ("env.vehicles=20", "env.warmup_s=5", "collector.envs=8",
+                                       "collector.frames_per_batch=32",
+                                       "buffer.learning_starts=100", "logger.eval_ticks=50")
+                       for arg in ("--set", key)))
     rates = {line.split()[0]: line for line in out.splitlines()
              if line.split()[:1] in (["env"], ["training"])}
     assert "car-steps/s" in rates["env"] and "of env only" in rates["training"]
@@ -66,29 +58,29 @@ def test_sumo_training_benchmark_prints_training_beside_env_only(tmp_path):
 
 
 def test_zero_shot_brain_fine_tunes_in_wall_to_pass(tmp_path):
-    out = _run("bench/zero_shot.py", "--seeds", "1", "--maps", "task1", "task3",
-               "--set", "total_ticks=2048", "--set", "collector.envs=64",
-               "--set", "collector.frames_per_batch=64", "--set", "env.random_maps=4",
-               "--check-every", "1024",
-               "--keep", str(tmp_path), "--results", str(tmp_path / "zero_shot.json"))
+    out = run_python("bench/zero_shot.py", "--seeds", "1", "--maps", "task1", "task3",
+                     "--set", "total_ticks=2048", "--set", "collector.envs=64",
+                     "--set", "collector.frames_per_batch=64", "--set", "env.random_maps=4",
+                     "--check-every", "1024",
+                     "--keep", str(tmp_path), "--results", str(tmp_path / "zero_shot.json"))
     rows = {line.split()[0]: line.split() for line in out.splitlines()[-2:]}
     assert set(rows) == {"task1", "task3"} and rows["task3"][2] == "/"  # "0 / 1" or "1 / 1"
     assert [row["map"] for row in _result(tmp_path / "zero_shot.json", "zero_shot")] == \
         ["task1", "task3"]
     brain = tmp_path / "seed0" / "brain.pt"
     assert brain.is_file()
-    out = _run("bench/wall_to_pass.py", "--recipes", "task3_fast", "--seeds", "1",
-               "--budget-ticks", "4096", "--init", str(tmp_path / "seed{seed}" / "brain.pt"),
-               "--set", "collector.envs=64", "--set", "collector.frames_per_batch=64",
-               "--results", str(tmp_path / "wall.json"))
+    out = run_python("bench/wall_to_pass.py", "--recipes", "task3_fast", "--seeds", "1",
+                     "--budget-ticks", "4096", "--init", str(tmp_path / "seed{seed}" / "brain.pt"),
+                     "--set", "collector.envs=64", "--set", "collector.frames_per_batch=64",
+                     "--results", str(tmp_path / "wall.json"))
     assert f"from {tmp_path}" in out and "task3_fast" in out.splitlines()[-1]
     (row,) = _result(tmp_path / "wall.json", "wall_to_pass")
     assert row["recipe"] == "task3_fast" and len(row["ticks_to_pass"]) == 1
 
 
 def test_evaluation_benchmark_prints_old_beside_new(tmp_path):
-    out = _run("bench/evaluation.py", "--runs", "1", "--rounds", "1", "--episodes", "2",
-               "--results", str(tmp_path / "e.json"))
+    out = run_python("bench/evaluation.py", "--runs", "1", "--rounds", "1", "--episodes", "2",
+                     "--results", str(tmp_path / "e.json"))
     assert "eval.csv the same in every run: yes" in out
     assert out.count("yes") >= 4 and "NO" not in out  # each comparison counted the same
     assert all(row["same"] for row in _result(tmp_path / "e.json", "evaluation"))

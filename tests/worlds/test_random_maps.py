@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.test_maps import road_component
+from tests.helpers import road_component
 from traffic_dqn.config import ConfigError
 from traffic_dqn.sand_env.env import SandEnv
 from traffic_dqn.sand_env.maps import BRUSH, MapError, load_map

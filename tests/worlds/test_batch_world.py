@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from gymnasium.vector import AutoresetMode
 
-from tests.test_contract import table  # the reST table reader of the scalar envs' tables
+from tests.helpers import table
 from traffic_dqn import batch_world
 from traffic_dqn.batch_world import INFO_DTYPES, BatchWorld, GymBatch
 from traffic_dqn.config import ConfigError

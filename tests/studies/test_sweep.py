@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import csv
 import json
 import os
 import signal
@@ -13,38 +12,30 @@ from pathlib import Path
 
 import pytest
 
+from tests.helpers import ROOT, summary_rows, write_study
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.sweep import load_study, plan, sweep
 
-ROOT = Path(__file__).resolve().parents[1]
 TINY = ["total_ticks=300", "logger.eval_every=100", "logger.eval_ticks=200",
         "logger.progress=false", "logger.save_every=1000000000", "buffer.learning_starts=50"]
 
 
-def write_study(path: Path, **keys) -> Path:
-    from traffic_dqn.training.recipe import to_toml
-
-    path.write_text(to_toml({"name": "tiny", "recipes": ["task1_faithful"], "seeds": [0],
-                             "set": TINY, **keys}))
-    return path
-
-
-def summary_rows(out: Path) -> list[dict]:
-    with open(out / "summary.csv", newline="") as f:
-        return list(csv.DictReader(f))
+def write_tiny(path: Path, **keys) -> Path:
+    """A study of one task1_faithful run of TINY's budget, ``keys`` over that."""
+    return write_study(path, **{"set": TINY, **keys})
 
 
 def test_unknown_study_key_lists_the_valid_ones(tmp_path):
-    path = write_study(tmp_path / "s.toml", seed=[1])
+    path = write_tiny(tmp_path / "s.toml", seed=[1])
     with pytest.raises(ConfigError, match="'seed'.*Did you mean 'seeds'.*Valid keys: name, "
                        "recipes, seeds"):
         load_study(path)
     with pytest.raises(ConfigError, match="unknown key 'passes'.*passes_in_a_row"):
-        load_study(write_study(tmp_path / "c.toml", criterion={"passes": 2}))
+        load_study(write_tiny(tmp_path / "c.toml", criterion={"passes": 2}))
 
 
 def test_plan_crosses_recipes_grid_and_seeds_and_checks_every_recipe(tmp_path):
-    study = load_study(write_study(tmp_path / "s.toml", recipes=["task1_faithful", "task2_default"],
+    study = load_study(write_tiny(tmp_path / "s.toml", recipes=["task1_faithful", "task2_default"],
                                    seeds=[0, 3], grid={"optim.lr": [0.001, 0.0003]}))
     tasks = plan(study)
     assert len(tasks) == 8
@@ -54,17 +45,17 @@ def test_plan_crosses_recipes_grid_and_seeds_and_checks_every_recipe(tmp_path):
     assert "task2_default_lr0.0003_s3" in {t.run_name for t in tasks}
     assert ("optim.lr=0.0003" in next(t for t in tasks if t.run_name ==
                                        "task2_default_lr0.0003_s3").overrides)
-    bad = load_study(write_study(tmp_path / "b.toml", grid={"optim.rate": [1]}))
+    bad = load_study(write_tiny(tmp_path / "b.toml", grid={"optim.rate": [1]}))
     with pytest.raises(ConfigError, match="unknown key 'rate'"):
         plan(bad)
     with pytest.raises(ConfigError, match="grid.optim.lr must be a non-empty list"):
-        load_study(write_study(tmp_path / "e.toml", grid={"optim.lr": []}))
+        load_study(write_tiny(tmp_path / "e.toml", grid={"optim.lr": []}))
 
 
 def test_a_run_that_raises_is_recorded_failed_the_others_finish_and_resume_reruns_it(tmp_path):
     broken = tmp_path / "broken.png"
     broken.write_bytes(b"not a png")
-    study = load_study(write_study(tmp_path / "s.toml", grid={"env.map": ["task1", str(broken)]}))
+    study = load_study(write_tiny(tmp_path / "s.toml", grid={"env.map": ["task1", str(broken)]}))
     out = tmp_path / "runs"
     done = sweep(study, out, jobs=2)
     rows = {r["run"]: r for r in done["rows"]}
@@ -98,7 +89,7 @@ NO_RAY = ("import sys; sys.modules['ray'] = None; from traffic_dqn.cli import ma
      "--runs-dir", "{tmp}"],
 ])
 def test_without_ray_installed_ray_asks_for_the_extra(tmp_path, args):
-    study = write_study(tmp_path / "s.toml")
+    study = write_tiny(tmp_path / "s.toml")
     argv = [a.format(study=study, tmp=tmp_path / "runs") for a in args]
     proc = subprocess.run([sys.executable, "-c", NO_RAY, *argv], capture_output=True, text=True,
                           cwd=ROOT, timeout=120)
@@ -146,7 +137,7 @@ def _wait_for(predicate, timeout: float):
 
 @pytest.mark.slow
 def test_a_killed_worker_is_retried_and_the_sweep_finishes(tmp_path):
-    study = write_study(tmp_path / "s.toml", seeds=[0, 1],
+    study = write_tiny(tmp_path / "s.toml", seeds=[0, 1],
                         set=[*TINY, "total_ticks=1500"])
     proc = _sweep_process(study, tmp_path / "runs", "--jobs", "2")
     try:
@@ -165,7 +156,7 @@ def test_a_killed_worker_is_retried_and_the_sweep_finishes(tmp_path):
 
 @pytest.mark.slow
 def test_ctrl_c_keeps_finished_runs_and_resume_runs_the_rest(tmp_path):
-    study = write_study(tmp_path / "s.toml", seeds=[0, 1, 2],
+    study = write_tiny(tmp_path / "s.toml", seeds=[0, 1, 2],
                         set=[*TINY, "total_ticks=800"])
     runs = tmp_path / "runs"
     proc = _sweep_process(study, runs, "--jobs", "1")

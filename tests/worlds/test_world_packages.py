@@ -12,10 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from tests.test_contract import table
+from tests.helpers import PACKAGE, table
 from traffic_dqn.driving import HeadingTo
 
-PACKAGE = Path(__file__).parents[1] / "traffic_dqn"
 WORLDS = ["traffic_dqn.sand_env", "traffic_dqn.sumo_env", "traffic_dqn.highway"]
 #: what a world's face must not import by itself: compiled kernels, simulators, the learner
 HEAVY = ("numba", "libsumo", "traci", "highway_env", "pettingzoo", "torch")

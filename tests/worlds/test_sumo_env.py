@@ -15,6 +15,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import traffic_dqn  # noqa: F401 - registers traffic_dqn/Sumo-v0
+from tests.helpers import random_drive
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import INFO_KEYS, TRAFFIC_REWARD_TERMS
 from traffic_dqn.sumo_env.env import SumoEnv
@@ -92,26 +93,14 @@ def test_every_network_has_a_scenario_file():
 
 
 # --- seeding and resets ----------------------------------------------------------------------
-def rollout(env: SumoEnv, seed: int | None, ticks: int = 150) -> np.ndarray:
-    """What the car saw and did, and at the end where every other vehicle is."""
-    obs, info = env.reset(seed=seed)
-    actions = np.random.default_rng(1).integers(3, size=ticks)
-    rows = [np.append(obs, (info["x"], info["y"]))]
-    for action in actions:
-        obs, reward, _, _, info = env.step(int(action))
-        rows.append(np.append(obs, (reward, info["x"], info["y"], info["collisions"])))
-    traffic, _ = env.vehicle_footprints(everywhere=True)
-    return np.concatenate(rows + [np.array(sorted(traffic)).ravel()])
-
-
 def test_same_seed_same_trajectory_and_nothing_leaks(make_env):
     env = make_env(**LIGHT_TRAFFIC)
-    first = rollout(env, seed=5)
-    other = rollout(env, seed=7)
-    rollout(env, seed=None)  # an unseeded episode in between
-    again = rollout(env, seed=5)
-    assert np.array_equal(first, again)
-    assert not np.array_equal(first, other)
+    first = random_drive(env, 5, 150)
+    other = random_drive(env, 7, 150)
+    random_drive(env, None, 150)  # an unseeded episode in between
+    again = random_drive(env, 5, 150)
+    assert first == again
+    assert first != other
 
 
 def test_unseeded_resets_vary_the_traffic(make_env):
@@ -284,8 +273,8 @@ def test_sumo_failing_mid_episode_names_scenario_and_tick_then_reset_recovers(ma
     sumo.vehicle.remove(victim)
     with pytest.raises(SumoError, match=r"scenario 'grid': SUMO failed at tick 2 .*is not known"):
         env.step(0)
-    first = rollout(env, seed=0, ticks=20)  # SUMO started afresh
-    assert np.array_equal(first, rollout(env, seed=0, ticks=20))
+    first = random_drive(env, 0, 20)  # SUMO started afresh
+    assert first == random_drive(env, 0, 20)
 
 
 def test_ego_removed_by_sumo_is_put_back(make_env):

@@ -16,12 +16,12 @@ import os
 import subprocess
 import sys
 import tomllib
-from pathlib import Path
 
 import numpy as np
 import pytest
 import sumolib
 
+from tests.helpers import ROOT
 from traffic_dqn.cli import main
 from traffic_dqn.config import ConfigError
 from traffic_dqn.sand_env.env import SandEnv
@@ -33,7 +33,6 @@ from traffic_dqn.sumo_env.scenario import load_scenario
 from traffic_dqn.training.brain import BrainError, load_brain, save_brain
 from traffic_dqn.training.recipe import load_recipe
 
-ROOT = Path(__file__).resolve().parents[1]
 QUIET = ["--set", "logger.progress=false"]
 #: SUMO kept small: few cars, a short warm-up, one car in this process
 LIGHT_SUMO = ["--set", "env.vehicles=10", "--set", "env.warmup_s=2.0",

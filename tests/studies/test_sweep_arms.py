@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.helpers import write_study
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.statistics import (
     bootstrap_mean,
@@ -22,13 +23,11 @@ TINY = ["total_ticks=300", "logger.eval_every=1000000", "logger.progress=false",
         "logger.score_window=100"]
 
 
-def write_study(path: Path, arms: dict, **keys) -> Path:
-    from traffic_dqn.training.recipe import to_toml
-
-    data = {"name": "arms", "recipes": ["task1_faithful"], "seeds": [0], "set": TINY,
-            "score": {"episodes": 2, "ticks": 150}, **keys, "arms": arms}
-    path.write_text(to_toml({k: v for k, v in data.items() if v is not None}))
-    return path
+def write_arms(path: Path, arms: dict, **keys) -> Path:
+    """A study of TINY task1_faithful runs in ``arms``, each scored, ``keys`` over that."""
+    return write_study(path, **{"name": "arms", "set": TINY, "score": {"episodes": 2,
+                                                                       "ticks": 150},
+                                **keys, "arms": arms})
 
 
 @pytest.mark.parametrize(("arms", "keys", "message"), [
@@ -43,13 +42,13 @@ def write_study(path: Path, arms: dict, **keys) -> Path:
     ({"a": {"start_from": "a", "drive": "a"}}, {}, "not both"),
 ])
 def test_arms_are_checked_before_any_run(tmp_path, arms, keys, message):
-    path = write_study(tmp_path / "s.toml", arms, **keys)
+    path = write_arms(tmp_path / "s.toml", arms, **keys)
     with pytest.raises(ConfigError, match=message):
         load_study(path)
 
 
 def test_an_arm_name_fits_a_folder_name(tmp_path):
-    path = write_study(tmp_path / "s.toml", {})
+    path = write_arms(tmp_path / "s.toml", {})
     path.write_text(path.read_text() + '\n[arms."a/b"]\n')
     with pytest.raises(ConfigError, match="letters, digits"):
         load_study(path)
@@ -57,11 +56,11 @@ def test_an_arm_name_fits_a_folder_name(tmp_path):
 
 def test_score_counts_are_range_checked(tmp_path):
     with pytest.raises(ConfigError, match=r"score.episodes = 0 is out of range: it must be >= 1"):
-        load_study(write_study(tmp_path / "s.toml", {"a": {}}, score={"episodes": 0}))
+        load_study(write_arms(tmp_path / "s.toml", {"a": {}}, score={"episodes": 0}))
 
 
 def test_a_plan_of_arms_names_each_run_by_arm_and_its_parent_by_seed(tmp_path):
-    study = load_study(write_study(tmp_path / "s.toml", {
+    study = load_study(write_arms(tmp_path / "s.toml", {
         "on_sand": {"world": "sand:task2"}, "tuned": {"start_from": "on_sand"},
         "shot": {"drive": "on_sand"}}, seeds=[0, 1]))
     tasks = {t.run_name: t for t in plan(study)}
@@ -79,7 +78,7 @@ def test_a_plan_of_arms_names_each_run_by_arm_and_its_parent_by_seed(tmp_path):
 def test_dependent_arms_run_after_their_parent_with_its_brain(tmp_path):
     broken = tmp_path / "broken.png"
     broken.write_bytes(b"not a png")
-    study = load_study(write_study(tmp_path / "s.toml", {
+    study = load_study(write_arms(tmp_path / "s.toml", {
         "scratch": {}, "on_task2": {"start_from": "scratch", "world": "sand:task2",
                                     "set": ["total_ticks=200"]},
         "shot": {"drive": "scratch"}, "broken": {"world": f"sand:{broken}"},

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.helpers import ROOT, one_error_line
 from traffic_dqn.cli import main
 from traffic_dqn.training.brain import load_brain
 from traffic_dqn.training.metrics import read_csv
@@ -57,7 +58,7 @@ def wait_for(condition, proc: subprocess.Popen, timeout: float = 240) -> None:
 
 def _bench_interrupts():
     spec = importlib.util.spec_from_file_location(
-        "interrupts", Path(__file__).resolve().parents[1] / "bench" / "interrupts.py")
+        "interrupts", ROOT / "bench" / "interrupts.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -69,11 +70,6 @@ group_ends = _bench_interrupts().group_ends
 
 def stray_files(folder: Path) -> list[str]:
     return sorted(p.name for p in folder.iterdir() if ".tmp" in p.name)
-
-
-def one_error_line(err: str) -> str:
-    assert "Traceback" not in err and err.count("\n") == 1, err
-    return err
 
 
 # --- signals -----------------------------------------------------------------------------------

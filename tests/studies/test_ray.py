@@ -18,10 +18,10 @@ import torch
 
 pytest.importorskip("ray")  # the extra 'ray'; setup.sh installs it, so CI runs these
 
+from tests.helpers import ROOT
 from traffic_dqn.studies.sweep import load_study, sweep  # noqa: E402
 
 pytestmark = pytest.mark.slow
-ROOT = Path(__file__).resolve().parents[1]
 RAY = Path(sys.executable).parent / "ray"
 TINY = ["total_ticks=600", "logger.eval_every=200", "logger.eval_ticks=300",
         "logger.progress=false", "logger.save_every=1000000000", "buffer.learning_starts=50"]

@@ -9,42 +9,9 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
+from tests.helpers import doc_tables, table
 from traffic_dqn import driving
 from traffic_dqn.driving import INFO_KEYS, REWARD_TERMS, TRAFFIC_REWARD_TERMS, DrivingConfig
-
-BORDER = re.compile(r"^=+(?:\s+=+)+\s*$")
-
-
-def doc_tables(doc: str) -> list[tuple[list[str], list[list[str]]]]:
-    """Every reST simple table in ``doc`` as (header cells, rows of cells); a line whose first
-    column is blank continues the row above."""
-    lines = doc.splitlines()
-    borders = [i for i, line in enumerate(lines) if BORDER.match(line)]
-    found = []
-    for top, below_header, bottom in zip(borders[::3], borders[1::3], borders[2::3], strict=False):
-        starts = [m.start() for m in re.finditer(r"=+", lines[top])]
-
-        def cells(line: str, starts=starts) -> list[str]:
-            ends = starts[1:] + [None]
-            return [line[a:b].strip() for a, b in zip(starts, ends, strict=True)]
-
-        header = cells(lines[top + 1])
-        rows: list[list[str]] = []
-        for line in lines[below_header + 1:bottom]:
-            row = cells(line.ljust(len(lines[top])))
-            if row[0] or not rows:
-                rows.append(row)
-            else:
-                rows[-1] = [f"{a} {b}".strip() for a, b in zip(rows[-1], row, strict=True)]
-        found.append((header, rows))
-    return found
-
-
-def table(doc: str, *header: str) -> list[list[str]]:
-    """The rows of the one table in ``doc`` whose header starts with ``header``."""
-    (rows,) = [rows for cells, rows in doc_tables(doc) if tuple(cells[:len(header)]) == header]
-    return rows
-
 
 SHARED = driving.__doc__
 OBSERVATION_ROWS = table(SHARED, "index", "name", "meaning")

@@ -1,6 +1,5 @@
 """Tests for traffic_dqn.sand_env.maps: built-in maps, stamping, map files and their errors."""
 
-from collections import deque
 
 import gymnasium as gym
 import numpy as np
@@ -8,6 +7,7 @@ import pytest
 from PIL import Image
 
 import traffic_dqn  # noqa: F401 - registers the envs
+from tests.helpers import road_component
 from traffic_dqn.sand_env.maps import (
     BRUSH,
     BUILTIN_MAPS,
@@ -23,22 +23,6 @@ WIDTH, HEIGHT = 800, 600
 CENTRE = (400, 300)
 GOAL_A = (10, HEIGHT - 10)
 GOAL_B = (WIDTH - 10, 10)
-
-
-def road_component(sand, start):
-    """Boolean mask of the road cells 4-connected to ``start``."""
-    road = sand == 0
-    reached = np.zeros(road.shape, dtype=bool)
-    reached[start] = True
-    queue = deque([start])
-    width, height = road.shape
-    while queue:
-        x, y = queue.popleft()
-        for u, v in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
-            if 0 <= u < width and 0 <= v < height and road[u, v] and not reached[u, v]:
-                reached[u, v] = True
-                queue.append((u, v))
-    return reached
 
 
 def distance_to_sand(sand, point):
