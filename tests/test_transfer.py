@@ -122,6 +122,20 @@ def test_sand_map_command_writes_a_map_the_sand_env_reads_at_its_size(tmp_path, 
         load_map(out)  # the library default stays strict
 
 
+def test_sand_map_without_a_recipe_imports_no_training_stack(tmp_path):
+    """Writing only the map needs neither torch, TorchRL nor ray (seconds to import, 100 s under
+    load): the command imports them only for ``--recipe-out``."""
+    code = ("import sys; from traffic_dqn.cli import main; "
+            f"assert main(['sand-map', 'grid', '-o', {str(tmp_path / 'grid.png')!r}]) == 0; "
+            "print(sorted(m for m in ('torch', 'torchrl', 'ray', 'tensordict') "
+            "if m in sys.modules))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=300, check=False)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.strip().splitlines()[-1] == "[]"
+    assert (tmp_path / "grid.png").is_file()
+
+
 # --- the sand env's goal and start options -----------------------------------------------------
 def test_goal_and_start_options_move_the_task_and_default_to_the_corners():
     sand = np.zeros((300, 200), dtype=np.uint8)

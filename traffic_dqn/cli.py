@@ -188,7 +188,6 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
     from traffic_dqn.io import atomic_write_text
     from traffic_dqn.sumo_env.sand_map import scenario_sand_map
     from traffic_dqn.training.recipe import to_toml
-    from traffic_dqn.training.transfer import sand_map_recipe
 
     scenario = args.scenario.removeprefix("sumo:")
     found = scenario_sand_map(scenario)
@@ -199,6 +198,9 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
     print("train on it with this [env] table (goals A and B and the start as in SUMO):\n")
     print(to_toml({"env": found.env_table(path)}).strip())
     if args.recipe_out:
+        # only a recipe needs the training stack (torch, TorchRL, ray: seconds to import)
+        from traffic_dqn.training.transfer import sand_map_recipe
+
         recipe = sand_map_recipe(found, path, args.recipe)
         out = Path(args.recipe_out)
         atomic_write_text(out, f"# {recipe.name}: {args.recipe}'s training on the sand map of "
