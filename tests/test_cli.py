@@ -58,7 +58,8 @@ def test_evaluate_prints_the_counts_and_writes_a_gif(runs, tmp_path, capsys):
     assert main(["evaluate", str(runs / "faithful-s0"), "--env", "sand:task3", "--ticks", "40",
                  "--video", str(gif), "--frame-every", "10"]) == 0
     out = capsys.readouterr().out
-    for line in ("goals reached", "on obstacle", "at a border", "mean reward", "sand:task3"):
+    for line in ("goals reached", "on obstacle", "at a border", "mean reward", "sand:task3",
+                 "cells (the world has no metres), mean speed"):
         assert line in out
     with Image.open(gif) as image:
         assert image.n_frames == 4

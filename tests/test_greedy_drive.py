@@ -66,6 +66,8 @@ def test_the_compiled_drive_counts_what_the_rollout_counts(config, trained_qnet)
             got = driver.drive(qnet, ticks=1500, seed=seed, trace=True)  # one world, reused
             assert _counts(got) == _counts(expected), (name, seed)
             assert got.trace == expected.trace, (name, seed)
+            assert got.cells_driven == pytest.approx(expected.cells_driven, rel=1e-12)
+            assert got.mean_speed == pytest.approx(expected.mean_speed, rel=1e-12)
             goals += expected.goals_reached
     assert goals > 0  # the comparison saw goal flips
 

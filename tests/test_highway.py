@@ -325,3 +325,4 @@ def test_a_sand_brain_evaluates_here_unchanged(tmp_path, capsys):
         out = capsys.readouterr().out
         assert status == 0, out
         assert f"on highway:{scenario}" in out and "ticks            100" in out
+        assert " m, mean speed " in out and " m/s" in out

@@ -338,3 +338,24 @@ def test_the_frame_describes_traffic_as_rectangles_of_their_own_colour(make_env)
     assert tuple(picture[int(height - (box.y - oy)), int(box.x - ox)]) == render.TRAFFIC
     whole = env.frame(whole_world=True)
     assert whole.origin == (0, 0) and whole.size == (env.world_width, env.world_height)
+
+
+def test_an_evaluation_counts_the_distance_driven_in_metres():
+    """The evaluation's distance is the car's path in metres, its mean speed that per second:
+    a car that drives straight down the road at 6 cells a tick (0.25 m cells, 0.1 s) does
+    15 m/s until its road ends."""
+    import torch
+
+    from traffic_dqn.backends import EnvSpec
+    from traffic_dqn.training.evaluate import greedy_rollout
+
+    straight = torch.nn.Linear(5, 3)  # always action 0: its bias alone decides
+    with torch.no_grad():
+        straight.weight.zero_()
+        straight.bias.copy_(torch.tensor([1.0, 0.0, 0.0]))
+    spec = EnvSpec("sumo", "grid", {"vehicles": 0, "warmup_s": 0.0})
+    result = greedy_rollout(straight, spec, ticks=20)
+    assert result.metres_per_cell == 0.25 and result.seconds_per_tick == 0.1
+    assert result.distance_driven == pytest.approx(20 * 1.5)
+    assert result.mean_speed == pytest.approx(15.0)
+    assert "  distance driven  30 m, mean speed 15.00 m/s" in result.report_lines()

@@ -209,6 +209,9 @@ class DrivingEnv(gym.Env):
     gui_key: ClassVar[str | None] = None
     map_picture: ClassVar[bool] = False
     seconds_per_tick: float
+    #: metres one cell spans (the evaluation's distances and speeds); None: the world has no
+    #: metres (the sand map)
+    metres_per_cell: float | None = None
 
     driving: DrivingConfig
     world_width: float

@@ -322,7 +322,7 @@ class HighwayEnv(DrivingEnv):
         self._ticks_per_decision = max(
             1, round(self.policy_frequency / self.highway.config["policy_frequency"])
         )
-        self._metres_per_cell = settings.metres_per_cell
+        self._metres_per_cell = self.metres_per_cell = settings.metres_per_cell
         self._rasterise_road(self.highway.road.network)
 
         self._ego: TaskDrivenVehicle | None = None

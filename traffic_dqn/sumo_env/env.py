@@ -149,6 +149,7 @@ class SumoEnv(DrivingEnv):
         self.goal_b = self._goal_cells("goal_b", cfg.goal_b or picked[1])
 
         self.seconds_per_tick = cfg.step_length
+        self.metres_per_cell = cfg.cell_size
         self.metadata = {**DrivingEnv.metadata, "render_fps": round(1 / cfg.step_length)}
         self._car_half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
         self.sim = self._simulation(net_path, source.name)

@@ -11,6 +11,7 @@ with the counts the rollout gives; other backends keep the rollout.
 from __future__ import annotations
 
 import importlib.util
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -83,6 +84,9 @@ class EvalResult:
     ticks_touching: int = 0  # ticks touching another vehicle
     collisions: int = 0  # distinct contacts (one lasting several ticks counts once), as info's
     total_reward: float = 0.0
+    cells_driven: float = 0.0  # the length of the car's path, tick to tick, in cells
+    seconds_per_tick: float = 0.0  # the backend's clock
+    metres_per_cell: float | None = None  # None: the world has no metres (the sand map)
     frames: list[np.ndarray] = field(default_factory=list, repr=False)
     trace: list[tuple[float, float]] = field(default_factory=list, repr=False)
 
@@ -97,6 +101,17 @@ class EvalResult:
     @property
     def mean_reward(self) -> float:
         return self.total_reward / max(self.ticks, 1)
+
+    @property
+    def distance_driven(self) -> float:
+        """The length of the car's path: metres where the world has them, else cells."""
+        scale = 1.0 if self.metres_per_cell is None else self.metres_per_cell
+        return self.cells_driven * scale
+
+    @property
+    def mean_speed(self) -> float:
+        """:attr:`distance_driven` per simulated second (m/s where the world has metres)."""
+        return self.distance_driven / max(self.ticks * self.seconds_per_tick, 1e-12)
 
     @property
     def passed(self) -> bool:
@@ -115,6 +130,12 @@ class EvalResult:
         if with_collisions or self.ticks_touching:
             lines.append(f"  collisions       {self.collisions} ({self.ticks_touching} ticks "
                          f"touching a vehicle)")
+        if self.metres_per_cell is None:
+            lines.append(f"  distance driven  {self.cells_driven:,.0f} cells (the world has no "
+                         f"metres), mean speed {self.mean_speed:.1f} cells/s")
+        else:
+            lines.append(f"  distance driven  {self.distance_driven:,.0f} m, mean speed "
+                         f"{self.mean_speed:.2f} m/s")
         lines.append(f"  mean reward      {self.mean_reward:+.4f}")
         return lines
 
@@ -149,15 +170,20 @@ def greedy_rollout(
     own_env = env is None
     if own_env:
         env = spec.make_gym(render_mode="rgb_array" if record_every else None)
-    result = EvalResult()
+    world = env.unwrapped
+    result = EvalResult(seconds_per_tick=float(world.seconds_per_tick),
+                        metres_per_cell=world.metres_per_cell)
     try:
         for episode in range(episodes):
             obs, info = env.reset(seed=seed + episode)
             if trace:
                 result.trace.append((info["x"], info["y"]))
+            x, y = info["x"], info["y"]
             episode_collisions = 0  # the env counts them since reset in info["collisions"]
             for t in range(ticks):
                 obs, reward, terminated, truncated, info = env.step(policy(obs))
+                result.cells_driven += math.hypot(info["x"] - x, info["y"] - y)
+                x, y = info["x"], info["y"]
                 result.ticks += 1
                 result.total_reward += float(reward)
                 result.goals_reached += bool(info["goal_reached"])
@@ -202,13 +228,18 @@ class GreedyDriver:
         if self.world is None or not policy.compiles:
             return greedy_rollout(qnet, self.spec, ticks, self.episodes, seed, env=self.env,
                                   trace=trace)
-        drive = self.world.drive_greedy(policy.network, ticks, seed, trace=trace)
+        # the positions give the distance driven, whether or not the trace is wanted
+        drive = self.world.drive_greedy(policy.network, ticks, seed, trace=True)
+        steps = np.diff(drive.trace, axis=1)
         result = EvalResult(
             ticks=drive.ticks * self.episodes,
             goals_reached=int(drive.goals_reached.sum()),
             ticks_on_obstacle=int(drive.ticks_on_obstacle.sum()),
             ticks_at_border=int(drive.ticks_at_border.sum()),
             total_reward=drive.total_reward,
+            cells_driven=float(np.hypot(steps[..., 0], steps[..., 1]).sum()),
+            seconds_per_tick=float(self.world.seconds_per_tick),
+            metres_per_cell=getattr(self.world, "metres_per_cell", None),
         )
         if trace:
             result.trace = [tuple(p) for p in drive.trace.reshape(-1, 2).tolist()]
