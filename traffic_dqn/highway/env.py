@@ -422,6 +422,8 @@ class HighwayEnv(DrivingEnv):
         vehicles = self.road.vehicles
         vehicles[vehicles.index(planned)] = ego
         self.highway.controlled_vehicles = [ego]
+        #: highway-env's own ego of this episode, whose place (and pose) the car took
+        self.highway_ego = planned
         self._ego = ego
         self._collision = False
         self._collisions = 0
@@ -435,19 +437,10 @@ class HighwayEnv(DrivingEnv):
         ego.speed = self.speed_mps  # the speed it moved at this tick: followers' IDM reads it
         ego.on_state_update()
         if car.tick:  # a reset only places the car; a tick also moves the traffic
-            road, dt = self.road, 1.0 / self.highway.config["simulation_frequency"]
-            if self.world_config.clear_wrecks:
-                road.vehicles = [v for v in road.vehicles if v is ego or not v.crashed]
-            ego.crashed = False
-            for _ in range(self.world_config.simulation_steps):
-                road.act()
-                road.step(dt)
-            between = self.scenario.between_decisions
-            if between is not None and car.tick % self._ticks_per_decision == 0:
-                between(self.highway)
-            if ego.crashed and not self._collision:
+            touched = self.step_traffic(ego, car.tick)
+            if touched and not self._collision:
                 self._collisions += 1
-            self._collision = ego.crashed
+            self._collision = touched
         self._footprints = np.array(
             [
                 (o.position[0], o.position[1], math.cos(o.heading), math.sin(o.heading),
@@ -457,6 +450,22 @@ class HighwayEnv(DrivingEnv):
             ],
             dtype=np.float64,
         ).reshape(-1, 6)
+
+    def step_traffic(self, ego: Vehicle, tick: int) -> bool:
+        """Tick ``tick`` of highway-env's traffic around ``ego`` (the car, or in
+        ``bench/traffic_reference.py`` highway-env's own driver): wrecks cleared, the road
+        stepped, the scenario's own work between decisions; whether ``ego`` touched a vehicle."""
+        road, dt = self.road, 1.0 / self.highway.config["simulation_frequency"]
+        if self.world_config.clear_wrecks:
+            road.vehicles = [v for v in road.vehicles if v is ego or not v.crashed]
+        ego.crashed = False
+        for _ in range(self.world_config.simulation_steps):
+            road.act()
+            road.step(dt)
+        between = self.scenario.between_decisions
+        if between is not None and tick % self._ticks_per_decision == 0:
+            between(self.highway)
+        return ego.crashed
 
     def _obstacle_at(self, x: float, y: float) -> bool:
         """DrivingEnv asks this at the car's position: off the road, or touching a vehicle."""
