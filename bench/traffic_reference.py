@@ -41,6 +41,7 @@ from traffic_dqn.io import atomic_write_text
 
 SUMO_SCENARIOS = ("grid", "roundabout", "intersection")
 HIGHWAY_SCENARIOS = ("highway", "roundabout", "intersection")
+REFERENCE = "reference"  # SUMO's driver's vehicle id
 DEFAULT_OUT = Path(__file__).resolve().parents[1] / "docs" / "results" / "traffic_reference.json"
 
 
@@ -85,40 +86,58 @@ def _head_for(env, sumo, vehicle: str, goal: tuple[float, float]) -> None:
 
 
 def sumo_episode(env, seed: int, ticks: int) -> Drive:
-    """Episode ``seed`` of ``env`` (a ``SumoEnv``) driven by SUMO's own driver."""
+    """Episode ``seed`` of ``env`` (a ``SumoEnv``) driven by SUMO's own driver.
+
+    The reset puts our car at the start (SUMO steps once with it there); it then makes way for
+    SUMO's driver, a fresh vehicle of the car's type on the same lane at the same place (SUMO
+    inserts it when that place is free: until then it is not on the road), routed to goal A.
+    A fresh vehicle, because one placed by ``moveToXY`` keeps the route of its placement."""
     from traffic_dqn.sumo_env.geometry import touches
     from traffic_dqn.sumo_env.simulation import EGO
 
     env.reset(seed=seed)  # the evaluation's traffic, the car at its start
     sim, sumo = env.sim, env.sim.sumo
-    half_length = env._car_half[0]
+    lane, position = sumo.vehicle.getLaneID(EGO), sumo.vehicle.getLanePosition(EGO)
     goal = env.goal_a
-    _head_for(env, sumo, EGO, goal)
+    best = env.guide.best_route(lane.rsplit("_", 1)[0], goal)
+    sumo.vehicle.unsubscribeContext(EGO, sumo.constants.CMD_GET_VEHICLE_VARIABLE,
+                                    sim._context_range)
+    sumo.vehicle.remove(EGO)
+    sim._present.discard(EGO)
+    sumo.route.add(REFERENCE, best[1] if best else [lane.rsplit("_", 1)[0]])
+    sumo.vehicle.add(REFERENCE, REFERENCE, typeID=EGO, depart="now",
+                     departLane=lane.rsplit("_", 1)[1], departPos=repr(position),
+                     departSpeed="max")
+    half_length = env._car_half[0]
     no_egos = np.empty((0, 3))
-    drive, touching = Drive(), False
+    drive, touching, entered = Drive(), False, False
+    vehicle = sumo.vehicle
     for _ in range(ticks):
         sim.step(drive.ticks + 1)
         drive.ticks += 1
-        if EGO not in sumo.vehicle.getIDList():  # arrived or teleported away: the trip ends
-            drive.lost = 1
-            break
-        speed = sumo.vehicle.getSpeed(EGO)
-        drive.metres += speed * sim.step_length
+        present = vehicle.getIDList()
+        if REFERENCE not in present:
+            if entered:  # arrived or teleported away: the trip ends
+                drive.lost = 1
+                break
+            continue  # not inserted yet: its place is taken
+        entered = True
+        drive.metres += vehicle.getSpeed(REFERENCE) * sim.step_length
         drive.seconds_on_road += sim.step_length
-        front_x, front_y = sumo.vehicle.getPosition(EGO)
-        heading = math.radians(90.0 - sumo.vehicle.getAngle(EGO))
+        front_x, front_y = vehicle.getPosition(REFERENCE)
+        heading = math.radians(90.0 - vehicle.getAngle(REFERENCE))
         x, y = env.roadmap.to_cells(front_x, front_y)
         x, y = x - half_length * math.cos(heading), y - half_length * math.sin(heading)
-        rows, _, seen = sim.nearby_rows([EGO])
-        vehicles = env._footprints(rows)[seen]
-        touch = bool(touches(x, y, heading, vehicles, env._vehicle_half, no_egos,
-                             env._car_half))
+        rows = np.array([(*vehicle.getPosition(v), vehicle.getAngle(v))
+                         for v in present if v != REFERENCE]).reshape(-1, 3)
+        touch = bool(touches(x, y, heading, env._footprints(rows), env._vehicle_half,
+                             no_egos, env._car_half))
         drive.collisions += touch and not touching
         touching = touch
         if math.hypot(goal[0] - x, goal[1] - y) < env.driving.flip_distance:
             drive.goals += 1
             goal = env.goal_b if goal == env.goal_a else env.goal_a
-            _head_for(env, sumo, EGO, goal)
+            _head_for(env, sumo, REFERENCE, goal)
     return drive
 
 
