@@ -7,6 +7,7 @@ libsumo runs one simulation per process, so every test closes its env before the
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import gymnasium as gym
@@ -359,3 +360,64 @@ def test_an_evaluation_counts_the_distance_driven_in_metres():
     assert result.distance_driven == pytest.approx(20 * 1.5)
     assert result.mean_speed == pytest.approx(15.0)
     assert "  distance driven  30 m, mean speed 15.00 m/s" in result.report_lines()
+
+
+# --- what SUMO's drivers see: the car's speed, a free start --------------------------------------
+@pytest.mark.parametrize("road_speed", [6.0, 2.0])
+def test_sumo_sees_the_cars_own_speed_with_sumo_sees_speed(make_env, road_speed):
+    """moveToXY's inferred speed is capped at what the lane allows (a 15 m/s car is seen at
+    12.5 m/s on the grid's 50 km/h streets); with the rule SUMO sees the speed the car drives."""
+    speeds = {}
+    for sees in (False, True):
+        env = make_env(vehicles=0, warmup_s=0.0, road_speed=road_speed, sumo_sees_speed=sees)
+        env.reset(seed=0)
+        seen = []
+        for _ in range(10):
+            info = env.step(0)[4]
+            seen.append(env.sim.sumo.vehicle.getSpeed("ego"))
+        assert env.sim.sumo.vehicle.getLaneID("ego") == "D0C0_0"  # on the street all along
+        speeds[sees] = seen
+        env.close()
+    driven = road_speed * 0.25 / 0.1
+    assert info["speed"] == pytest.approx(driven)
+    assert speeds[True] == pytest.approx([driven] * 10)
+    if driven > 13.89:  # above the street's limit SUMO's own inference falls short
+        assert max(speeds[False]) < 13.89
+
+
+def test_sumo_sees_every_egos_speed_in_a_batch():
+    from traffic_dqn.sumo_env.multi import SumoBatch
+
+    batch = SumoBatch(3, "grid", vehicles=0, warmup_s=0.0, random_start=True,
+                      sumo_sees_speed=True)
+    try:
+        batch.reset(seed=1)
+        for _ in range(3):
+            info = batch.step(np.zeros(3, dtype=np.int64))[4]
+        vehicle = batch.sim.sumo.vehicle
+        for i in range(3):
+            if vehicle.getLaneID(f"ego{i}"):  # SUMO's drivers see an ego only on a lane
+                assert vehicle.getSpeed(f"ego{i}") == pytest.approx(info["speed"][i])
+    finally:
+        batch.close()
+
+
+def test_free_start_moves_the_start_along_its_lane_off_a_standing_vehicle(make_env):
+    from traffic_dqn.driving import CAR_LENGTH
+    from traffic_dqn.sumo_env.geometry import touches
+
+    env = make_env(vehicles=0, warmup_s=0.0)
+    env.reset(seed=0)
+    start = (env.car.x, env.car.y, env.car.heading)
+    place_stopped_vehicle(env, "parked", *ahead(env, 3.0), env.car.heading)
+    env.step(0)  # SUMO puts the vehicle there
+    assert env._car_start({}) == start  # today's rule: the start, whatever stands there
+    env.config = dataclasses.replace(env.config, free_start=True)
+    x, y, heading = env._car_start({})
+    assert heading == pytest.approx(start[2], abs=1e-6)  # along the same street
+    assert 0 < math.hypot(x - start[0], y - start[1]) <= 4 * CAR_LENGTH
+    vehicles = env._footprints(env.sim.all_vehicles())
+    assert not touches(x, y, math.radians(heading), vehicles, env._vehicle_half,
+                       np.empty((0, 3)), (CAR_LENGTH, 5.0))
+    assert touches(*start[:2], math.radians(start[2]), vehicles, env._vehicle_half,
+                   np.empty((0, 3)), (CAR_LENGTH, 5.0))

@@ -11,6 +11,7 @@ bytes a cell (8 beyond 2**31 cells) keeps a SUMO network's map of millions of ce
 from __future__ import annotations
 
 import array
+import math
 
 import numpy as np
 
@@ -66,3 +67,24 @@ class ObstacleGrid:
         row0, row1 = x0 * stride, (x0 + window) * stride
         y1 = y0 + window
         return s[row1 + y1] - s[row0 + y1] - s[row1 + y0] + s[row0 + y0]
+
+
+def fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
+    """Set the cells of ``grid`` whose centres lie in the convex polygon ``corners`` (in cells),
+    its boundary included (highway-env's lanes, SUMO's with ``road_raster = "lanes"``)."""
+    x0 = max(math.floor(corners[:, 0].min()), 0)
+    x1 = min(math.ceil(corners[:, 0].max()) + 1, grid.shape[0])
+    y0 = max(math.floor(corners[:, 1].min()), 0)
+    y1 = min(math.ceil(corners[:, 1].max()) + 1, grid.shape[1])
+    if x0 >= x1 or y0 >= y1:
+        return
+    xs = np.arange(x0, x1)[:, None] + 0.5
+    ys = np.arange(y0, y1)[None, :] + 0.5
+    following = np.roll(corners, -1, axis=0)
+    area = np.sum(corners[:, 0] * following[:, 1] - following[:, 0] * corners[:, 1])
+    if area == 0:
+        return
+    inside = np.ones((x1 - x0, y1 - y0), dtype=bool)
+    for (ax, ay), (bx, by) in zip(corners, following, strict=True):
+        inside &= ((bx - ax) * (ys - ay) - (by - ay) * (xs - ax)) * area >= 0
+    grid[x0:x1, y0:y1] |= inside

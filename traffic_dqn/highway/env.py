@@ -101,7 +101,7 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from traffic_dqn.config import ConfigError, unknown_key_message
 from traffic_dqn.driving import TRAFFIC_REWARD_TERMS, DrivingEnv, split_config
-from traffic_dqn.grid import ObstacleGrid
+from traffic_dqn.grid import ObstacleGrid, fill_convex
 from traffic_dqn.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS, Frame
 
 #: Off-road margin around the road network's bounding box; the world's border lies beyond it.
@@ -263,26 +263,6 @@ def _far_along_route(network: RoadNetwork, vehicle: Vehicle) -> np.ndarray:
     return lanes[-1].position(lanes[-1].length, 0.0)
 
 
-def _fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
-    """Set the cells of ``grid`` whose centres lie in the convex polygon ``corners`` (in cells)."""
-    x0 = max(math.floor(corners[:, 0].min()), 0)
-    x1 = min(math.ceil(corners[:, 0].max()) + 1, grid.shape[0])
-    y0 = max(math.floor(corners[:, 1].min()), 0)
-    y1 = min(math.ceil(corners[:, 1].max()) + 1, grid.shape[1])
-    if x0 >= x1 or y0 >= y1:
-        return
-    xs = np.arange(x0, x1)[:, None] + 0.5
-    ys = np.arange(y0, y1)[None, :] + 0.5
-    following = np.roll(corners, -1, axis=0)
-    area = np.sum(corners[:, 0] * following[:, 1] - following[:, 0] * corners[:, 1])
-    if area == 0:
-        return
-    inside = np.ones((x1 - x0, y1 - y0), dtype=bool)
-    for (ax, ay), (bx, by) in zip(corners, following, strict=True):
-        inside &= ((bx - ax) * (ys - ay) - (by - ay) * (xs - ax)) * area >= 0
-    grid[x0:x1, y0:y1] |= inside
-
-
 class HighwayEnv(DrivingEnv):
     """The driving task on a highway-env scenario; see the module docstring."""
 
@@ -369,7 +349,7 @@ class HighwayEnv(DrivingEnv):
         corners[..., 0] = (corners_m[..., 0] - self._x_min) / scale + pad
         corners[..., 1] = (self._y_max - corners_m[..., 1]) / scale + pad
         for quad in corners:
-            _fill_convex(road, quad)
+            fill_convex(road, quad)
         self.grid = ObstacleGrid(~road)
 
     def to_cells(self, point_m) -> tuple[float, float]:

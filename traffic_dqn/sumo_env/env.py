@@ -139,12 +139,15 @@ class SumoEnv(DrivingEnv):
         if cfg.sumo_gui:
             check_gui(source.name)
         try:
-            self.roadmap = load_roadmap(net_path, cfg.cell_size, cfg.margin_m)
+            self.roadmap = load_roadmap(net_path, cfg.cell_size, cfg.margin_m, cfg.road_raster)
         except SumoError as err:
             raise SumoError(f"scenario {source.name!r}: {err}") from None
         self.sand = self.roadmap.sand  # the static obstacle raster, for renderers
         self.world_width, self.world_height = self.roadmap.width, self.roadmap.height
-        picked = self.roadmap.far_apart() if None in (cfg.goal_a, cfg.goal_b) else None
+        try:
+            picked = self.roadmap.far_apart() if None in (cfg.goal_a, cfg.goal_b) else None
+        except SumoError as err:
+            raise SumoError(f"scenario {source.name!r}: {err}") from None
         self.goal_a = self._goal_cells("goal_a", cfg.goal_a or picked[0])
         self.goal_b = self._goal_cells("goal_b", cfg.goal_b or picked[1])
 
@@ -227,15 +230,43 @@ class SumoEnv(DrivingEnv):
         self._touch_pose = None
         self.guide.reset()
         if options.get("random_start", cfg.random_start):
-            return self.roadmap.random_pose(rng)
-        if self._default_start is None:
-            self._default_start = self.guide.start_pose(self.goal_b, self.goal_a)
-        return self._default_start
+            pose = self.roadmap.random_pose(rng)
+        else:
+            if self._default_start is None:
+                self._default_start = self.guide.start_pose(self.goal_b, self.goal_a)
+            pose = self._default_start
+        return self._free_start(pose) if cfg.free_start else pose
+
+    def _free_start(self, pose: tuple[float, float, float]) -> tuple[float, float, float]:
+        """``pose``, or the pose nearest it along its edge (half a car length at a time) where
+        the car's footprint, lengthened by half a car at each end, touches no vehicle that SUMO
+        has now; ``pose`` if none on the edge is free (``free_start``)."""
+        rows = self.sim.all_vehicles()
+        if not len(rows):
+            return pose
+        vehicles, no_egos = self._footprints(rows), np.empty((0, 3))
+        room = (CAR_LENGTH, CAR_WIDTH / 2)
+
+        def free(p):
+            return not touches(p[0], p[1], math.radians(p[2]), vehicles, self._vehicle_half,
+                               no_egos, room)
+
+        if free(pose):
+            return pose
+        _, edge_id, along = self.roadmap.nearest_on_edges(pose[0], pose[1], 0.0)[0]
+        length, step = self.roadmap.edges[edge_id].along[-1], CAR_LENGTH / 2
+        for k in range(1, int(length / step) + 1):
+            for candidate in (along - k * step, along + k * step):
+                if CAR_LENGTH / 2 <= candidate <= length - CAR_LENGTH / 2:
+                    shifted = self.roadmap.pose_on_edge(edge_id, candidate)
+                    if free(shifted):
+                        return shifted
+        return pose
 
     # --- what DrivingEnv asks of a backend -----------------------------------------------------
     def _after_move(self) -> None:
         self._place()
-        self.sim.step(self.car.tick)
+        self.sim.step(self.car.tick, self.sumo_speeds())
         if self._sensors is None:
             self._sensors = CarSensors([self])
         self._sensors.sense()
@@ -243,6 +274,16 @@ class SumoEnv(DrivingEnv):
     def _place(self) -> None:
         """Hand the car's pose to SUMO (it moves the vehicle there on its next step)."""
         self.sim.place(*self.sumo_pose(), self.car.tick)
+
+    def sumo_speeds(self) -> tuple[tuple[str, float], ...]:
+        """``((vehicle id, m/s),)``: the car's speed for SUMO's drivers, this tick's move (at a
+        reset the speed it sets off at), with ``sumo_sees_speed``; else ``()``: SUMO's own
+        inference."""
+        if not self.config.sumo_sees_speed:
+            return ()
+        cfg = self.config
+        return ((self.ego, math.hypot(self.car.vx, self.car.vy) * cfg.cell_size
+                 / cfg.step_length),)
 
     def sumo_pose(self) -> tuple[str, float, float, float]:
         """(vehicle id, front bumper x, y in metres, SUMO angle) of the car: where SUMO puts it."""

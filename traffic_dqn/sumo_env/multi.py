@@ -207,8 +207,8 @@ class SumoBatch:
                 ego._start_episode(None if seed is None else seed + i, None)
                 ego._after_move()
                 placed = placed + [(ego.car.x, ego.car.y, ego.car.heading)]
-            if every:
-                self.sim.step(0)  # Sumo-v0's reset steps SUMO once with the car in place
+            if every:  # Sumo-v0's reset steps SUMO once with the car in place
+                self.sim.step(0, [pair for ego in self.egos for pair in ego.sumo_speeds()])
                 self._started = True
             self._sensors.sense(None if every else chosen)
             self._record(chosen, [(obs, 0.0, False, False, info) for obs, info in
@@ -226,7 +226,7 @@ class SumoBatch:
                 ego._move(action)
             tick = self.egos[0].car.tick
             self.sim.place_all([ego.sumo_pose() for ego in self.egos], tick)
-            self.sim.step(tick)
+            self.sim.step(tick, [pair for ego in self.egos for pair in ego.sumo_speeds()])
             self._sensors.sense()
             self._record(slice(None), [ego._finish_step() for ego in self.egos])
         return (self._obs.copy(), self._reward.copy(), self._terminated.copy(),

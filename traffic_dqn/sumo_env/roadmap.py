@@ -5,7 +5,20 @@ World cells are the sand map's: ``sand[x, y]`` with ``y`` growing up, 1 = obstac
 Cell ``(0, 0)``'s corner lies ``margin_m`` metres below and left of the network's lowest lane or
 junction point; one cell is ``cell_size`` metres. The drivable area is every lane that lets
 passenger cars through, drawn with its width, plus every junction polygon; it is rasterised once
-per network file and cell size (PIL, a few milliseconds) and cached in the process.
+per network file and cell size (a few milliseconds to a second) and cached in the process.
+
+How a lane is drawn (``SumoConfig.road_raster``):
+
+``lines`` (the default, today's raster)
+    PIL's wide line through the lane's centre, its width rounded to whole cells. On a slanted
+    multi-lane road the lines of adjacent lanes leave cells between them off the road: dotted
+    lines one cell wide (1.8 % of the points midway between the built-in roundabout's adjacent
+    lanes).
+``lanes``
+    Each segment of a lane is the quadrilateral of its width (its bends filled with a disc of
+    that width), and a cell is road when its centre lies in one, boundary included, widened by
+    :data:`SEAM_TOLERANCE_M` (SUMO writes shapes to 0.01 m, so adjacent lanes may miss each
+    other by that much): lanes that touch leave no gap.
 """
 
 from __future__ import annotations
@@ -18,11 +31,16 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw
 
-from traffic_dqn.grid import ObstacleGrid
+from traffic_dqn.grid import ObstacleGrid, fill_convex
 from traffic_dqn.sumo_env.scenario import SumoError
 
 #: the largest raster we build (a 5 x 5 km city at 0.25 m/cell would be 400 million cells)
 MAX_CELLS = 60_000_000
+#: how much wider than its width a lane is drawn with ``road_raster = "lanes"``, each side
+SEAM_TOLERANCE_M = 0.02
+#: the sides of the polygon that stands in for a disc at a lane's bend
+BEND_SIDES = 16
+RASTERS = ("lines", "lanes")
 
 
 @dataclass(frozen=True)
@@ -36,22 +54,28 @@ class EdgePath:
     ends: tuple[str, str]  # the junctions it leaves and enters
 
 
-def load_roadmap(path: Path, cell_size: float, margin_m: float) -> RoadMap:
+def load_roadmap(path: Path, cell_size: float, margin_m: float,
+                 raster: str = "lines") -> RoadMap:
     """The :class:`RoadMap` of the network file, cached while the file is unchanged."""
     stat = path.stat()
-    return _load_cached(str(path), stat.st_mtime_ns, stat.st_size, cell_size, margin_m)
+    return _load_cached(str(path), stat.st_mtime_ns, stat.st_size, cell_size, margin_m, raster)
 
 
 @functools.lru_cache(maxsize=4)
-def _load_cached(path: str, mtime_ns: int, size: int, cell_size: float, margin_m: float):
-    return RoadMap(Path(path), cell_size, margin_m)
+def _load_cached(path: str, mtime_ns: int, size: int, cell_size: float, margin_m: float,
+                 raster: str):
+    return RoadMap(Path(path), cell_size, margin_m, raster)
 
 
 class RoadMap:
     """The raster and centre lines of one network at one cell size (see the module docstring)."""
 
-    def __init__(self, path: Path, cell_size: float, margin_m: float) -> None:
+    def __init__(self, path: Path, cell_size: float, margin_m: float,
+                 raster: str = "lines") -> None:
         import sumolib
+
+        if raster not in RASTERS:
+            raise ValueError(f"raster must be one of {RASTERS}, got {raster!r}")
 
         try:
             net = sumolib.net.readNet(str(path), withInternal=True)
@@ -80,7 +104,8 @@ class RoadMap:
                 f"{self.width} x {self.height} cells at cell_size {cell_size} m is over "
                 f"{MAX_CELLS:,}; use a larger cell_size or a smaller network"
             )
-        self.road = self._rasterise(lanes, junctions)
+        self.road = (self._rasterise(lanes, junctions) if raster == "lines"
+                     else self._rasterise_lanes(lanes, junctions))
         self.grid = ObstacleGrid(~self.road)
         self.sand = self.grid.cells
         self._read_edges(net)
@@ -100,6 +125,30 @@ class RoadMap:
             shape = pixels(lane.getShape())
             draw.line(shape, fill=1, width=width, joint="curve")
         return np.ascontiguousarray(np.asarray(image, dtype=bool)[::-1].T)
+
+    def _rasterise_lanes(self, lanes, junctions) -> np.ndarray:
+        """``road_raster = "lanes"``: every lane segment as the quadrilateral of its width, every
+        bend as a disc of it, junctions as PIL's polygons (see the module docstring)."""
+        image = Image.new("1", (self.width, self.height), 0)
+        draw = ImageDraw.Draw(image)
+        for shape in junctions:
+            draw.polygon([self._pixel(x, y) for x, y, *_ in shape], fill=1)
+        road = np.ascontiguousarray(np.asarray(image, dtype=bool)[::-1].T)
+        turns = np.linspace(0.0, 2 * math.pi, BEND_SIDES, endpoint=False)
+        # a polygon around the disc (its sides' midpoints on the circle), not inside it
+        around = np.stack((np.cos(turns), np.sin(turns)), 1) / math.cos(math.pi / BEND_SIDES)
+        for lane in lanes:
+            shape = np.array([self.to_cells(x, y) for x, y, *_ in lane.getShape()])
+            half = (lane.getWidth() / 2 + SEAM_TOLERANCE_M) / self.cell_size
+            for a, b in zip(shape[:-1], shape[1:], strict=True):
+                length = math.hypot(*(b - a))
+                if length == 0:
+                    continue
+                normal = np.array((a[1] - b[1], b[0] - a[0])) * (half / length)
+                fill_convex(road, np.array((a + normal, b + normal, b - normal, a - normal)))
+            for bend in shape[1:-1]:
+                fill_convex(road, bend + half * around)
+        return road
 
     def _pixel(self, x_m: float, y_m: float) -> tuple[float, float]:
         x, y = self.to_cells(x_m, y_m)
@@ -121,6 +170,7 @@ class RoadMap:
     # --- the centre lines ----------------------------------------------------------------------
     def _read_edges(self, net) -> None:
         self.edges: dict[str, EdgePath] = {}
+        self._successors: dict[str, list[str]] = {}  # the edges each edge's lanes lead onto
         for edge in net.getEdges(withInternal=False):
             usable = [lane for lane in edge.getLanes() if lane.allows("passenger")]
             if not usable:
@@ -130,6 +180,7 @@ class RoadMap:
             steps = np.hypot(*np.diff(points, axis=0).T)
             along = np.concatenate(([0.0], np.cumsum(steps)))
             ends = (edge.getFromNode().getID(), edge.getToNode().getID())
+            self._successors[edge.getID()] = [e.getID() for e in edge.getOutgoing()]
             self.edges[edge.getID()] = EdgePath(edge.getID(), points, along, edge.getLength(),
                                                 ends)
 
@@ -191,14 +242,94 @@ class RoadMap:
     def far_apart(self) -> tuple[tuple[float, float], tuple[float, float]]:
         """Goals A and B (metres) for a network that names none: as on the sand map, the road
         points nearest the top-left and bottom-right corners of the network; if the points
-        nearest the bottom-left and top-right corners lie farther apart, those (A the left one)."""
+        nearest the bottom-left and top-right corners lie farther apart, those (A the left one).
+
+        Only a pair that the roads join both ways counts (the car shuttles A, B, A, ...): if
+        neither pair is, the same corners of the largest part of the network in which every
+        road leads back to every other (its largest strongly connected set of edges) give the
+        pair. A network with no such part (one-way roads only, no way back) is a SumoError."""
+        owners = np.concatenate([np.full(len(path.points), i)
+                                 for i, path in enumerate(self.edges.values())])
         points = np.concatenate([path.points for path in self.edges.values()])
+        picked = self._corner_pair(points, owners)
+        if picked is None:
+            largest = max(self.round_trip_sets, key=len, default=set())
+            if not largest:
+                raise SumoError(
+                    "goals A and B cannot be picked: no two points of the network's roads are "
+                    "joined by road both ways (its roads are one-way with no way back); give "
+                    "goal_a and goal_b (metres) in a scenario file, on roads that lead to each "
+                    "other and back")
+            keep = np.isin(owners, sorted(largest))
+            picked = self._corner_pair(points[keep], owners[keep])
+        a, b = picked
+        return self.to_metres(float(a[0]), float(a[1])), self.to_metres(float(b[0]), float(b[1]))
+
+    def _corner_pair(self, points: np.ndarray, owners: np.ndarray):
+        """The farther of the two corner pairs of ``points`` (rows of the edges ``owners``)
+        whose edges the roads join both ways; None if neither."""
         low, high = points.min(axis=0), points.max(axis=0)
+        together = {}
+        for i, members in enumerate(self.round_trip_sets):
+            together.update(dict.fromkeys(members, i))
 
         def nearest(corner):
-            return points[np.argmin(np.hypot(*(points - corner).T))]
+            return int(np.argmin(np.hypot(*(points - corner).T)))
 
         pairs = [(nearest((low[0], high[1])), nearest((high[0], low[1]))),
                  (nearest(low), nearest(high))]
-        a, b = max(pairs, key=lambda pair: float(np.hypot(*(pair[0] - pair[1]))))
-        return self.to_metres(float(a[0]), float(a[1])), self.to_metres(float(b[0]), float(b[1]))
+        joined = [(points[i], points[j]) for i, j in pairs
+                  if together.get(owners[i], -1) == together.get(owners[j], -2)]
+        if not joined:
+            return None
+        return max(joined, key=lambda pair: float(np.hypot(*(pair[0] - pair[1]))))
+
+    @functools.cached_property
+    def round_trip_sets(self) -> list[set[int]]:
+        """The network's strongly connected sets of edges (indices into ``edges``) in which a
+        car can drive from every edge to every other and back, by the lanes' connections; sets
+        of one edge that does not lead back to itself are left out."""
+        ids = {e: i for i, e in enumerate(self.edges)}
+        onward = [[ids[t] for t in self._successors[e] if t in ids] for e in self.edges]
+        return [members for members in _strongly_connected(onward)
+                if len(members) > 1 or next(iter(members)) in onward[next(iter(members))]]
+
+
+def _strongly_connected(onward: list[list[int]]) -> list[set[int]]:
+    """The strongly connected components of the directed graph ``onward`` (node -> successors),
+    by Kosaraju's two passes, without recursion (a city's thousands of edges)."""
+    n = len(onward)
+    backward: list[list[int]] = [[] for _ in range(n)]
+    for node, successors in enumerate(onward):
+        for successor in successors:
+            backward[successor].append(node)
+    order, seen = [], [False] * n
+    for root in range(n):
+        if seen[root]:
+            continue
+        seen[root] = True
+        stack = [(root, iter(onward[root]))]
+        while stack:
+            node, successors = stack[-1]
+            for successor in successors:
+                if not seen[successor]:
+                    seen[successor] = True
+                    stack.append((successor, iter(onward[successor])))
+                    break
+            else:
+                stack.pop()
+                order.append(node)
+    components, assigned = [], [False] * n
+    for root in reversed(order):
+        if assigned[root]:
+            continue
+        assigned[root] = True
+        members, stack = {root}, [root]
+        while stack:
+            for predecessor in backward[stack.pop()]:
+                if not assigned[predecessor]:
+                    assigned[predecessor] = True
+                    members.add(predecessor)
+                    stack.append(predecessor)
+        components.append(members)
+    return components

@@ -38,6 +38,24 @@ class SumoConfig:
     this many seconds, so episodes differ. ``margin_m``: off-road border around the network.
     ``route_lookahead`` (cells): how far along the road route the waypoint lies. ``view``
     (cells): the rendered window around the car.
+
+    Rules of the world that a traffic posing turns on (each off by default: today's world):
+
+    ``sumo_sees_speed`` (default False)
+        SUMO's drivers see the car's own speed: after each SUMO step the car's speed (this
+        tick's move, m/s) is set on its vehicle (``vehicle.setPreviousSpeed``). False: the speed
+        SUMO infers from the moves (``moveToXY``), which it caps at what the lane allows that
+        vehicle (12.5 m/s on a 50 km/h street for a car that drives 15 m/s).
+    ``road_raster`` (default ``"lines"``)
+        How lanes become road cells (:mod:`traffic_dqn.sumo_env.roadmap`): ``"lines"``, today's
+        raster, whose slanted multi-lane roads have off-road seams between adjacent lanes;
+        ``"lanes"``, each lane the polygon of its width, no gap between lanes that touch. It
+        changes the raster, so every SUMO trace, and the sand map of the network.
+    ``free_start`` (default False)
+        The car starts where its lane is free: a start pose (the scenario's or a random one)
+        whose footprint, lengthened by half a car at each end, touches a vehicle moves along
+        its edge, half a car length at a time, to the nearest pose that does not (kept where it
+        is if none on the edge does). False: the start is taken whatever stands there.
     """
 
     network: str = ""
@@ -55,6 +73,9 @@ class SumoConfig:
     random_start: bool = False
     view: tuple[int, int] = (800, 600)
     sumo_gui: bool = False
+    sumo_sees_speed: bool = False
+    road_raster: Literal["lines", "lanes"] = "lines"
+    free_start: bool = False
 
     def __post_init__(self) -> None:
         positive = ("step_length", "cell_size", "route_lookahead")

@@ -326,9 +326,10 @@ class Simulation:
                     self._add_ego(ego)
                     move(ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match)
 
-    def step(self, tick: int) -> None:
+    def step(self, tick: int, speeds=()) -> None:
         """:meth:`step_traffic`, a failure named by the episode's ``tick``; in sumo-gui, in
-        real time."""
+        real time. ``speeds``: ``(ego, m/s)`` pairs, each ego's speed as SUMO's drivers shall
+        see it in the next step (set after this one: ``moveToXY`` infers a speed of its own)."""
         if self.gui:
             now = time.monotonic()
             if self._tick_due > now:
@@ -336,6 +337,9 @@ class Simulation:
             self._tick_due = max(now, self._tick_due) + self.step_length
         with self._failing(f"at tick {tick} of the episode"):
             self.step_traffic()
+            for ego, speed in speeds:
+                if ego in self._present:
+                    self.sumo.vehicle.setPreviousSpeed(ego, speed)
 
     def nearby_rows(self, egos: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The background vehicles SUMO reports near each of ``egos`` after the step (one
