@@ -74,10 +74,17 @@ def test_arrays_and_info_follow_the_batch_world_contract(make_batch):
     assert (batch.step(np.zeros(8, dtype=np.int64))[4]["tick"] == 4).all()  # drives on
 
 
-def test_one_ego_drives_exactly_as_sumo_v0(make_batch):
-    """The batch of one is the scalar env: same seed, same actions, same everything."""
+#: every rule of the world that a traffic posing turns on (SumoConfig's docstring)
+RULES = {"sumo_sees_speed": True, "free_start": True, "road_raster": "lanes",
+         "wrong_way_obstacle": True, "car_following": "sumo", "sensor_horizon_s": 1.5}
+
+
+@pytest.mark.parametrize("rules", [{}, RULES], ids=["today", "rules"])
+def test_one_ego_drives_exactly_as_sumo_v0(make_batch, rules):
+    """The batch of one is the scalar env: same seed, same actions, same everything, under
+    today's rules and the traffic posing's (one implementation of each rule)."""
     for random_start in (False, True):
-        env = SumoEnv("grid", random_start=random_start, **TRAFFIC)
+        env = SumoEnv("grid", random_start=random_start, **TRAFFIC, **rules)
         try:
             rows = []
             for seed in (4, None):
@@ -89,7 +96,7 @@ def test_one_ego_drives_exactly_as_sumo_v0(make_batch):
                                                 info["collisions"])))
         finally:
             env.close()
-        batch = make_batch(1, random_start=random_start, **TRAFFIC)
+        batch = make_batch(1, random_start=random_start, **TRAFFIC, **rules)
         batch_rows = []
         for seed in (4, None):
             obs, info = batch.reset(seed=seed)
@@ -228,10 +235,12 @@ def test_config_is_checked_as_sumo_v0_checks_it():
 
 def test_more_egos_than_the_network_holds_is_a_clear_error(tmp_path):
     netconvert = Path(sys.executable).parent / "netconvert"  # from the eclipse-sumo wheel
+    # a road both ways (a one-way road has no goals A and B that lead to each other and back)
     (tmp_path / "road.nod.xml").write_text(
-        '<nodes><node id="a" x="0" y="0"/><node id="b" x="60" y="0"/></nodes>')
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="30" y="0"/></nodes>')
     (tmp_path / "road.edg.xml").write_text(
-        '<edges><edge id="ab" from="a" to="b" numLanes="1"/></edges>')
+        '<edges><edge id="ab" from="a" to="b" numLanes="1"/>'
+        '<edge id="ba" from="b" to="a" numLanes="1"/></edges>')
     subprocess.run([netconvert, "-n", str(tmp_path / "road.nod.xml"), "-e",
                     str(tmp_path / "road.edg.xml"), "-o", str(tmp_path / "road.net.xml")],
                    check=True, capture_output=True)

@@ -421,3 +421,77 @@ def test_free_start_moves_the_start_along_its_lane_off_a_standing_vehicle(make_e
                        np.empty((0, 3)), (CAR_LENGTH, 5.0))
     assert touches(*start[:2], math.radians(start[2]), vehicles, env._vehicle_half,
                    np.empty((0, 3)), (CAR_LENGTH, 5.0))
+
+
+# --- Direction: the wrong side of the road is sand ----------------------------------------------
+def test_a_car_on_the_wrong_lane_sees_obstacle_there_with_wrong_way_obstacle(make_env):
+    """The default start drives west on the grid's bottom street (edge D0C0, the two lanes of
+    its side). Turned round on the same lanes, the car drives against them: with the rule its
+    cell and its front sensor are obstacle there, without it they are road."""
+    seen = {}
+    for rule in (False, True):
+        env = make_env(vehicles=0, warmup_s=0.0, wrong_way_obstacle=rule)
+        env.reset(seed=0)
+        for _ in range(20):  # 30 m along its lane, off junction B: road either way
+            info = env.step(0)[4]
+        assert not info["on_obstacle"] and env.sim.sumo.vehicle.getLaneID("ego") == "D0C0_0"
+        car = env.car
+        car.heading, car.vx, car.vy = (car.heading + 180.0) % 360.0, -car.vx, -car.vy
+        seen[rule] = (env._obstacle_at(car.x, car.y), env.step(0))  # the other way
+        next_speed = math.hypot(env.car.vx, env.car.vy)
+        env.close()
+    (cell_off, (obs_off, _, _, _, info_off)), (cell_on, (obs_on, _, _, _, info_on)) = (
+        seen[False], seen[True])
+    assert not cell_off and not info_off["on_obstacle"]
+    assert cell_on and info_on["on_obstacle"] and info_on["reward_term"] == "obstacle"
+    # the front window lies on the lanes it drives against
+    assert obs_on[0] > obs_off[0] + 0.5
+    assert next_speed == 1.0  # slowed to the obstacle's speed, as on sand
+
+
+def test_a_crossing_street_is_no_wrong_way(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0, wrong_way_obstacle=True)
+    env.reset(seed=0)
+    for _ in range(20):  # off the junction
+        env.step(0)
+    lane_x, lane_y = env.roadmap.lane_directions
+    x, y, heading = env.car.x, env.car.y, math.radians(env.car.heading)
+    from traffic_dqn.sumo_env.geometry import runs_against
+
+    assert runs_against(lane_x, lane_y, x, y, heading + math.pi)
+    assert not runs_against(lane_x, lane_y, x, y, heading + math.pi / 2)
+    assert not runs_against(lane_x, lane_y, x, y, heading)
+    # a junction has no direction
+    junction = env.roadmap.to_cells(300.0, 0.0)  # the bottom-right corner, goal B
+    assert lane_x[int(junction[0]), int(junction[1])] == 0.0
+
+
+# --- Speed: the world slows the car behind a slower leader ---------------------------------------
+@pytest.mark.parametrize("rule", ["sumo", "idm"])
+def test_a_car_behind_a_standing_vehicle_is_slowed_and_never_touches_it(make_env, rule):
+    """Straight on down its lane towards a vehicle standing 30 m ahead: today's car drives into
+    it; with car_following the world brakes the car behind it (the agent only steers)."""
+    outcome = {}
+    for following in ("none", rule):
+        env = make_env(vehicles=0, warmup_s=0.0, car_following=following)
+        env.reset(seed=0)
+        for _ in range(20):  # off junction B, on the bottom street's lane D0C0_0
+            env.step(0)
+        place_stopped_vehicle(env, "standing", *ahead(env, 120.0), env.car.heading)
+        speeds, touched = [], 0
+        for _ in range(80):
+            info = env.step(0)[4]
+            speeds.append(info["speed"])
+            touched = max(touched, info["collisions"])
+        outcome[following] = (speeds, touched)
+        env.close()
+    assert outcome["none"][1] >= 1  # today: it drives into the standing vehicle
+    speeds, touched = outcome[rule]
+    assert touched == 0
+    assert speeds[0] == pytest.approx(15.0) and speeds[-1] < 0.5  # stopped behind it
+    assert all(b <= a + 1e-9 for a, b in zip(speeds, speeds[1:], strict=False))  # slowed only
+
+
+def test_an_unknown_car_following_rule_lists_the_valid_ones():
+    with pytest.raises(ConfigError, match=r"car_following.*'none', 'sumo', 'idm'"):
+        SumoEnv("grid", car_following="krauss")

@@ -88,7 +88,8 @@ def test_sensor_windows_count_off_road_and_covered_road_cells():
         signals, points = np.empty((3, 3)), np.empty((3, 3, 2))
         touching = np.empty(3, dtype=bool)
         sense(poses, np.arange(3), vehicles, starts, seen, vehicle_half, 1e9, offsets, 30.0,
-              window, width, height, table, road, car_half, signals, points, touching)
+              window, width, height, table, road, car_half, np.zeros((0, 0)), np.zeros((0, 0)),
+              signals, points, touching)
         for k in range(3):
             others = np.delete(poses, k, axis=0)
             for s in range(3):

@@ -111,18 +111,29 @@ INFO_KEYS = {
 }
 
 
+#: how far ahead the sensors look by default, in cells (SPEC: 30)
+SENSOR_DISTANCE = 30.0
+
+
 @dataclass(frozen=True)
 class DrivingConfig:
     """The car, its sensors and its reward: SPEC.md's numbers are the defaults.
 
     ``max_ticks`` truncates an episode (the original task never ended); 0 means never. Every
     number is finite; the ranges stand beside the keys.
+
+    ``sensor_horizon_s`` (default None: off, the sensors look ``sensor_distance`` cells ahead)
+        Time: the sensors look as far ahead as the car drives at ``road_speed`` in this many
+        simulated seconds, whatever a tick lasts in the backend: ``sensor_distance`` becomes
+        ``road_speed * sensor_horizon_s / seconds_per_tick`` cells (the sand rule, 30 cells at
+        6 cells a tick, is 5 ticks: 0.5 s in SUMO, 0.08 s on sand's 60 Hz clock). Set it or
+        ``sensor_distance``, not both.
     """
 
     road_speed: float = ranged(6.0, gt=0)
     obstacle_speed: float = ranged(1.0, ge=0)
     turn_degrees: float = 20.0
-    sensor_distance: float = ranged(30.0, ge=0)
+    sensor_distance: float = ranged(SENSOR_DISTANCE, ge=0)
     sensor_angles: tuple[float, float, float] = (0.0, 30.0, -30.0)
     sensor_window: int = ranged(20, ge=1)  # cells
     border_margin: float = ranged(10.0, ge=0)
@@ -133,12 +144,26 @@ class DrivingConfig:
     reward_border: float = -1.0
     reward_collision: float | None = None  # None: reward_obstacle's (backends with traffic)
     max_ticks: int = ranged(10_000, ge=0)  # 0 = never truncate
+    sensor_horizon_s: float | None = ranged(None, gt=0)  # None: sensor_distance in cells
 
     def __post_init__(self) -> None:
         check_ranges(self, "env")
         if not all(math.isfinite(a) for a in self.sensor_angles):
             raise ConfigError(f"env.sensor_angles = {list(self.sensor_angles)}: give finite "
                               f"angles in degrees")
+        if self.sensor_horizon_s is not None and self.sensor_distance != SENSOR_DISTANCE:
+            raise ConfigError(
+                f"env.sensor_horizon_s = {self.sensor_horizon_s} and env.sensor_distance = "
+                f"{self.sensor_distance} both say how far the sensors look: set one of them")
+
+    def at_tick(self, seconds_per_tick: float) -> DrivingConfig:
+        """This config in a backend whose tick lasts ``seconds_per_tick``: with
+        ``sensor_horizon_s``, its ``sensor_distance`` in cells (and the horizon spent); else
+        itself."""
+        if self.sensor_horizon_s is None:
+            return self
+        distance = self.road_speed * self.sensor_horizon_s / seconds_per_tick
+        return dataclasses.replace(self, sensor_horizon_s=None, sensor_distance=distance)
 
 
 def split_config(kwargs: dict[str, Any], own_cls: type, where: str):
@@ -260,6 +285,12 @@ class DrivingEnv(gym.Env):
 
     def _after_move(self) -> None:
         """Hook: the car has moved and turned; a simulated world catches up here."""
+
+    def _next_speed(self, on_obstacle: bool) -> float:
+        """Hook: the speed (cells/tick) the car drives at next, ``obstacle_speed`` on an
+        obstacle, else ``road_speed`` (a backend may slow it behind a slower leader)."""
+        d = self.driving
+        return d.obstacle_speed if on_obstacle else d.road_speed
 
     def _progress(self, distance: float) -> float:
         """How far the car is from its goal for the ``closer`` term, at the moved position before
@@ -405,7 +436,7 @@ class DrivingEnv(gym.Env):
         distance = math.hypot(gx - car.x, gy - car.y)
         progress = self._progress(distance)
         on_obstacle = self._obstacle_at(car.x, car.y)
-        speed = d.obstacle_speed if on_obstacle else d.road_speed
+        speed = self._next_speed(on_obstacle)
         rad = math.radians(car.heading)
         car.vx, car.vy = speed * math.cos(rad), speed * math.sin(rad)
         if on_obstacle:

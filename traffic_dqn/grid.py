@@ -72,19 +72,29 @@ class ObstacleGrid:
 def fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
     """Set the cells of ``grid`` whose centres lie in the convex polygon ``corners`` (in cells),
     its boundary included (highway-env's lanes, SUMO's with ``road_raster = "lanes"``)."""
+    found = convex_cells(grid.shape, corners)
+    if found is not None:
+        x0, y0, inside = found
+        grid[x0:x0 + inside.shape[0], y0:y0 + inside.shape[1]] |= inside
+
+
+def convex_cells(shape: tuple[int, ...], corners: np.ndarray):
+    """``(x0, y0, inside)``: which cells of the bounding box at ``(x0, y0)`` of the convex
+    polygon ``corners`` (in cells, clipped to a grid of ``shape``) have their centres in it, its
+    boundary included; None if it covers no cell of the grid."""
     x0 = max(math.floor(corners[:, 0].min()), 0)
-    x1 = min(math.ceil(corners[:, 0].max()) + 1, grid.shape[0])
+    x1 = min(math.ceil(corners[:, 0].max()) + 1, shape[0])
     y0 = max(math.floor(corners[:, 1].min()), 0)
-    y1 = min(math.ceil(corners[:, 1].max()) + 1, grid.shape[1])
+    y1 = min(math.ceil(corners[:, 1].max()) + 1, shape[1])
     if x0 >= x1 or y0 >= y1:
-        return
+        return None
     xs = np.arange(x0, x1)[:, None] + 0.5
     ys = np.arange(y0, y1)[None, :] + 0.5
     following = np.roll(corners, -1, axis=0)
     area = np.sum(corners[:, 0] * following[:, 1] - following[:, 0] * corners[:, 1])
     if area == 0:
-        return
+        return None
     inside = np.ones((x1 - x0, y1 - y0), dtype=bool)
     for (ax, ay), (bx, by) in zip(corners, following, strict=True):
         inside &= ((bx - ax) * (ys - ay) - (by - ay) * (xs - ax)) * area >= 0
-    grid[x0:x1, y0:y1] |= inside
+    return x0, y0, inside

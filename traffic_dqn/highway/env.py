@@ -289,6 +289,7 @@ class HighwayEnv(DrivingEnv):
 
         settings = self.world_config
         self.policy_frequency = settings.policy_frequency or self.scenario.policy_frequency
+        self.driving = self.driving.at_tick(1.0 / self.policy_frequency)  # sensor_horizon_s
         self.metadata = {**self.metadata, "render_fps": self.policy_frequency}
         highway_settings = {
             **settings.highway_config,

@@ -143,6 +143,7 @@ class SandEnv(DrivingEnv):
     ) -> None:
         self._set_render_mode(render_mode)
         self.sand_config, self.driving = split_config(config, SandConfig, "Sand-v0")
+        self.driving = self.driving.at_tick(self.seconds_per_tick)  # sensor_horizon_s
         self.map_name = map if isinstance(map, str) else "custom"
         # a map file or array is read at its own size; a built-in map is 800 x 600; "random"
         # changes at reset

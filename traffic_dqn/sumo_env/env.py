@@ -25,16 +25,19 @@ Observation, action, reward, termination and truncation: the shared task's
 part             in SUMO
 ===============  ===========================================================================
 observation[0]   a cell is an obstacle when it is off the road (off every lane and junction)
-                 or under another vehicle's footprint; the same for the left and right
+                 or under another vehicle's footprint (with ``wrong_way_obstacle``, or on a
+                 lane that runs against the car); the same for the left and right
 observation[3]   the target is set by ``heading_to``: ``route`` (default) a waypoint
                  ``route_lookahead`` cells down the fastest road route to the goal (SUMO's
                  findRoute; the shortest where speeds are equal), ``goal`` the goal itself
 reward.obstacle  the car is off the road (off every lane and junction; 1 cell/tick is 2.5 m/s)
+                 or, with ``wrong_way_obstacle``, on a lane that runs against it
 reward.collision the car touches another vehicle (``reward_collision``; it slows as off the
                  road)
 info.collision   the car's footprint overlaps another vehicle's this tick
 info.collisions  contacts since reset; a contact lasting several ticks counts once
-info.speed       the car's speed this tick, m/s
+info.speed       the car's speed this tick, m/s (with ``car_following``, slowed behind a
+                 slower leader)
 termination      only with ``end_on_collision=True``: a tick with ``collision`` ends the
                  episode (``terminated``, not truncated: the crash is part of the task)
 ===============  ===========================================================================
@@ -88,7 +91,7 @@ from traffic_dqn.driving import (
     split_config,
 )
 from traffic_dqn.render import TRAFFIC, Box, Frame
-from traffic_dqn.sumo_env.geometry import footprints, sense, touches
+from traffic_dqn.sumo_env.geometry import footprints, runs_against, sense, touches
 from traffic_dqn.sumo_env.gui import check_gui
 from traffic_dqn.sumo_env.roadmap import load_roadmap
 from traffic_dqn.sumo_env.route import RouteGuide
@@ -100,6 +103,16 @@ from traffic_dqn.sumo_env.scenario import (
     networks_dir,
 )
 from traffic_dqn.sumo_env.simulation import EGO, Simulation
+
+#: how far ahead of the car (metres, front bumper to the leader's rear) ``car_following``
+#: looks for a leader
+LEADER_RANGE_M = 100.0
+#: the Intelligent Driver Model of ``car_following = "idm"``: maximum acceleration and
+#: comfortable deceleration (m/s^2), jam distance (m), time headway (s), exponent
+IDM = {"accel": 1.5, "decel": 2.0, "jam_gap_m": 2.0, "headway_s": 1.5, "delta": 4.0}
+#: the slowest the car drives behind a leader, cells/tick: its velocity keeps its direction
+#: (the heading input is measured from it)
+CREEP_SPEED = 1e-3
 
 
 class SumoEnv(DrivingEnv):
@@ -131,6 +144,7 @@ class SumoEnv(DrivingEnv):
         own = {key: value for key, value in config.items()
                if key not in DrivingConfig.__dataclass_fields__}
         self.config = cfg = from_dict(SumoConfig, {**source.values, **own}, where)
+        self.driving = self.driving.at_tick(cfg.step_length)  # sensor_horizon_s
         net_path = Path(cfg.network).expanduser().resolve()
         if not net_path.is_file():
             raise SumoError(f"scenario {source.name!r}: network file {net_path} not found")
@@ -320,8 +334,18 @@ class SumoEnv(DrivingEnv):
         return bool(touches(x, y, math.radians(heading_degrees), self._vehicles[self._seen],
                             self._vehicle_half, others, self._car_half))
 
+    def lane_directions(self) -> tuple[np.ndarray, np.ndarray]:
+        """The lanes' directions the sensing kernel reads (``wrong_way_obstacle``), else two
+        empty rasters: no lane runs against the car."""
+        if self.config.wrong_way_obstacle:
+            return self.roadmap.lane_directions
+        return np.zeros((0, 0)), np.zeros((0, 0))
+
     def _obstacle_at(self, x: float, y: float) -> bool:
         if self.roadmap.off_road(x, y):
+            return True
+        if self.config.wrong_way_obstacle and runs_against(
+                *self.roadmap.lane_directions, x, y, math.radians(self.car.heading)):
             return True
         heading = self.car.heading
         if (x, y, heading) == self._touch_pose:
@@ -330,6 +354,37 @@ class SumoEnv(DrivingEnv):
 
     def _touching_traffic(self) -> bool:
         return self._touching
+
+    def _next_speed(self, on_obstacle: bool) -> float:
+        speed = super()._next_speed(on_obstacle)
+        rule = self.config.car_following
+        if rule == "none" or on_obstacle:
+            return speed
+        following = self._following_speed(rule)
+        return speed if following is None else max(min(speed, following), CREEP_SPEED)
+
+    def _following_speed(self, rule: str) -> float | None:
+        """``car_following``: the speed (cells/tick) the rule allows behind the leader SUMO
+        reports ahead of the car on its lanes; None without one (off the lanes, no leader)."""
+        cfg, vehicle = self.config, self.sim.sumo.vehicle
+        try:
+            found = vehicle.getLeader(self.ego, LEADER_RANGE_M) if self.sim.has(self.ego) \
+                else None
+            if not found or not found[0]:
+                return None
+            leader, gap = found
+            leader_speed = vehicle.getSpeed(leader)
+            speed = math.hypot(self.car.vx, self.car.vy) * cfg.cell_size / cfg.step_length
+            if rule == "sumo":
+                allowed = vehicle.getFollowSpeed(self.ego, speed, gap, leader_speed,
+                                                 vehicle.getDecel(leader), leader)
+            else:
+                allowed = idm_speed(speed, self.driving.road_speed * cfg.cell_size
+                                    / cfg.step_length, max(gap, 0.0), leader_speed,
+                                    cfg.step_length)
+        except self.sim.errors:
+            return None
+        return allowed * cfg.step_length / cfg.cell_size
 
     def _heading_target(self) -> tuple[float, float]:
         car = self.car
@@ -386,6 +441,18 @@ class SumoEnv(DrivingEnv):
             self.sim.close()
 
 
+def idm_speed(speed: float, desired: float, gap: float, leader_speed: float,
+              dt: float) -> float:
+    """The Intelligent Driver Model's speed after ``dt`` seconds (m/s, at least 0) for a car at
+    ``speed`` that wants ``desired``, ``gap`` metres behind a leader at ``leader_speed``."""
+    p = IDM
+    wanted = p["jam_gap_m"] + max(0.0, speed * p["headway_s"] + speed * (speed - leader_speed)
+                                  / (2.0 * math.sqrt(p["accel"] * p["decel"])))
+    accel = p["accel"] * (1.0 - (speed / desired) ** p["delta"]
+                          - (wanted / max(gap, 1e-3)) ** 2)
+    return max(0.0, speed + accel * dt)
+
+
 class CarSensors:
     """The sensors and contact of the cars of one simulation (``Sumo-v0``'s one car, a
     ``SumoBatch``'s egos) after each SUMO step, in one call of the compiled kernel
@@ -399,7 +466,8 @@ class CarSensors:
         d = first.driving
         self._fixed = (float(ego_reach), np.array(first._sensor_offsets), float(d.sensor_distance),
                        int(d.sensor_window), int(first.world_width), int(first.world_height),
-                       first.roadmap.grid.table(), first.roadmap.road, first._car_half)
+                       first.roadmap.grid.table(), first.roadmap.road, first._car_half,
+                       *first.lane_directions())
         n = len(cars)
         self._out = (np.empty((n, 3)), np.empty((n, 3, 2)), np.empty(n, dtype=bool))
         self._every = (list(range(n)), np.arange(n))

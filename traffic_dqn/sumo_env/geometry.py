@@ -163,12 +163,41 @@ def _covered_cells(x0, y0, window, road, vehicles, half_length, half_width, cove
                     covered[a, b] = True
 
 
+#: a lane runs against a car whose heading differs from its direction by more than 135 deg
+#: (the cosine of the angle between them below this): a crossing street, at 90 deg, does not
+AGAINST_COSINE = -math.sqrt(0.5)
+
+
+@numba.njit(cache=True, nogil=True)
+def runs_against(lane_x, lane_y, x, y, heading):
+    """Whether the lane at cell ``(x, y)`` (the rasters of
+    :attr:`~traffic_dqn.sumo_env.roadmap.RoadMap.lane_directions`) runs against a car heading
+    ``heading`` (radians); False where no lane has a direction (junctions, off the road)."""
+    ix, iy = int(math.floor(x)), int(math.floor(y))
+    if ix < 0 or iy < 0 or ix >= lane_x.shape[0] or iy >= lane_x.shape[1]:
+        return False
+    return lane_x[ix, iy] * math.cos(heading) + lane_y[ix, iy] * math.sin(heading) \
+        < AGAINST_COSINE
+
+
+@numba.njit(cache=True, nogil=True)
+def _against_cells(x0, y0, window, lane_x, lane_y, cos_h, sin_h, covered):
+    """Mark in ``covered`` the cells of the window at ``(x0, y0)`` whose lane runs against a
+    car heading ``(cos_h, sin_h)``."""
+    for a in range(window):
+        for b in range(window):
+            if lane_x[x0 + a, y0 + b] * cos_h + lane_y[x0 + a, y0 + b] * sin_h < AGAINST_COSINE:
+                covered[a, b] = True
+
+
 @numba.njit(cache=True, nogil=True)
 def _window_share(px, py, window, width, height, table, road, vehicles, vehicle_half, egos,
-                  car_half, covered):
+                  car_half, covered, lane_x, lane_y, heading):
     """One sensor's reading at ``(px, py)``: 1.0 when its window leaves the world, else the
     share of its cells off the road or under a footprint of ``vehicles`` or ``egos`` (each
-    looked at only when its centre lies within the window's reach)."""
+    looked at only when its centre lies within the window's reach), and, where ``lane_x`` /
+    ``lane_y`` hold the lanes' directions (else they are empty), on a lane that runs against
+    the car's ``heading``."""
     half = window // 2
     far = window - half
     if px < half or py < half or px > width - far or py > height - far:
@@ -176,6 +205,16 @@ def _window_share(px, py, window, width, height, table, road, vehicles, vehicle_
     x0, y0 = int(px) - half, int(py) - half
     x1, y1 = x0 + window, y0 + window
     count = table[x1, y1] - table[x0, y1] - table[x1, y0] + table[x0, y0]  # off-road cells
+    if lane_x.shape[0]:  # lanes against the car and vehicles, each road cell counted once
+        covered[:window, :window] = False
+        _against_cells(x0, y0, window, lane_x, lane_y, math.cos(heading), math.sin(heading),
+                       covered)
+        corner = window / math.sqrt(2)
+        close = _near(vehicles, px, py, corner + cpython_hypot(vehicle_half[0], vehicle_half[1]))
+        close_egos = _near(egos, px, py, corner + cpython_hypot(car_half[0], car_half[1]))
+        _covered_cells(x0, y0, window, road, close, vehicle_half[0], vehicle_half[1], covered)
+        _covered_cells(x0, y0, window, road, close_egos, car_half[0], car_half[1], covered)
+        return (count + covered[:window, :window].sum()) / (window * window)
     if vehicles.shape[0] or egos.shape[0]:
         corner = window / math.sqrt(2)
         close = _near(vehicles, px, py, corner + cpython_hypot(vehicle_half[0], vehicle_half[1]))
@@ -191,7 +230,8 @@ def _window_share(px, py, window, width, height, table, road, vehicles, vehicle_
 
 @numba.njit(cache=True, nogil=True)
 def sense(poses, chosen, vehicles, starts, seen, vehicle_half, ego_reach, offsets, distance,
-          window, width, height, table, road, car_half, signals, points, touching):
+          window, width, height, table, road, car_half, lane_x, lane_y, signals, points,
+          touching):
     """The sensors and contact of the cars ``chosen`` (indices into ``poses``: footprints of
     every car in the simulation, at the cars' own half size), written into row k of ``signals``
     ``(k, 3)``, ``points`` ``(k, 3, 2)`` (the sensor points) and ``touching`` ``(k,)``.
@@ -201,7 +241,8 @@ def sense(poses, chosen, vehicles, starts, seen, vehicle_half, ego_reach, offset
     library's hypot) of its own. ``offsets``: the sensors' angles to the heading (radians);
     ``distance``: how far ahead they look; ``window``: their window's side (cells); ``table``:
     the summed-area table of the off-road cells, ``(width + 1, height + 1)``; ``road``: the road
-    cells, ``(width, height)``.
+    cells, ``(width, height)``; ``lane_x``, ``lane_y``: the lanes' directions (``(width,
+    height)``; empty ``(0, 0)``: lanes have no direction), a lane against the car an obstacle.
     """
     n_cars = poses.shape[0]
     covered = np.zeros((window, window), dtype=np.bool_)
@@ -222,4 +263,5 @@ def sense(poses, chosen, vehicles, starts, seen, vehicle_half, ego_reach, offset
             py = y + distance * math.sin(rad + offsets[s])
             points[k, s, 0], points[k, s, 1] = px, py
             signals[k, s] = _window_share(px, py, window, width, height, table, road, mine,
-                                          vehicle_half, egos[:m], car_half, covered)
+                                          vehicle_half, egos[:m], car_half, covered, lane_x,
+                                          lane_y, rad)

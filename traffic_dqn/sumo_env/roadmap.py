@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw
 
-from traffic_dqn.grid import ObstacleGrid, fill_convex
+from traffic_dqn.grid import ObstacleGrid, convex_cells, fill_convex
 from traffic_dqn.sumo_env.scenario import SumoError
 
 #: the largest raster we build (a 5 x 5 km city at 0.25 m/cell would be 400 million cells)
@@ -106,6 +106,9 @@ class RoadMap:
             )
         self.road = (self._rasterise(lanes, junctions) if raster == "lines"
                      else self._rasterise_lanes(lanes, junctions))
+        # for the lanes' directions (wrong_way_obstacle), drawn only when asked for
+        self._normal_lanes = [lane for lane in lanes if lane.getEdge().getFunction() != "internal"]
+        self._junctions = junctions
         self.grid = ObstacleGrid(~self.road)
         self.sand = self.grid.cells
         self._read_edges(net)
@@ -149,6 +152,37 @@ class RoadMap:
             for bend in shape[1:-1]:
                 fill_convex(road, bend + half * around)
         return road
+
+    @functools.cached_property
+    def lane_directions(self) -> tuple[np.ndarray, np.ndarray]:
+        """The direction of the lane at each cell, as unit vectors ``(dx, dy)``, two float64
+        rasters: cells whose centres lie on a lane (its segments' quadrilaterals of its width,
+        as ``road_raster = "lanes"`` draws them) take that segment's direction; junctions, and
+        cells on no lane, none (0, 0). Where lanes overlap, the later lane of the network file
+        wins (adjacent lanes of one edge share their direction)."""
+        dx, dy = np.zeros((self.width, self.height)), np.zeros((self.width, self.height))
+        for lane in self._normal_lanes:
+            shape = np.array([self.to_cells(x, y) for x, y, *_ in lane.getShape()])
+            half = lane.getWidth() / 2 / self.cell_size
+            for a, b in zip(shape[:-1], shape[1:], strict=True):
+                length = math.hypot(*(b - a))
+                if length == 0:
+                    continue
+                normal = np.array((a[1] - b[1], b[0] - a[0])) * (half / length)
+                found = convex_cells(dx.shape, np.array((a + normal, b + normal, b - normal,
+                                                         a - normal)))
+                if found is not None:
+                    x0, y0, inside = found
+                    box = np.s_[x0:x0 + inside.shape[0], y0:y0 + inside.shape[1]]
+                    dx[box][inside] = (b[0] - a[0]) / length
+                    dy[box][inside] = (b[1] - a[1]) / length
+        image = Image.new("1", (self.width, self.height), 0)
+        draw = ImageDraw.Draw(image)
+        for shape in self._junctions:
+            draw.polygon([self._pixel(x, y) for x, y, *_ in shape], fill=1)
+        junction = np.asarray(image, dtype=bool)[::-1].T
+        dx[junction] = dy[junction] = 0.0
+        return np.ascontiguousarray(dx), np.ascontiguousarray(dy)
 
     def _pixel(self, x_m: float, y_m: float) -> tuple[float, float]:
         x, y = self.to_cells(x_m, y_m)

@@ -51,6 +51,20 @@ class SumoConfig:
         raster, whose slanted multi-lane roads have off-road seams between adjacent lanes;
         ``"lanes"``, each lane the polygon of its width, no gap between lanes that touch. It
         changes the raster, so every SUMO trace, and the sand map of the network.
+    ``wrong_way_obstacle`` (default False)
+        Direction: a lane that runs against the car (its direction more than 135 degrees from
+        the car's heading: the other side of the road, not a crossing street) is obstacle, for
+        the car's cell (the obstacle term, the obstacle's speed) and for its sensors, as sand
+        is. Junctions have no direction. False: every lane is road whichever way it runs.
+    ``car_following`` (default ``"none"``)
+        Speed: the world slows the car behind a slower leader, as sand slows it on sand; the
+        agent still only steers. On a lane, the vehicle SUMO reports ahead of the car on its
+        lanes (``vehicle.getLeader``, within :data:`~traffic_dqn.sumo_env.env.LEADER_RANGE_M`)
+        sets the car's next speed, never above ``road_speed``: ``"sumo"`` SUMO's own
+        car-following model for the car's vehicle type (Krauss: ``vehicle.getFollowSpeed``, the
+        speed that cannot end in a collision), ``"idm"`` the Intelligent Driver Model
+        (:data:`~traffic_dqn.sumo_env.env.IDM`, the road speed as its desired speed). Off the
+        road the obstacle's speed holds. ``"none"``: ``road_speed`` whatever lies ahead.
     ``free_start`` (default False)
         The car starts where its lane is free: a start pose (the scenario's or a random one)
         whose footprint, lengthened by half a car at each end, touches a vehicle moves along
@@ -75,6 +89,8 @@ class SumoConfig:
     sumo_gui: bool = False
     sumo_sees_speed: bool = False
     road_raster: Literal["lines", "lanes"] = "lines"
+    wrong_way_obstacle: bool = False
+    car_following: Literal["none", "sumo", "idm"] = "none"
     free_start: bool = False
 
     def __post_init__(self) -> None:

@@ -341,6 +341,10 @@ class Simulation:
                 if ego in self._present:
                     self.sumo.vehicle.setPreviousSpeed(ego, speed)
 
+    def has(self, ego: str) -> bool:
+        """Whether SUMO has ``ego`` now (one it dropped returns at its next placing)."""
+        return ego in self._present
+
     def nearby_rows(self, egos: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The background vehicles SUMO reports near each of ``egos`` after the step (one
         libsumo call; other egos left out, an ego SUMO dropped sees none) as arrays for the
