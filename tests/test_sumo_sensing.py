@@ -40,9 +40,10 @@ def testcpython_hypot_is_cpythons_to_the_last_bit():
 
 
 def brute_share(road: np.ndarray, px: float, py: float, window: int, vehicles, vehicle_half,
-                cars, car_half) -> float:
+                cars, car_half, lanes=None, heading: float = 0.0) -> float:
     """The sensor's definition, cell by cell: off the road, or on it under the footprint of a
-    vehicle (or car) whose centre lies within the window's reach of the sensor point."""
+    vehicle (or car) whose centre lies within the window's reach of the sensor point, or (with
+    ``lanes``, the lanes' directions) on a lane more than 135 deg against ``heading``."""
     half = window // 2
     width, height = road.shape
     if px < half or py < half or px > width - (window - half) or py > height - (window - half):
@@ -55,6 +56,12 @@ def brute_share(road: np.ndarray, px: float, py: float, window: int, vehicles, v
             if not road[x0 + a, y0 + b]:
                 count += 1
                 continue
+            if lanes is not None:
+                direction = math.atan2(lanes[1][x0 + a, y0 + b], lanes[0][x0 + a, y0 + b])
+                if (lanes[0][x0 + a, y0 + b] or lanes[1][x0 + a, y0 + b]) and abs(
+                        (direction - heading + math.pi) % (2 * math.pi) - math.pi) > 0.75 * math.pi:
+                    count += 1
+                    continue
             for rows, (hl, hw) in ((vehicles, vehicle_half), (cars, car_half)):
                 for vx, vy, vh in rows:
                     if math.hypot(vx - px, vy - py) > window / math.sqrt(2) + math.hypot(hl, hw):
@@ -71,14 +78,22 @@ def brute_share(road: np.ndarray, px: float, py: float, window: int, vehicles, v
     return count / window**2
 
 
-def test_sensor_windows_count_off_road_and_covered_road_cells():
+@pytest.mark.parametrize("directions", [False, True], ids=["lanes", "lanes with directions"])
+def test_sensor_windows_count_off_road_and_covered_road_cells(directions):
     rng = np.random.default_rng(1)
     width, height, window = 160, 120, 20
     road = np.zeros((width, height), dtype=bool)
     road[20:140, 40:70] = road[60:90, 10:110] = True  # a crossing
     table = ObstacleGrid(~road).table()
+    lane_x, lane_y = np.zeros((0, 0)), np.zeros((0, 0))
+    if directions:  # both ways along each street, none where they cross (a junction)
+        lane_x, lane_y = np.zeros((width, height)), np.zeros((width, height))
+        lane_x[20:140, 40:55], lane_x[20:140, 55:70] = 1.0, -1.0
+        lane_y[60:75, 10:110], lane_y[75:90, 10:110] = -1.0, 1.0
+        lane_x[60:90, 40:70] = lane_y[60:90, 40:70] = 0.0
     vehicle_half, car_half = (10.0, 3.6), (10.0, 5.0)
     offsets = np.radians([0.0, 30.0, -30.0])
+    against = 0
     for _ in range(30):
         poses = np.column_stack([rng.uniform(0, width, 3), rng.uniform(0, height, 3),
                                  rng.uniform(0, 2 * math.pi, 3)])
@@ -88,8 +103,8 @@ def test_sensor_windows_count_off_road_and_covered_road_cells():
         signals, points = np.empty((3, 3)), np.empty((3, 3, 2))
         touching = np.empty(3, dtype=bool)
         sense(poses, np.arange(3), vehicles, starts, seen, vehicle_half, 1e9, offsets, 30.0,
-              window, width, height, table, road, car_half, np.zeros((0, 0)), np.zeros((0, 0)),
-              signals, points, touching)
+              window, width, height, table, road, car_half, lane_x, lane_y, signals, points,
+              touching)
         for k in range(3):
             others = np.delete(poses, k, axis=0)
             for s in range(3):
@@ -97,8 +112,12 @@ def test_sensor_windows_count_off_road_and_covered_road_cells():
                 assert (px, py) == (poses[k, 0] + 30.0 * math.cos(poses[k, 2] + offsets[s]),
                                     poses[k, 1] + 30.0 * math.sin(poses[k, 2] + offsets[s]))
                 mine = vehicles[seen[starts[k]:starts[k + 1]]]
-                assert signals[k, s] == brute_share(road, px, py, window, mine, vehicle_half,
-                                                    others, car_half)
+                assert signals[k, s] == brute_share(
+                    road, px, py, window, mine, vehicle_half, others, car_half,
+                    (lane_x, lane_y) if directions else None, poses[k, 2])
+                against += signals[k, s] != brute_share(road, px, py, window, mine,
+                                                        vehicle_half, others, car_half)
+    assert (against > 0) == directions  # the directions made some windows darker
 
 
 def test_an_obstacle_away_from_the_car_is_where_it_would_touch_another_vehicle():
