@@ -7,6 +7,7 @@ libsumo runs one simulation per process, so every test closes its env before the
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import gymnasium as gym
@@ -327,3 +328,159 @@ def test_the_frame_describes_traffic_as_rectangles_of_their_own_colour(make_env)
     assert tuple(picture[int(height - (box.y - oy)), int(box.x - ox)]) == render.TRAFFIC
     whole = env.frame(whole_world=True)
     assert whole.origin == (0, 0) and whole.size == (env.world_width, env.world_height)
+
+
+def test_an_evaluation_counts_the_distance_driven_in_metres():
+    """The evaluation's distance is the car's path in metres, its mean speed that per second:
+    a car that drives straight down the road at 6 cells a tick (0.25 m cells, 0.1 s) does
+    15 m/s until its road ends."""
+    import torch
+
+    from traffic_dqn.backends import EnvSpec
+    from traffic_dqn.training.evaluate import greedy_rollout
+
+    straight = torch.nn.Linear(5, 3)  # always action 0: its bias alone decides
+    with torch.no_grad():
+        straight.weight.zero_()
+        straight.bias.copy_(torch.tensor([1.0, 0.0, 0.0]))
+    spec = EnvSpec("sumo", "grid", {"vehicles": 0, "warmup_s": 0.0})
+    result = greedy_rollout(straight, spec, ticks=20)
+    assert result.metres_per_cell == 0.25 and result.seconds_per_tick == 0.1
+    assert result.distance_driven == pytest.approx(20 * 1.5)
+    assert result.mean_speed == pytest.approx(15.0)
+    assert "  distance driven  30 m, mean speed 15.00 m/s" in result.report_lines()
+
+
+# --- what SUMO's drivers see: the car's speed, a free start --------------------------------------
+@pytest.mark.parametrize("road_speed", [6.0, 2.0])
+def test_sumo_sees_the_cars_own_speed_with_sumo_sees_speed(make_env, road_speed):
+    """moveToXY's inferred speed is capped at what the lane allows (a 15 m/s car is seen at
+    12.5 m/s on the grid's 50 km/h streets); with the rule SUMO sees the speed the car drives."""
+    speeds = {}
+    for sees in (False, True):
+        env = make_env(vehicles=0, warmup_s=0.0, road_speed=road_speed, sumo_sees_speed=sees)
+        env.reset(seed=0)
+        seen = []
+        for _ in range(10):
+            info = env.step(0)[4]
+            seen.append(env.sim.sumo.vehicle.getSpeed("ego"))
+        assert env.sim.sumo.vehicle.getLaneID("ego") == "D0C0_0"  # on the street all along
+        speeds[sees] = seen
+        env.close()
+    driven = road_speed * 0.25 / 0.1
+    assert info["speed"] == pytest.approx(driven)
+    assert speeds[True] == pytest.approx([driven] * 10)
+    if driven > 13.89:  # above the street's limit SUMO's own inference falls short
+        assert max(speeds[False]) < 13.89
+
+
+def test_sumo_sees_every_egos_speed_in_a_batch():
+    from traffic_dqn.sumo_env.multi import SumoBatch
+
+    batch = SumoBatch(3, "grid", vehicles=0, warmup_s=0.0, random_start=True,
+                      sumo_sees_speed=True)
+    try:
+        batch.reset(seed=1)
+        for _ in range(3):
+            info = batch.step(np.zeros(3, dtype=np.int64))[4]
+        vehicle = batch.sim.sumo.vehicle
+        for i in range(3):
+            if vehicle.getLaneID(f"ego{i}"):  # SUMO's drivers see an ego only on a lane
+                assert vehicle.getSpeed(f"ego{i}") == pytest.approx(info["speed"][i])
+    finally:
+        batch.close()
+
+
+def test_free_start_moves_the_start_along_its_lane_off_a_standing_vehicle(make_env):
+    from traffic_dqn.driving import CAR_LENGTH
+    from traffic_dqn.sumo_env.geometry import touches
+
+    env = make_env(vehicles=0, warmup_s=0.0)
+    env.reset(seed=0)
+    start = (env.car.x, env.car.y, env.car.heading)
+    place_stopped_vehicle(env, "parked", *ahead(env, 3.0), env.car.heading)
+    env.step(0)  # SUMO puts the vehicle there
+    assert env._car_start({}) == start  # today's rule: the start, whatever stands there
+    env.config = dataclasses.replace(env.config, free_start=True)
+    x, y, heading = env._car_start({})
+    assert heading == pytest.approx(start[2], abs=1e-6)  # along the same street
+    assert 0 < math.hypot(x - start[0], y - start[1]) <= 4 * CAR_LENGTH
+    vehicles = env._footprints(env.sim.all_vehicles())
+    assert not touches(x, y, math.radians(heading), vehicles, env._vehicle_half,
+                       np.empty((0, 3)), (CAR_LENGTH, 5.0))
+    assert touches(*start[:2], math.radians(start[2]), vehicles, env._vehicle_half,
+                   np.empty((0, 3)), (CAR_LENGTH, 5.0))
+
+
+# --- Direction: the wrong side of the road is sand ----------------------------------------------
+def test_a_car_on_the_wrong_lane_sees_obstacle_there_with_wrong_way_obstacle(make_env):
+    """The default start drives west on the grid's bottom street (edge D0C0, the two lanes of
+    its side). Turned round on the same lanes, the car drives against them: with the rule its
+    cell and its front sensor are obstacle there, without it they are road."""
+    seen = {}
+    for rule in (False, True):
+        env = make_env(vehicles=0, warmup_s=0.0, wrong_way_obstacle=rule)
+        env.reset(seed=0)
+        for _ in range(20):  # 30 m along its lane, off junction B: road either way
+            info = env.step(0)[4]
+        assert not info["on_obstacle"] and env.sim.sumo.vehicle.getLaneID("ego") == "D0C0_0"
+        car = env.car
+        car.heading, car.vx, car.vy = (car.heading + 180.0) % 360.0, -car.vx, -car.vy
+        seen[rule] = (env._obstacle_at(car.x, car.y), env.step(0))  # the other way
+        next_speed = math.hypot(env.car.vx, env.car.vy)
+        env.close()
+    (cell_off, (obs_off, _, _, _, info_off)), (cell_on, (obs_on, _, _, _, info_on)) = (
+        seen[False], seen[True])
+    assert not cell_off and not info_off["on_obstacle"]
+    assert cell_on and info_on["on_obstacle"] and info_on["reward_term"] == "obstacle"
+    # the front window lies on the lanes it drives against
+    assert obs_on[0] > obs_off[0] + 0.5
+    assert next_speed == 1.0  # slowed to the obstacle's speed, as on sand
+
+
+def test_a_crossing_street_is_no_wrong_way(make_env):
+    env = make_env(vehicles=0, warmup_s=0.0, wrong_way_obstacle=True)
+    env.reset(seed=0)
+    for _ in range(20):  # off the junction
+        env.step(0)
+    lane_x, lane_y = env.roadmap.lane_directions
+    x, y, heading = env.car.x, env.car.y, math.radians(env.car.heading)
+    from traffic_dqn.sumo_env.geometry import runs_against
+
+    assert runs_against(lane_x, lane_y, x, y, heading + math.pi)
+    assert not runs_against(lane_x, lane_y, x, y, heading + math.pi / 2)
+    assert not runs_against(lane_x, lane_y, x, y, heading)
+    # a junction has no direction
+    junction = env.roadmap.to_cells(300.0, 0.0)  # the bottom-right corner, goal B
+    assert lane_x[int(junction[0]), int(junction[1])] == 0.0
+
+
+# --- Speed: the world slows the car behind a slower leader ---------------------------------------
+@pytest.mark.parametrize("rule", ["sumo", "idm"])
+def test_a_car_behind_a_standing_vehicle_is_slowed_and_never_touches_it(make_env, rule):
+    """Straight on down its lane towards a vehicle standing 30 m ahead: today's car drives into
+    it; with car_following the world brakes the car behind it (the agent only steers)."""
+    outcome = {}
+    for following in ("none", rule):
+        env = make_env(vehicles=0, warmup_s=0.0, car_following=following)
+        env.reset(seed=0)
+        for _ in range(20):  # off junction B, on the bottom street's lane D0C0_0
+            env.step(0)
+        place_stopped_vehicle(env, "standing", *ahead(env, 120.0), env.car.heading)
+        speeds, touched = [], 0
+        for _ in range(80):
+            info = env.step(0)[4]
+            speeds.append(info["speed"])
+            touched = max(touched, info["collisions"])
+        outcome[following] = (speeds, touched)
+        env.close()
+    assert outcome["none"][1] >= 1  # today: it drives into the standing vehicle
+    speeds, touched = outcome[rule]
+    assert touched == 0
+    assert speeds[0] == pytest.approx(15.0) and speeds[-1] < 0.5  # stopped behind it
+    assert all(b <= a + 1e-9 for a, b in zip(speeds, speeds[1:], strict=False))  # slowed only
+
+
+def test_an_unknown_car_following_rule_lists_the_valid_ones():
+    with pytest.raises(ConfigError, match=r"car_following.*'none', 'sumo', 'idm'"):
+        SumoEnv("grid", car_following="krauss")

@@ -101,7 +101,7 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from traffic_dqn.config import ConfigError, unknown_key_message
 from traffic_dqn.driving import TRAFFIC_REWARD_TERMS, DrivingEnv, split_config
-from traffic_dqn.grid import ObstacleGrid
+from traffic_dqn.grid import ObstacleGrid, fill_convex
 from traffic_dqn.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS, Frame
 
 #: Off-road margin around the road network's bounding box; the world's border lies beyond it.
@@ -263,26 +263,6 @@ def _far_along_route(network: RoadNetwork, vehicle: Vehicle) -> np.ndarray:
     return lanes[-1].position(lanes[-1].length, 0.0)
 
 
-def _fill_convex(grid: np.ndarray, corners: np.ndarray) -> None:
-    """Set the cells of ``grid`` whose centres lie in the convex polygon ``corners`` (in cells)."""
-    x0 = max(math.floor(corners[:, 0].min()), 0)
-    x1 = min(math.ceil(corners[:, 0].max()) + 1, grid.shape[0])
-    y0 = max(math.floor(corners[:, 1].min()), 0)
-    y1 = min(math.ceil(corners[:, 1].max()) + 1, grid.shape[1])
-    if x0 >= x1 or y0 >= y1:
-        return
-    xs = np.arange(x0, x1)[:, None] + 0.5
-    ys = np.arange(y0, y1)[None, :] + 0.5
-    following = np.roll(corners, -1, axis=0)
-    area = np.sum(corners[:, 0] * following[:, 1] - following[:, 0] * corners[:, 1])
-    if area == 0:
-        return
-    inside = np.ones((x1 - x0, y1 - y0), dtype=bool)
-    for (ax, ay), (bx, by) in zip(corners, following, strict=True):
-        inside &= ((bx - ax) * (ys - ay) - (by - ay) * (xs - ax)) * area >= 0
-    grid[x0:x1, y0:y1] |= inside
-
-
 class HighwayEnv(DrivingEnv):
     """The driving task on a highway-env scenario; see the module docstring."""
 
@@ -309,6 +289,7 @@ class HighwayEnv(DrivingEnv):
 
         settings = self.world_config
         self.policy_frequency = settings.policy_frequency or self.scenario.policy_frequency
+        self.driving = self.driving.at_tick(1.0 / self.policy_frequency)  # sensor_horizon_s
         self.metadata = {**self.metadata, "render_fps": self.policy_frequency}
         highway_settings = {
             **settings.highway_config,
@@ -322,7 +303,7 @@ class HighwayEnv(DrivingEnv):
         self._ticks_per_decision = max(
             1, round(self.policy_frequency / self.highway.config["policy_frequency"])
         )
-        self._metres_per_cell = settings.metres_per_cell
+        self._metres_per_cell = self.metres_per_cell = settings.metres_per_cell
         self._rasterise_road(self.highway.road.network)
 
         self._ego: TaskDrivenVehicle | None = None
@@ -369,7 +350,7 @@ class HighwayEnv(DrivingEnv):
         corners[..., 0] = (corners_m[..., 0] - self._x_min) / scale + pad
         corners[..., 1] = (self._y_max - corners_m[..., 1]) / scale + pad
         for quad in corners:
-            _fill_convex(road, quad)
+            fill_convex(road, quad)
         self.grid = ObstacleGrid(~road)
 
     def to_cells(self, point_m) -> tuple[float, float]:
@@ -422,6 +403,8 @@ class HighwayEnv(DrivingEnv):
         vehicles = self.road.vehicles
         vehicles[vehicles.index(planned)] = ego
         self.highway.controlled_vehicles = [ego]
+        #: highway-env's own ego of this episode, whose place (and pose) the car took
+        self.highway_ego = planned
         self._ego = ego
         self._collision = False
         self._collisions = 0
@@ -435,19 +418,10 @@ class HighwayEnv(DrivingEnv):
         ego.speed = self.speed_mps  # the speed it moved at this tick: followers' IDM reads it
         ego.on_state_update()
         if car.tick:  # a reset only places the car; a tick also moves the traffic
-            road, dt = self.road, 1.0 / self.highway.config["simulation_frequency"]
-            if self.world_config.clear_wrecks:
-                road.vehicles = [v for v in road.vehicles if v is ego or not v.crashed]
-            ego.crashed = False
-            for _ in range(self.world_config.simulation_steps):
-                road.act()
-                road.step(dt)
-            between = self.scenario.between_decisions
-            if between is not None and car.tick % self._ticks_per_decision == 0:
-                between(self.highway)
-            if ego.crashed and not self._collision:
+            touched = self.step_traffic(ego, car.tick)
+            if touched and not self._collision:
                 self._collisions += 1
-            self._collision = ego.crashed
+            self._collision = touched
         self._footprints = np.array(
             [
                 (o.position[0], o.position[1], math.cos(o.heading), math.sin(o.heading),
@@ -457,6 +431,22 @@ class HighwayEnv(DrivingEnv):
             ],
             dtype=np.float64,
         ).reshape(-1, 6)
+
+    def step_traffic(self, ego: Vehicle, tick: int) -> bool:
+        """Tick ``tick`` of highway-env's traffic around ``ego`` (the car, or in
+        ``bench/traffic_reference.py`` highway-env's own driver): wrecks cleared, the road
+        stepped, the scenario's own work between decisions; whether ``ego`` touched a vehicle."""
+        road, dt = self.road, 1.0 / self.highway.config["simulation_frequency"]
+        if self.world_config.clear_wrecks:
+            road.vehicles = [v for v in road.vehicles if v is ego or not v.crashed]
+        ego.crashed = False
+        for _ in range(self.world_config.simulation_steps):
+            road.act()
+            road.step(dt)
+        between = self.scenario.between_decisions
+        if between is not None and tick % self._ticks_per_decision == 0:
+            between(self.highway)
+        return ego.crashed
 
     def _obstacle_at(self, x: float, y: float) -> bool:
         """DrivingEnv asks this at the car's position: off the road, or touching a vehicle."""
