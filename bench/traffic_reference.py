@@ -206,7 +206,7 @@ def highway_reference(scenario: str, seeds: list[int], episodes: int,
 # --- the table ---------------------------------------------------------------------------------
 def summary_row(backend: str, scenario: str, seeds: list[int], drives: list[Drive],
                 **setting) -> dict:
-    from traffic_dqn.training.transfer import bootstrap_mean
+    from traffic_dqn.studies.statistics import bootstrap_mean
 
     rates = [drive.rates() for drive in drives]
     row = {"backend": backend, "scenario": scenario, **setting, "seeds": seeds}

@@ -195,9 +195,6 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
     print("train on it with this [env] table (goals A and B and the start as in SUMO):\n")
     print(to_toml({"env": found.env_table(path)}).strip())
     if args.recipe_out:
-        # only a recipe needs the training stack (torch, TorchRL, ray: seconds to import)
-        from traffic_dqn.training.transfer import sand_map_recipe
-
         recipe = sand_map_recipe(found, path, args.recipe)
         out = Path(args.recipe_out)
         atomic_write_text(out, f"# {recipe.name}: {args.recipe}'s training on the sand map of "

@@ -17,7 +17,7 @@ import signal
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from traffic_dqn.config import ConfigError, from_dict, read_toml, shipped_folder
 from traffic_dqn.driving import HeadingTo
