@@ -23,9 +23,9 @@ import signal
 import sys
 from pathlib import Path
 
-from traffic_dqn.config import MAX_SEED
+from traffic_dqn.config import MAX_DRIVE_TICKS, MAX_SEED, MAX_TICKS, ConfigError, check_name
 from traffic_dqn.errors import TrafficDqnError
-from traffic_dqn.io import os_error_message
+from traffic_dqn.io import check_writable, os_error_message
 from traffic_dqn.training.run_folder import is_in_use
 from traffic_dqn.training.stopping import install_stop_signals, uninstall_stop_signals
 
@@ -46,15 +46,38 @@ def _integer(text: str) -> int:
         raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
 
 
-def _at_least(low: int):
+def _at_least(low: int, high: int | None = None):
     def parse(text: str) -> int:
         value = _integer(text)
         if value < low:
             raise argparse.ArgumentTypeError(f"{value} is below {low}: give {low} or more")
+        if high is not None and value > high:
+            raise argparse.ArgumentTypeError(f"{value:,} is over {high:,}: give at most {high:,}")
         return value
 
     parse.__name__ = f"integer >= {low}"
     return parse
+
+
+#: the most episodes one greedy drive (evaluate, transfer) runs; their ticks: MAX_DRIVE_TICKS
+MAX_EPISODES = 10_000
+#: the most sweep runs at once (each a process)
+MAX_JOBS = 256
+
+
+def _run_name(text: str) -> str:
+    try:
+        return check_name(text, "name")
+    except ConfigError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _check_drive_size(episodes: int, ticks: int) -> None:
+    """A greedy drive keeps a byte per tick of every episode: refuse one that cannot fit."""
+    if episodes * ticks > MAX_DRIVE_TICKS:
+        raise ConfigError(f"--episodes {episodes:,} x --ticks {ticks:,} is "
+                          f"{episodes * ticks:,} ticks, over the {MAX_DRIVE_TICKS:,} one drive "
+                          f"may take: give fewer episodes or ticks")
 
 
 def _seed(text: str) -> int:
@@ -113,6 +136,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     )
     from traffic_dqn.training.pictures import qnet_from_brain
 
+    _check_drive_size(args.episodes, args.ticks)
     if args.video:
         check_video_path(args.video)  # before the rollout, not after it
     qnet, brain, spec = qnet_from_brain(args.brain, args.env)
@@ -143,6 +167,8 @@ def cmd_app(args: argparse.Namespace) -> int:
     from traffic_dqn.app import launch
 
     save_dir = args.save_dir or args.runs_dir / "app-saved"
+    if args.screenshot:
+        check_writable(args.screenshot, "--screenshot")  # before the session, not after it
     return launch(args.recipe, args.map, args.brain, save_dir, _free_run_dir(args.runs_dir, "app"),
                   list(args.set or []), fast=args.fast, ticks=args.ticks,
                   screenshot=args.screenshot)
@@ -158,6 +184,7 @@ def cmd_transfer(args: argparse.Namespace) -> int:
         zero_shot,
     )
 
+    _check_drive_size(args.episodes, args.ticks)
     path = brain_file(args.brain)
     brain = load_brain(path)
     recipe = transfer_recipe(brain, args.to, args.recipe, list(args.set or []), args.seed,
@@ -190,6 +217,9 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
     from traffic_dqn.training.recipe import to_toml
     from traffic_dqn.training.transfer import sand_map_recipe
 
+    check_writable(args.output, "-o")  # both before the map is made: nothing half written
+    if args.recipe_out:
+        check_writable(args.recipe_out, "--recipe-out")
     scenario = args.scenario.removeprefix("sumo:")
     found = scenario_sand_map(scenario)
     path = found.save(args.output).resolve()
@@ -218,7 +248,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     out = args.runs_dir / study.name
     where = f"Ray at {args.ray}" if args.ray else "a local Ray" if args.ray == "" else (
         f"{args.jobs} local worker processes")
-    print(f"study {study.name}: runs in {out}, on {where}")
+    print(f"study {study.name}: {study.run_count:,} runs in {out}, on {where}")
 
     done = sweep(study, out, jobs=args.jobs, use_ray=args.ray is not None,
                  ray_address=args.ray or None, resume=args.resume,
@@ -250,7 +280,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a recipe key, e.g. --set optim.lr=0.0005 (repeatable)")
     p.add_argument("--seed", type=_seed, help="shorthand for --set seed=N")
-    p.add_argument("--name", help="run folder name under --runs-dir (default: the recipe's)")
+    p.add_argument("--name", type=_run_name,
+                   help="run folder name under --runs-dir (default: the recipe's)")
     p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
     p.add_argument("--resume", action="store_true",
                    help="continue the run from its brain.pt with the same tick count")
@@ -259,11 +290,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("evaluate", help="drive a brain greedily, learning off")
     p.add_argument("brain", help="a brain.pt file or a run folder")
     p.add_argument("--env", help="BACKEND:WORLD, e.g. sand:task2 (default: where it trained)")
-    p.add_argument("--episodes", type=_at_least(1), default=1)
-    p.add_argument("--ticks", type=_at_least(1), default=5000, help="ticks per episode at most")
+    p.add_argument("--episodes", type=_at_least(1, MAX_EPISODES), default=1)
+    p.add_argument("--ticks", type=_at_least(1, MAX_DRIVE_TICKS), default=5000,
+                   help="ticks per episode at most")
     p.add_argument("--seed", type=_seed, default=0)
     p.add_argument("--video", help="write the drive as .gif (or .mp4 with imageio-ffmpeg)")
-    p.add_argument("--frame-every", type=_at_least(1), default=4, help="record every Nth tick")
+    p.add_argument("--frame-every", type=_at_least(1, MAX_DRIVE_TICKS), default=4,
+                   help="record every Nth tick")
     p.add_argument("--gui", action="store_true",
                    help="drive in the backend's own GUI, in real time (SUMO: sumo-gui, the "
                    "car magenta and followed; needs a display)")
@@ -287,7 +320,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs-dir", type=Path, default=RUNS_DIR,
                    help="each session's run goes to RUNS_DIR/app, app-2, ...")
     p.add_argument("--fast", action="store_true", help="start as fast as it goes, not 60 ticks/s")
-    p.add_argument("--ticks", type=_at_least(1),
+    p.add_argument("--ticks", type=_at_least(1, MAX_TICKS),
                    help="stop after N ticks, trained as fast as it goes")
     p.add_argument("--screenshot", help="write the window as a PNG when the app stops")
     p.set_defaults(func=cmd_app)
@@ -298,17 +331,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--to", required=True, metavar="SCENARIO",
                    help="BACKEND:WORLD (sumo:grid, highway:highway, sand:task2) or a bare SUMO "
                    "scenario: a name, a scenario .toml or a .net.xml")
-    p.add_argument("--finetune", type=_at_least(0), default=0, metavar="TICKS",
+    p.add_argument("--finetune", type=_at_least(0, MAX_TICKS), default=0, metavar="TICKS",
                    help="then train this many ticks there, in a new run folder (default: 0)")
     p.add_argument("--recipe", help="the recipe to drive and train with (default by backend: "
                    "sumo_grid_default, highway_default, task1_default)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a recipe key, e.g. --set env.heading_to=route (repeatable)")
     p.add_argument("--seed", type=_seed, help="the training seed and the first episode's seed")
-    p.add_argument("--episodes", type=_at_least(1), default=1)
-    p.add_argument("--ticks", type=_at_least(1), default=5000, help="ticks per episode at most")
-    p.add_argument("--name", help="run folder name under --runs-dir (default: the recipe's "
-                   "name with _from_<source>)")
+    p.add_argument("--episodes", type=_at_least(1, MAX_EPISODES), default=1)
+    p.add_argument("--ticks", type=_at_least(1, MAX_DRIVE_TICKS), default=5000,
+                   help="ticks per episode at most")
+    p.add_argument("--name", type=_run_name, help="run folder name under --runs-dir (default: "
+                   "the recipe's name with _from_<source>)")
     p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
     p.set_defaults(func=cmd_transfer)
 
@@ -325,7 +359,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", help="run a study: recipes x seeds x override grid, locally "
                        "or on Ray, with a summary table and figures")
     p.add_argument("study", help="a study .toml file, or a name from train/studies/")
-    p.add_argument("--jobs", type=_at_least(1), default=2,
+    p.add_argument("--jobs", type=_at_least(1, MAX_JOBS), default=2,
                    help="runs at once (default: %(default)s)")
     p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
                    help="run each run as a Ray task: on the cluster at ADDRESS, or (no "

@@ -5,7 +5,11 @@ Every component's settings are a frozen dataclass. :func:`from_dict` builds one 
 key is an error that lists the valid ones, so a typo never silently falls back to a default.
 A field declared with :func:`ranged` states its valid range beside the key, and
 :func:`check_ranges` (called by the dataclass's ``__post_init__``) refuses a value outside it;
-no float is NaN or infinite.
+no float is NaN or infinite. A range with no upper bound in what its value means still has a
+``cap``, the most a machine can honour (:data:`MAX_TICKS` for tick counts), and :func:`read_toml` refuses files over
+:data:`MAX_TOML_BYTES` or nested deeper than :data:`MAX_TOML_DEPTH` before parsing them.
+A name that becomes a folder (a run's, a study's) is one path component of printable characters
+(:func:`check_name`).
 """
 
 from __future__ import annotations
@@ -27,23 +31,80 @@ T = TypeVar("T")
 
 #: the largest seed (numpy's legacy seeding, which every seeded library accepts, takes 32 bits)
 MAX_SEED = 2**32 - 1
+#: the most ticks of any count (a budget, an interval): 10^12, years of training at any speed
+MAX_TICKS = 10**12
+#: the most ticks one greedy drive covers, all its episodes together (it keeps a byte a tick)
+MAX_DRIVE_TICKS = 10**8
+#: the largest recipe or study file read (1 MiB: the shipped ones are under 10 KiB)
+MAX_TOML_BYTES = 2**20
+#: the deepest nesting of tables and lists in a recipe or study file (the shipped ones: 3)
+MAX_TOML_DEPTH = 16
+#: the longest name of a folder (most file systems' limit, in bytes of UTF-8)
+MAX_NAME_BYTES = 255
 
 
 class ConfigError(TrafficDqnError, ValueError):
     """A configuration value or key is wrong; the message names it and says what is valid."""
 
 
+def check_name(name: str, what: str) -> str:
+    """``name`` if it can name one folder: one path component (not ``.``, ``..`` or empty, no
+    ``/`` or ``\\``) of printable characters, at most :data:`MAX_NAME_BYTES` bytes; else a
+    ConfigError saying so (``what``: e.g. ``"--name"``, ``"study name"``)."""
+    problem = (
+        "it is empty" if not name else
+        f"{name!r} is not a folder of its own" if name in (".", "..") else
+        "it holds a / or \\ (a path, not a name)" if any(c in name for c in "/\\") else
+        "it holds a control character or a line break" if not name.isprintable() else
+        f"it is longer than {MAX_NAME_BYTES} bytes" if len(name.encode()) > MAX_NAME_BYTES else
+        None)
+    if problem is not None:
+        shown = name if len(name) <= 60 else f"{name[:57]}..."
+        raise ConfigError(f"{what} {shown!r}: a folder is named after it and {problem}: give "
+                          f"a plain file name of printable characters, e.g. my_run")
+    return name
+
+
+def _data_depth(data: Any) -> int:
+    """How deep tables and lists nest in parsed TOML (dotted keys nest without brackets)."""
+    deepest, stack = 0, [(data, 0)]
+    while stack:
+        value, depth = stack.pop()
+        deepest = max(deepest, depth)
+        if deepest > MAX_TOML_DEPTH:
+            break
+        children = value.values() if isinstance(value, dict) else value if isinstance(
+            value, list) else ()
+        stack.extend((child, depth + 1) for child in children)
+    return deepest
+
+
 def read_toml(path: str | Path, what: str, error: type[Exception] = ConfigError) -> dict[str, Any]:
-    """Read a TOML file; a missing, unreadable or malformed one is one ``error`` naming it."""
+    """Read a TOML file; a missing, unreadable, oversized, too deeply nested or malformed one is
+    one ``error`` naming it (the size is checked before it is parsed)."""
     path = Path(path)
     try:
-        return tomllib.loads(path.read_text())
+        with open(path, "rb") as f:
+            raw = f.read(MAX_TOML_BYTES + 1)
+        if len(raw) > MAX_TOML_BYTES:
+            raise error(f"{what} {path} is over {MAX_TOML_BYTES:,} bytes, too big for a {what} "
+                        f"file: is it the right file?")
+        text = raw.decode()
     except FileNotFoundError:
         raise error(f"{what} {path} not found: check the path") from None
     except (OSError, UnicodeDecodeError) as err:
         raise error(f"cannot read {what} {path}: {err}") from None
+    too_deep = (f"{what} {path} nests tables or lists more than {MAX_TOML_DEPTH} deep: a "
+                f"{what} needs a few levels; is it the right file?")
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise error(f"{what} {path} is not valid TOML ({err}): fix the syntax there") from None
+    except RecursionError:  # the parser recurses once per level of brackets
+        raise error(too_deep) from None
+    if _data_depth(data) > MAX_TOML_DEPTH:
+        raise error(too_deep)
+    return data
 
 
 def _describe_fields(cls: type) -> str:
@@ -146,16 +207,23 @@ def to_dict(obj: Any) -> dict[str, Any]:
 
 @dataclasses.dataclass(frozen=True)
 class Range:
-    """Bounds of a number: ``ge`` / ``gt`` below, ``le`` / ``lt`` above (None: unbounded)."""
+    """Bounds of a number: ``ge`` / ``gt`` below, ``le`` / ``lt`` above (None: unbounded), the
+    bounds of what the value means; and ``cap``, the most a machine can honour (a value that
+    means something beyond it, a buffer of 10^13 transitions, would crash or never finish)."""
 
     ge: float | None = None
     gt: float | None = None
     le: float | None = None
     lt: float | None = None
+    cap: float | None = None
 
     def __contains__(self, value: float) -> bool:
         return ((self.ge is None or value >= self.ge) and (self.gt is None or value > self.gt)
-                and (self.le is None or value <= self.le) and (self.lt is None or value < self.lt))
+                and (self.le is None or value <= self.le) and (self.lt is None or value < self.lt)
+                and (self.cap is None or value <= self.cap))
+
+    def over_cap(self, value: float) -> bool:
+        return self.cap is not None and value > self.cap
 
     def __str__(self) -> str:
         low, high = _first(self.ge, self.gt), _first(self.le, self.lt)
@@ -176,9 +244,9 @@ def _number(value: float) -> str:
 
 
 def ranged(default: Any = dataclasses.MISSING, *, ge: float | None = None, gt: float | None = None,
-           le: float | None = None, lt: float | None = None) -> Any:
+           le: float | None = None, lt: float | None = None, cap: float | None = None) -> Any:
     """A dataclass field whose value must lie in the range (see :func:`check_ranges`)."""
-    return dataclasses.field(default=default, metadata={"range": Range(ge, gt, le, lt)})
+    return dataclasses.field(default=default, metadata={"range": Range(ge, gt, le, lt, cap)})
 
 
 def check_ranges(obj: Any, section: str | None) -> None:
@@ -193,6 +261,10 @@ def check_ranges(obj: Any, section: str | None) -> None:
             raise ConfigError(f"{key} = {value} is not a finite number: give a finite value")
         valid = f.metadata.get("range")
         if valid is not None and value not in valid:
+            if valid.over_cap(value) and value in dataclasses.replace(valid, cap=None):
+                raise ConfigError(f"{key} = {value!r} is out of range: it must be at most "
+                                  f"{valid.cap:,}, the most traffic_dqn takes (what a machine "
+                                  f"can honour)")
             raise ConfigError(f"{key} = {value!r} is out of range: it must be {valid}")
 
 

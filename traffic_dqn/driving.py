@@ -83,7 +83,7 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
-from traffic_dqn.config import ConfigError, check_ranges, ranged
+from traffic_dqn.config import MAX_TICKS, ConfigError, check_ranges, ranged
 from traffic_dqn.render import CAR, Box, Ego, Frame
 
 REWARD_TERMS = ("obstacle", "closer", "away", "border")
@@ -119,20 +119,20 @@ class DrivingConfig:
     number is finite; the ranges stand beside the keys.
     """
 
-    road_speed: float = ranged(6.0, gt=0)
-    obstacle_speed: float = ranged(1.0, ge=0)
-    turn_degrees: float = 20.0
-    sensor_distance: float = ranged(30.0, ge=0)
+    road_speed: float = ranged(6.0, gt=0, cap=1000)
+    obstacle_speed: float = ranged(1.0, ge=0, cap=1000)
+    turn_degrees: float = ranged(20.0, ge=-180, le=180)
+    sensor_distance: float = ranged(30.0, ge=0, cap=10_000)
     sensor_angles: tuple[float, float, float] = (0.0, 30.0, -30.0)
-    sensor_window: int = ranged(20, ge=1)  # cells
-    border_margin: float = ranged(10.0, ge=0)
-    flip_distance: float = ranged(100.0, ge=0)
+    sensor_window: int = ranged(20, ge=1, cap=1000)  # cells: a sensor reads window^2 of them
+    border_margin: float = ranged(10.0, ge=0, cap=10_000)
+    flip_distance: float = ranged(100.0, ge=0, cap=10**6)
     reward_obstacle: float = -1.0
     reward_closer: float = 0.1
     reward_away: float = -0.2
     reward_border: float = -1.0
     reward_collision: float | None = None  # None: reward_obstacle's (backends with traffic)
-    max_ticks: int = ranged(10_000, ge=0)  # 0 = never truncate
+    max_ticks: int = ranged(10_000, ge=0, cap=MAX_TICKS)  # 0 = never truncate
 
     def __post_init__(self) -> None:
         check_ranges(self, "env")

@@ -17,6 +17,8 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from traffic_dqn.errors import TrafficDqnError
+
 
 def _umask() -> int:
     mask = os.umask(0)
@@ -33,9 +35,11 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    # the real suffix last: writers that pick a format by extension (ffmpeg) still do
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}",
-                               dir=path.parent)
+    try:  # the real suffix last: writers that pick a format by extension (ffmpeg) still do
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}",
+                                   dir=path.parent)
+    except OSError as error:  # a read-only or full folder: name the file meant, not the temp
+        raise OSError(error.errno, error.strerror or str(error), str(path)) from None
     os.close(fd)
     tmp_path = Path(tmp)
     try:
@@ -71,23 +75,47 @@ def remove_stale_temp_files(folder: str | os.PathLike) -> list[Path]:
 _OS_ERROR_FIXES = {
     errno.ENOSPC: "free some space; the files saved before are intact",
     errno.EDQUOT: "free some space; the files saved before are intact",
-    errno.EROFS: "the file system is read-only: choose a writable folder (--runs-dir)",
+    errno.EROFS: "the file system is read-only: choose a writable folder ({option})",
     errno.EACCES: "no permission to write there: choose a folder you may write to",
     errno.EPERM: "no permission to write there: choose a folder you may write to",
     errno.EEXIST: "it is a file, not a folder: choose another name (--name)",
-    errno.ENOTDIR: "part of that path is a file, not a folder: choose another --runs-dir",
+    errno.ENOTDIR: "part of that path is a file, not a folder: choose another {option}",
     errno.ENOENT: "no folder can be made there (a missing parent, or a special file system "
-    "such as /proc): choose another --runs-dir",
+    "such as /proc): choose another {option}",
 }
 
 
-def os_error_message(error: OSError) -> str:
-    """One line for the user: the path, the cause (with its errno name) and the fix."""
+def os_error_message(error: OSError, option: str = "--runs-dir") -> str:
+    """One line for the user: the path, the cause (with its errno name) and the fix (``option``:
+    the command-line option that chose the path)."""
     cause = error.strerror or str(error)
     name = errno.errorcode.get(error.errno or 0)
-    fix = _OS_ERROR_FIXES.get(error.errno or 0)
+    fix = _OS_ERROR_FIXES.get(error.errno or 0, "").format(option=option)
     return (f"{error.filename or 'a file'}: {cause}" + (f" ({name})" if name else "")
             + (f"; {fix}" if fix else ""))
+
+
+class NotWritable(TrafficDqnError, OSError):
+    """A file cannot be written where the user asked; the message names it and the fix."""
+
+
+def check_writable(path: str | os.PathLike, option: str) -> None:
+    """A :class:`NotWritable` naming ``path`` and ``option`` unless a file can be written there
+    now (its nearest existing folder is probed with a temporary file, removed at once): called
+    before a command does its work, so that nothing else is written first."""
+    path = Path(path)
+    folder = path.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    try:
+        if path.is_dir():
+            raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
+        fd, probe = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".tmp", dir=folder)
+    except OSError as error:
+        error = OSError(error.errno, error.strerror or str(error), str(path))
+        raise NotWritable(f"{option} {os_error_message(error, option)}") from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:

@@ -74,20 +74,18 @@ class SandConfig:
     "random"`` for each generated map the first time a reset draws it (3.8 MB each).
     """
 
-    goal_margin: float = 10.0
+    goal_margin: float = ranged(10.0, ge=0, cap=10_000)
     goal_a: tuple[float, float] | None = None
     goal_b: tuple[float, float] | None = None
     start: tuple[float, float, float] | None = None
     random_start: bool = False
     random_goals: bool = False
-    random_maps: int = 64
+    random_maps: int = ranged(64, ge=1, cap=10_000)  # a map is drawn (and costs) when used
     progress: str = "straight"
     heading_to: str = "goal"
-    route_lookahead: int = ranged(40, ge=1)
+    route_lookahead: int = ranged(40, ge=1, cap=100_000)
 
     def __post_init__(self) -> None:
-        if self.random_maps < 1:
-            raise ConfigError(f"random_maps must be at least 1, got {self.random_maps}")
         if self.progress not in PROGRESS:
             raise ConfigError(f"progress = {self.progress!r}: give one of {list(PROGRESS)}")
         if self.heading_to not in HEADING_TO:

@@ -5,14 +5,17 @@ The one way in is :func:`load`: it finds the file (a brain or a run folder holdi
 checks every field a later step relies on, checks that the network fits the env (inputs, actions
 and, where the caller has a recipe, hidden layers) and builds the Q-network. A corrupt, truncated
 or foreign file, a hand-made one with fields of the wrong type, or a brain that does not fit is one
-clear :class:`BrainError` naming the file, the problem and the fix. :func:`load_brain` and
-:func:`check_brain_fits` are its two halves, for callers that check before they load.
+clear :class:`BrainError` naming the file, the problem and the fix; so is a file whose members
+would inflate far beyond its size (a zip bomb), refused from the zip's directory before anything
+is read. :func:`load_brain` and :func:`check_brain_fits` are its two halves, for callers that
+check before they load.
 """
 
 from __future__ import annotations
 
 import io
 import os
+import zipfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -28,6 +31,9 @@ BRAIN_VERSION = 1
 REQUIRED_KEYS = ("format", "version", "qnet", "hidden", "n_inputs", "n_actions", "tick")
 #: what ``--resume`` needs besides the network (a training run saves them all)
 RESUME_KEYS = ("loss", "optimizer", "progress", "score_rewards", "score_terms")
+#: how many times its own size a brain's members may hold, uncompressed (torch.save stores them
+#: uncompressed: a real brain holds about 1x), plus a MiB for small files
+MAX_INFLATION = 16
 
 
 class BrainError(TrafficDqnError, ValueError):
@@ -92,6 +98,7 @@ def load_brain(path: str | os.PathLike) -> dict[str, Any]:
     if not path.is_file():
         raise BrainError(f"no brain file at {path}: check the path (a run keeps it in "
                          f"runs/NAME/brain.pt)")
+    _check_inflation(path)
     try:
         brain = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:  # torch raises many kinds for a damaged zip or pickle
@@ -113,6 +120,20 @@ def load_brain(path: str | os.PathLike) -> dict[str, Any]:
         raise BrainError(f"{path} was written by a newer traffic_dqn (brain format "
                          f"{brain['version']}); upgrade traffic_dqn to read it")
     return brain
+
+
+def _check_inflation(path: Path) -> None:
+    """A BrainError if the zip's members, by its directory, hold far more than the file."""
+    try:
+        with zipfile.ZipFile(path) as archive:
+            inflated = sum(member.file_size for member in archive.infolist())
+    except (zipfile.BadZipFile, OSError, ValueError, EOFError):
+        return  # not a zip (a legacy brain) or a damaged one: torch.load says which
+    size = path.stat().st_size
+    if inflated > MAX_INFLATION * size + 2**20:
+        raise BrainError(f"{path} is {size:,} bytes but its members would inflate to "
+                         f"{inflated:,} (a zip bomb, not a brain saved by traffic_dqn): use "
+                         f"another copy, or retrain")
 
 
 def _short(value: Any) -> str:

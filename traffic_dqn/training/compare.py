@@ -33,7 +33,8 @@ def _load_run(run_dir: Path) -> tuple[str, list[dict[str, float]]]:
         raise ConfigError(f"{run_dir} is not a run folder")
     recipe = recipe_of_run(run_dir)
     metrics = run_dir / "metrics.csv"
-    rows = read_csv(metrics) if metrics.is_file() else []
+    rows = read_csv(metrics, (*(key for key, _ in X_AXES), "reward/score")) \
+        if metrics.is_file() else []
     if not rows:
         raise ConfigError(f"run {run_dir} has no metrics (metrics.csv missing or empty): "
                           f"train it first, or leave it out")

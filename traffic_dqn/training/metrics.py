@@ -33,6 +33,10 @@ eval/share_border           share of those ticks at a border
 eval/mean_reward            mean reward per tick
 eval/passed                 1 if goals >= 10 and obstacle + border share < 2 %
 ==========================  ===========================================================
+
+Both are read back strictly (:func:`read_csv`): a file edited by hand (a word for a number, a
+short or long row, a column missing or unknown, binary bytes) is one :class:`LogFileError`
+naming the file, the line and what is wrong, and nothing is dropped or rewritten.
 """
 
 from __future__ import annotations
@@ -44,6 +48,7 @@ from pathlib import Path
 
 import numpy as np
 
+from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import REWARD_TERMS, TRAFFIC_REWARD_TERMS
 from traffic_dqn.io import atomic_path, atomic_write_text
 
@@ -121,8 +126,9 @@ class CsvLog:
         self.rows.append({c: row[c] for c in self.columns})
 
     def resume(self, tick: int) -> None:
-        """Read the rows written so far, up to the brain's tick (later ones it never reached)."""
-        rows = read_csv(self.path) if self.path.is_file() else []
+        """Read the rows written so far, up to the brain's tick (later ones it never reached);
+        the file must hold exactly this log's columns."""
+        rows = read_csv(self.path, self.columns, exact=True) if self.path.is_file() else []
         self.rows = [r for r in rows if r["tick"] <= tick]
 
     def flush(self) -> None:
@@ -140,9 +146,50 @@ def _fmt(value: float) -> str:
     return f"{float(value):.6g}"
 
 
-def read_csv(path: str | os.PathLike) -> list[dict[str, float]]:
-    with open(path, newline="") as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+class LogFileError(ConfigError):
+    """A run's CSV log cannot be read back; the message names the file, the line and the fix."""
+
+
+def read_csv(path: str | os.PathLike, columns: tuple[str, ...] = ("tick",),
+             exact: bool = False) -> list[dict[str, float]]:
+    """The rows of a CSV log as numbers, every row checked: a :class:`LogFileError` unless the
+    header holds ``columns`` (only those, if ``exact``) and every row a number for each."""
+    path = Path(path)
+
+    def refuse(line: int | None, problem: str) -> LogFileError:
+        where = f"{path}, line {line}" if line else str(path)
+        return LogFileError(f"{where}: {problem} (edited by hand?): fix it there, or restore the "
+                            f"file from a copy")
+
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            header = next(reader, None)
+            if header is None:
+                return []
+            missing = [c for c in columns if c not in header]
+            unknown = [c for c in header if exact and c not in columns]
+            if missing or unknown or len(set(header)) != len(header):
+                problem = (f"the header has no column {', '.join(missing)}" if missing else
+                           f"the header has a column {unknown[0]!r} that this log does not keep"
+                           if unknown else "the header names a column twice")
+                raise refuse(1, problem)
+            rows = []
+            for values in reader:
+                if len(values) != len(header):
+                    raise refuse(reader.line_num, f"{len(values)} values for {len(header)} "
+                                 f"columns")
+                row = {}
+                for column, text in zip(header, values, strict=True):
+                    try:
+                        row[column] = float(text)
+                    except ValueError:
+                        raise refuse(reader.line_num, f"{column} is {text[:30]!r}, not a "
+                                     f"number") from None
+                rows.append(row)
+            return rows
+    except (UnicodeDecodeError, csv.Error) as err:
+        raise refuse(None, f"not a CSV text file ({err})") from None
 
 
 def plot_reward_curve(rows: list[dict[str, float]], title: str, path: str | os.PathLike) -> None:

@@ -35,8 +35,11 @@ from pathlib import Path
 from typing import Any, Literal
 
 from traffic_dqn.config import (
+    MAX_DRIVE_TICKS,
     MAX_SEED,
+    MAX_TICKS,
     ConfigError,
+    check_name,
     check_ranges,
     from_dict,
     ranged,
@@ -47,6 +50,10 @@ from traffic_dqn.config import (
 )
 
 RECIPE_DIR = shipped_folder("traffic_dqn.recipes", "train")
+#: agent.hidden: at most this many layers, each of at most this many units
+MAX_LAYERS, MAX_LAYER_SIZE = 64, 65_536
+#: torch's CPU threads at most (each is an OS thread; 10^5 of them crash torch)
+MAX_THREADS = 256
 
 
 @dataclass(frozen=True)
@@ -55,17 +62,21 @@ class AgentConfig:
     (its "temperature" 100 is an inverse temperature); ``epsilon`` is epsilon-greedy, annealed
     linearly from ``epsilon_start`` to ``epsilon_end`` over ``epsilon_ticks``."""
 
-    hidden: tuple[int, ...] = (30,)  # each >= 1
+    hidden: tuple[int, ...] = (30,)  # 1 to MAX_LAYERS layers, each 1 to MAX_LAYER_SIZE
     exploration: Literal["softmax", "epsilon"] = "softmax"
-    softmax_beta: float = ranged(100.0, ge=0)  # 0: uniformly random actions
+    softmax_beta: float = ranged(100.0, ge=0, cap=1e6)  # 0: uniformly random actions
     epsilon_start: float = ranged(1.0, ge=0, le=1)
     epsilon_end: float = ranged(0.05, ge=0, le=1)
-    epsilon_ticks: int = ranged(10_000, ge=1)
+    epsilon_ticks: int = ranged(10_000, ge=1, cap=MAX_TICKS)
 
     def __post_init__(self) -> None:
         check_ranges(self, "agent")
         if not self.hidden or any(h < 1 for h in self.hidden):
             raise ConfigError(f"agent.hidden must list positive layer sizes, got {self.hidden}")
+        if len(self.hidden) > MAX_LAYERS or max(self.hidden) > MAX_LAYER_SIZE:
+            raise ConfigError(f"agent.hidden lists {len(self.hidden)} layers of up to "
+                              f"{max(self.hidden):,}: give at most {MAX_LAYERS} layers of at most "
+                              f"{MAX_LAYER_SIZE:,} each")
 
 
 @dataclass(frozen=True)
@@ -77,9 +88,9 @@ class CollectorConfig:
     on the cluster at ``RAY_ADDRESS``, or on a local Ray started for the run, with the
     network's weights pushed to them after every batch's learning (needs the extra ``ray``)."""
 
-    envs: int = ranged(1, ge=1)
-    workers: int = ranged(1, ge=1)
-    frames_per_batch: int = ranged(1, ge=1)
+    envs: int = ranged(1, ge=1, cap=65_536)
+    workers: int = ranged(1, ge=1, cap=256)  # processes
+    frames_per_batch: int = ranged(1, ge=1, cap=10**7)
     backend: Literal["local", "ray"] = "local"
 
     def __post_init__(self) -> None:
@@ -98,9 +109,9 @@ class BufferConfig:
     than ``size``, or it never would). ``distinct`` draws each batch without replacement, as the
     original's ``random.sample`` (uniform sampling only: not with ``prioritized``)."""
 
-    size: int = ranged(100_000, ge=1)
-    batch_size: int = ranged(100, ge=1)  # and <= size
-    learning_starts: int = ranged(100, ge=0)  # and < size
+    size: int = ranged(100_000, ge=1, cap=10**10)  # and what the machine's memory holds
+    batch_size: int = ranged(100, ge=1, cap=10**6)  # and <= size
+    learning_starts: int = ranged(100, ge=0, cap=10**10)  # and < size
     distinct: bool = True
     prioritized: bool = False
     alpha: float = ranged(0.6, ge=0, le=1)
@@ -131,9 +142,9 @@ class LossConfig:
     gamma: float = ranged(0.9, ge=0, lt=1)
     double_dqn: bool = False
     target_update: Literal["none", "hard", "soft"] = "none"
-    target_update_interval: int = ranged(1000, ge=1)
+    target_update_interval: int = ranged(1000, ge=1, cap=MAX_TICKS)
     tau: float = ranged(0.005, gt=0, le=1)
-    n_steps: int = ranged(1, ge=1)  # 1: one-step targets
+    n_steps: int = ranged(1, ge=1, cap=1000)  # 1: one-step targets
 
     def __post_init__(self) -> None:
         check_ranges(self, "loss")
@@ -146,9 +157,9 @@ class OptimConfig:
     """``replay_ratio``: gradient steps per car-tick (1: one a tick, the original; 1/64: one
     per 64 ticks, summed over all cars). Fractions carry over from batch to batch."""
 
-    lr: float = ranged(1e-3, gt=0)
-    replay_ratio: float = ranged(1.0, gt=0)
-    max_grad_norm: float = ranged(0.0, ge=0)  # 0 = no clipping
+    lr: float = ranged(1e-3, gt=0, cap=10)
+    replay_ratio: float = ranged(1.0, gt=0, cap=1000)
+    max_grad_norm: float = ranged(0.0, ge=0, cap=1e9)  # 0 = no clipping
 
     def __post_init__(self) -> None:
         check_ranges(self, "optim")
@@ -163,11 +174,11 @@ class LoggerConfig:
     is always written."""
 
     backend: Literal["none", "csv", "tensorboard", "wandb", "mlflow"] = "none"
-    score_window: int = ranged(1000, ge=1)
-    log_every: int = ranged(100, ge=1)
-    save_every: int = ranged(5000, ge=1)
-    eval_every: int = ranged(0, ge=0)
-    eval_ticks: int = 5000  # >= 1 when evaluating (eval_every > 0)
+    score_window: int = ranged(1000, ge=1, cap=10**9)  # and what the machine's memory holds
+    log_every: int = ranged(100, ge=1, cap=MAX_TICKS)
+    save_every: int = ranged(5000, ge=1, cap=MAX_TICKS)
+    eval_every: int = ranged(0, ge=0, cap=MAX_TICKS)
+    eval_ticks: int = ranged(5000, ge=0, cap=MAX_DRIVE_TICKS)  # >= 1 when evaluating
     progress: bool = True
 
     def __post_init__(self) -> None:
@@ -180,12 +191,12 @@ class LoggerConfig:
 @dataclass(frozen=True)
 class Recipe:
     name: str  # also the run folder's name: a plain file name
-    total_ticks: int = ranged(ge=1)
+    total_ticks: int = ranged(ge=1, cap=MAX_TICKS)
     env: dict[str, Any]
     preset: str = "custom"
     seed: int = ranged(0, ge=0, le=MAX_SEED)
     device: Literal["cpu", "cuda", "auto"] = "cpu"
-    threads: int = ranged(1, ge=1)
+    threads: int = ranged(1, ge=1, cap=MAX_THREADS)
     agent: AgentConfig = field(default_factory=AgentConfig)
     collector: CollectorConfig = field(default_factory=CollectorConfig)
     buffer: BufferConfig = field(default_factory=BufferConfig)
@@ -195,9 +206,7 @@ class Recipe:
 
     def __post_init__(self) -> None:
         check_ranges(self, None)
-        if self.name in ("", ".", "..") or any(sep in self.name for sep in "/\\"):
-            raise ConfigError(f"name = {self.name!r}: the run folder is named after it, so give "
-                              f"a plain file name (no / or \\)")
+        check_name(self.name, "name =")
 
     def to_dict(self) -> dict[str, Any]:
         return to_dict(self)

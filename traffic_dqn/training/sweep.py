@@ -85,9 +85,11 @@ import dataclasses
 import io
 import itertools
 import json
+import os
 import re
 import shutil
 import signal
+import socket
 import statistics
 import sys
 import tempfile
@@ -98,12 +100,24 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePath
 from typing import Any
 
-from traffic_dqn.config import ConfigError, check_ranges, from_dict, ranged, read_toml
+from traffic_dqn.config import (
+    MAX_DRIVE_TICKS,
+    MAX_SEED,
+    ConfigError,
+    check_name,
+    check_ranges,
+    from_dict,
+    ranged,
+    read_toml,
+)
 from traffic_dqn.io import atomic_path, atomic_write_text
 from traffic_dqn.training.recipe import RECIPE_DIR
+from traffic_dqn.training.run_folder import StudyFolder
 
 STUDY_DIR = RECIPE_DIR / "studies"  # wherever the recipes are, their studies are beside
 RESULT_FILE = "result.json"
+#: the most runs one study may hold (planning checks each group's recipe: ~70 ms a group)
+MAX_STUDY_RUNS = 10_000
 
 
 @dataclass(frozen=True)
@@ -111,13 +125,11 @@ class Criterion:
     """When a run has learnt its task (the learning table's bar). A single evaluation passes
     by :attr:`~traffic_dqn.training.evaluate.EvalResult.passed` (goals and off-road share)."""
 
-    passes_in_a_row: int = 3
-    score_mark: float = 0.08
+    passes_in_a_row: int = ranged(3, ge=1, cap=10**6)
+    score_mark: float = 0.08  # finite (check_ranges): NaN would never be reached
 
     def __post_init__(self) -> None:
-        if self.passes_in_a_row < 1:
-            raise ConfigError(f"criterion.passes_in_a_row must be at least 1, not "
-                              f"{self.passes_in_a_row}")
+        check_ranges(self, "criterion")
 
 
 @dataclass
@@ -146,11 +158,14 @@ class Score:
     """How every run's brain is scored at its end (``[score]``): greedy, learning off, in a
     fresh process, episode ``i`` seeded with the run's seed + ``i``."""
 
-    episodes: int = ranged(10, ge=1)
-    ticks: int = ranged(1000, ge=1)  # per episode, at most (an episode may end sooner)
+    episodes: int = ranged(10, ge=1, cap=10_000)
+    ticks: int = ranged(1000, ge=1, cap=MAX_DRIVE_TICKS)  # per episode, at most
 
     def __post_init__(self) -> None:
         check_ranges(self, "score")
+        if self.episodes * self.ticks > MAX_DRIVE_TICKS:
+            raise ConfigError(f"score: {self.episodes:,} episodes x {self.ticks:,} ticks is over "
+                              f"the {MAX_DRIVE_TICKS:,} ticks one drive may take: give fewer")
 
 
 @dataclass(frozen=True)
@@ -180,10 +195,15 @@ class Study:
     arms: dict[str, Arm] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        check_name(self.name, "study name")
         if not self.recipes:
             raise ConfigError(f"study {self.name!r}: recipes is empty: name at least one")
         if not self.seeds:
             raise ConfigError(f"study {self.name!r}: seeds is empty: list at least one")
+        bad_seeds = [s for s in self.seeds if not 0 <= s <= MAX_SEED]
+        if bad_seeds:
+            raise ConfigError(f"study {self.name!r}: seeds {bad_seeds} out of range: each must "
+                              f"be in [0, {MAX_SEED}]")
         if not isinstance(self.grid, dict):
             raise ConfigError(f"study {self.name!r}: [grid] must be a table of key = [values]")
         for key, values in self.grid.items():
@@ -191,6 +211,18 @@ class Study:
                 raise ConfigError(f"study {self.name!r}: grid.{key} must be a non-empty list "
                                   f"of values, e.g. \"{key}\" = [1, 2]")
         self._check_arms()
+        if self.run_count > MAX_STUDY_RUNS:
+            raise ConfigError(f"study {self.name!r} has {self.run_count:,} runs (recipes x grid "
+                              f"points x arms x seeds), over the {MAX_STUDY_RUNS:,} one study "
+                              f"may hold: split it into smaller studies")
+
+    @property
+    def run_count(self) -> int:
+        """How many runs the study holds, counted without planning them."""
+        count = len(self.recipes) * max(len(self.arms), 1) * len(self.seeds)
+        for values in self.grid.values():
+            count *= len(values)
+        return count
 
     def _check_arms(self) -> None:
         from traffic_dqn.training.transfer import SCENARIO_SAND_MAP
@@ -300,6 +332,7 @@ def _name_part(value: Any) -> str:
 def plan(study: Study) -> list[RunTask]:
     """Every run of the study, each recipe, grid point and arm checked as a recipe first; a
     dependent run comes after its parent."""
+    from traffic_dqn.training.footprint import check_runnable
     from traffic_dqn.training.recipe import load_recipe, resolve_recipe_path
 
     points = [dict(zip(study.grid, values, strict=True))
@@ -317,6 +350,7 @@ def plan(study: Study) -> list[RunTask]:
                 # the recipe's name tells grid points and arms apart in compare's figure
                 overrides = (*study.set, *grid_sets, *arm.set, f"name={stem}{suffix}{part}")
                 checked = load_recipe(recipe, list(overrides))  # a bad key fails here
+                check_runnable(checked)  # and what this machine cannot give
                 collector = checked.collector
                 cpus = collector.workers if collector.backend == "local" else 1
                 for seed in study.seeds:
@@ -475,10 +509,28 @@ def _train(task: RunTask, run_dir: Path, parent: Path | None = None) -> dict[str
     }
 
 
-def _worker_main(conn, task: RunTask, parent_brain: bytes | None) -> None:
+def _worker_main(conn, task: RunTask, parent_brain: bytes | None, driver: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's to handle
+    _end_with_driver(driver)
     conn.send(run_task(task, parent_brain))
     conn.close()
+
+
+def _end_with_driver(driver: int) -> None:
+    """End this worker when the driver process ``driver`` dies (``kill -9`` included): the
+    kernel sends SIGTERM on the parent's death (Linux), which exits through the ``finally``
+    blocks, so the run's temporary folder and its collector go too."""
+    def leave(signum, frame):
+        raise SystemExit(128 + signum)
+
+    signal.signal(signal.SIGTERM, leave)
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        pr_set_pdeathsig = 1
+        ctypes.CDLL(None, use_errno=True).prctl(pr_set_pdeathsig, signal.SIGTERM)
+    if os.getppid() != driver:  # the driver died before the signal was asked for
+        raise SystemExit(143)
 
 
 # --- where runs execute ---------------------------------------------------------------------
@@ -537,7 +589,8 @@ def run_local(tasks: list[RunTask], jobs: int, brains: dict[str, bytes] | None =
             while len(running) < jobs and (ready := schedule.take()) is not None:
                 task, parent_brain = ready
                 receiver, sender = context.Pipe(duplex=False)
-                proc = context.Process(target=_worker_main, args=(sender, task, parent_brain),
+                proc = context.Process(target=_worker_main,
+                                       args=(sender, task, parent_brain, os.getpid()),
                                        name=f"sweep:{task.run_name}")
                 proc.start()
                 sender.close()
@@ -595,7 +648,13 @@ def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
     started_here = not ray.is_initialized()
     if started_here:
         if address:
-            ray.init(address=address, log_to_driver=False)
+            try:
+                ray.init(address=address, log_to_driver=False)
+            except Exception as err:  # ConnectionError, RuntimeError, ValueError: all unreached
+                why = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+                raise ConfigError(f"--ray {address}: no Ray cluster could be reached there "
+                                  f"({why}); check the address and that the cluster runs, or "
+                                  f"give --ray alone for a local Ray") from None
         else:
             ray.init(address="local", num_cpus=jobs, include_dashboard=False,
                      log_to_driver=False)
@@ -631,19 +690,96 @@ def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
             ray.shutdown()
 
 
+def check_ray_address(address: str, timeout: float = 5.0) -> None:
+    """A ConfigError unless ``address`` reads as a Ray address, ``HOST:PORT`` (``ray://`` for
+    Ray Client) or ``auto``, and something answers there within ``timeout`` seconds (a TCP
+    connection: whether it is a Ray head shows when Ray connects)."""
+    if address == "auto":
+        return
+    host, colon, port = address.removeprefix("ray://").rpartition(":")
+    problem = ("it has no :PORT" if not colon else
+               f"port {port!r} is not a number from 1 to 65535"
+               if not (port.isdigit() and 1 <= int(port) <= 65535) else
+               f"{host!r} is not a host name or IP address"
+               if not re.fullmatch(r"[\w.\-]+|\[[0-9A-Fa-f:.]+\]", host) else None)
+    if problem is not None:
+        raise ConfigError(f"--ray {address!r} is not an address: {problem}; give HOST:PORT of "
+                          f"the cluster's head (e.g. 10.0.0.5:6379), or --ray alone for a local "
+                          f"Ray")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout).close()
+    except OSError as err:
+        why = f"no answer in {timeout:g} s" if isinstance(err, TimeoutError) else (
+            err.strerror or str(err))
+        raise ConfigError(f"--ray {address}: nothing answers at {host}:{port} ({why}): check "
+                          f"the address and that the cluster's head runs (ray start --head), or "
+                          f"give --ray alone for a local Ray") from None
+
+
 # --- the driver ------------------------------------------------------------------------------
 
 def run_dir_of(out: Path, task: RunTask) -> Path:
     return out / task.run_name
 
 
+#: what a finished run's ``result.json`` holds: key -> (JSON types, needed for which statuses)
+_NUMBER, _TEXT = (int, float), (str,)
+_RESULT_FIELDS = {
+    "group": (_TEXT, "all"), "arm": (_TEXT, ""), "recipe": (_TEXT, "all"),
+    "seed": ((int,), "all"), "run": (_TEXT, "all"), "env": (_TEXT, ""),
+    "ticks": (_NUMBER, "all"), "train_seconds": (_NUMBER, "all"),
+    "final_score": (_NUMBER, "trained"), "total_seconds": (_NUMBER, ""),
+    "passed_at": (_NUMBER, ""), "train_seconds_to_pass": (_NUMBER, ""),
+    "score_mark_at": (_NUMBER, ""), "last_eval_goals": (_NUMBER, ""),
+    "last_eval_off_road": (_NUMBER, ""), "score_window": (_NUMBER, ""),
+    "greedy_score": (_NUMBER, ""), "greedy_goals_per_1k": (_NUMBER, ""),
+    "greedy_collisions_per_1k": (_NUMBER, ""), "greedy_ticks": (_NUMBER, ""),
+}
+_FINISHED = ("passed", "not passed", "driven")
+
+
+def _result_problem(row: Any, run_name: str) -> str | None:
+    """What is wrong with a finished run's row as read from its ``result.json`` (None: fine)."""
+    if not isinstance(row, dict):
+        return f"it holds a JSON {type(row).__name__}, not an object of the run's results"
+    if row.get("status") not in _FINISHED:
+        return f"status is {row.get('status')!r}, not one of {', '.join(_FINISHED)}"
+    trained = row["status"] != "driven"
+    for key, (types, needed) in _RESULT_FIELDS.items():
+        value = row.get(key)
+        if value is None:
+            if needed == "all" or (needed == "trained" and trained):
+                return f"it has no {key}"
+            continue
+        if isinstance(value, bool) or not isinstance(value, types):
+            kind = "number" if types is _NUMBER else types[0].__name__
+            return f"{key} is {json.dumps(value)[:40]}, not a {kind}"
+    if row["run"] != run_name:
+        return f"run is {row['run']!r}, but the folder is that of {run_name!r}"
+    curve = row.get("curve", [])
+    if not (isinstance(curve, list) and all(
+            isinstance(p, list) and len(p) == 2 and all(
+                isinstance(v, _NUMBER) and not isinstance(v, bool) for v in p) for p in curve)):
+        return "curve is not a list of [tick, score] pairs"
+    return None
+
+
 def finished_row(run_dir: Path) -> dict[str, Any] | None:
-    """The summary row of a run that finished (passed or not), else None (missing or failed)."""
+    """The summary row of a run that finished (passed or not), else None (missing, failed or
+    cut off mid-write). A ``result.json`` that reads but holds no row of this run (edited by
+    hand) is a ConfigError naming the file and what is wrong."""
+    path = run_dir / RESULT_FILE
     try:
-        row = json.loads((run_dir / RESULT_FILE).read_text())
+        row = json.loads(path.read_text())
     except (OSError, ValueError):
         return None
-    return row if row.get("status") != "failed" else None
+    if isinstance(row, dict) and row.get("status") == "failed":
+        return None
+    problem = _result_problem(row, run_dir.name)
+    if problem is not None:
+        raise ConfigError(f"{path}: {problem} (edited by hand?): fix it, or delete {run_dir} "
+                          f"to run that run again")
+    return row
 
 
 def store(out: Path, task: RunTask, answer: dict[str, Any]) -> dict[str, Any]:
@@ -674,8 +810,16 @@ def sweep(study: Study, out: Path, jobs: int = 2, ray_address: str | None = None
         from traffic_dqn.training.distributed import import_ray
 
         import_ray()  # before any run: a missing extra is one clear error
+    if use_ray and ray_address:
+        check_ray_address(ray_address)
     tasks = plan(study)
-    out.mkdir(parents=True, exist_ok=True)
+    with StudyFolder(out):  # one sweep per study folder; a failed start leaves none behind
+        return _sweep(study, tasks, out, jobs, ray_address, use_ray, resume, report)
+
+
+def _sweep(study: Study, tasks: list[RunTask], out: Path, jobs: int, ray_address: str | None,
+           use_ray: bool, resume: bool,
+           report: Callable[[dict[str, Any]], None] | None) -> dict[str, Any]:
     rows: dict[str, dict[str, Any]] = {}
     if resume:
         for task in tasks:

@@ -40,6 +40,7 @@ from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_exploring_p
 from traffic_dqn.training.envs import DrivingBatchEnv, EnvFactory
 from traffic_dqn.training.eval_process import EvaluationProcess
 from traffic_dqn.training.evaluate import EvalResult, GreedyDriver
+from traffic_dqn.training.footprint import check_runnable
 from traffic_dqn.training.metrics import (
     EVAL_COLUMNS,
     METRIC_COLUMNS,
@@ -190,6 +191,7 @@ class Learner:
         origin: dict[str, Any] | None = None,
         init_brain: str | Path | None = None,
     ) -> None:
+        check_runnable(recipe)
         self.recipe = recipe
         self.run_dir = Path(run_dir)
         self.brain_path = self.run_dir / "brain.pt"
@@ -463,6 +465,7 @@ def train(
     SIGTERM stops it after the current step, saving the brain and the logs; further signals do
     not interrupt the saving (:mod:`traffic_dqn.training.stopping`).
     """
+    check_runnable(recipe)
     with RunFolder(run_dir), stop_between_steps() as stop:
         # a signal while the collector starts its workers would leave them waiting for ever
         learner = Learner(recipe, run_dir, resume, on_eval, origin, init_brain)
