@@ -248,7 +248,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     out = args.runs_dir / study.name
     where = f"Ray at {args.ray}" if args.ray else "a local Ray" if args.ray == "" else (
         f"{args.jobs} local worker processes")
-    print(f"study {study.name}: {study.run_count:,} runs in {out}, on {where}")
+    runs = f"{study.run_count:,} run{'s' if study.run_count != 1 else ''}"
+    print(f"study {study.name}: {runs} in {out}, on {where}")
 
     done = sweep(study, out, jobs=args.jobs, use_ray=args.ray is not None,
                  ray_address=args.ray or None, resume=args.resume,

@@ -6,8 +6,9 @@ key is an error that lists the valid ones, so a typo never silently falls back t
 A field declared with :func:`ranged` states its valid range beside the key, and
 :func:`check_ranges` (called by the dataclass's ``__post_init__``) refuses a value outside it;
 no float is NaN or infinite. A range with no upper bound in what its value means still has a
-``cap``, the most a machine can honour (:data:`MAX_TICKS` for tick counts), and :func:`read_toml` refuses files over
-:data:`MAX_TOML_BYTES` or nested deeper than :data:`MAX_TOML_DEPTH` before parsing them.
+``cap``, the most a machine can honour (:data:`MAX_TICKS` for tick counts).
+:func:`read_toml` refuses files over :data:`MAX_TOML_BYTES` before parsing them, and files
+nested deeper than :data:`MAX_TOML_DEPTH`.
 A name that becomes a folder (a run's, a study's) is one path component of printable characters
 (:func:`check_name`).
 """

@@ -13,7 +13,7 @@ logger has an extra of its name). Torch-free.
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 import os
 from pathlib import Path
 
@@ -89,7 +89,11 @@ def check_runnable(recipe: Recipe) -> None:
     it asks for (:func:`check_memory`) and its logger's package."""
     check_memory(recipe)
     package = LOGGER_PACKAGES.get(recipe.logger.backend)
-    if package is not None and importlib.util.find_spec(package) is None:
+    if package is None:
+        return
+    try:  # imported, not only looked up: a package that is there but broken is missing too
+        importlib.import_module(package)
+    except ImportError:
         raise ConfigError(f"logger.backend = {recipe.logger.backend!r} needs the package "
                           f"{package}, which is not installed here: pip install "
-                          f"'traffic_dqn[{package}]', or set logger.backend = 'csv'")
+                          f"'traffic_dqn[{package}]', or set logger.backend = 'csv'") from None

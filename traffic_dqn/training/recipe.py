@@ -74,7 +74,7 @@ class AgentConfig:
         if not self.hidden or any(h < 1 for h in self.hidden):
             raise ConfigError(f"agent.hidden must list positive layer sizes, got {self.hidden}")
         if len(self.hidden) > MAX_LAYERS or max(self.hidden) > MAX_LAYER_SIZE:
-            raise ConfigError(f"agent.hidden lists {len(self.hidden)} layers of up to "
+            raise ConfigError(f"agent.hidden has {len(self.hidden):,} layers of up to "
                               f"{max(self.hidden):,}: give at most {MAX_LAYERS} layers of at most "
                               f"{MAX_LAYER_SIZE:,} each")
 
