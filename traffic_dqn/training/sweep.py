@@ -752,8 +752,8 @@ def _result_problem(row: Any, run_name: str) -> str | None:
                 return f"it has no {key}"
             continue
         if isinstance(value, bool) or not isinstance(value, types):
-            kind = "number" if types is _NUMBER else types[0].__name__
-            return f"{key} is {json.dumps(value)[:40]}, not a {kind}"
+            kind = {_NUMBER: "a number", _TEXT: "a string"}.get(types, "an integer")
+            return f"{key} is {json.dumps(value)[:40]}, not {kind}"
     if row["run"] != run_name:
         return f"run is {row['run']!r}, but the folder is that of {run_name!r}"
     curve = row.get("curve", [])
