@@ -175,3 +175,10 @@ def test_a_file_over_the_size_limit_is_refused_at_once(tmp_path, capsys, kind):
     command = ["train", str(path)] if kind == "recipe" else ["sweep", str(path)]
     err = refused([*command, "--runs-dir", str(tmp_path / "runs")], capsys, tmp_path)
     assert f"is over {MAX_TOML_BYTES:,} bytes" in err
+
+
+def test_a_set_value_nested_too_deep_is_one_line(tmp_path, capsys):
+    deep = "[" * 5000 + "]" * 5000
+    err = refused(["train", "task1_faithful", "--set", f"agent.hidden={deep}", "--runs-dir",
+                   str(tmp_path / "runs")], capsys, tmp_path)
+    assert "nests lists or tables too deep" in err

@@ -217,6 +217,9 @@ def _parse_value(text: str) -> Any:
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:
         return text  # a bare word: a string
+    except RecursionError:  # the parser recurses once per level of brackets
+        raise ConfigError(f"--set value {text[:40]}... nests lists or tables too deep: give a "
+                          f"plain value") from None
 
 
 def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
