@@ -48,7 +48,11 @@ tasks. Either way the worker trains in a temporary folder and sends the folder's
 bytes, which the driver writes, so Ray nodes need no shared disk and both ways give the same
 files. A worker that dies (killed, out of memory) has its run retried; a run that raises is
 recorded as failed with its error and the others go on; Ctrl-C stops the sweep, keeping every
-finished run, and ``resume`` runs only the missing (or failed) ones.
+finished run, and ``resume`` runs only the missing (or failed) ones. The driver holds the study
+folder's lock (:class:`~traffic_dqn.training.run_folder.StudyFolder`: a second sweep into it is
+refused), its workers end when it dies (``kill -9`` included), a study holds at most
+:data:`MAX_STUDY_RUNS` runs, and every run's recipe (seed included) is checked, with the memory it
+asks for, before any worker starts.
 
 Summary columns (``summary.csv``, one row per run):
 
