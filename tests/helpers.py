@@ -72,6 +72,59 @@ def random_drive(env, seed: int | None, ticks: int) -> list:
     return json.loads(json.dumps(rows))
 
 
+# --- what a refused command leaves ------------------------------------------------------------
+
+def file_tree(root: Path) -> dict[str, bytes | None]:
+    """Every path under ``root`` with its bytes (None for a folder)."""
+    return {str(p.relative_to(root)): (p.read_bytes() if p.is_file() else None)
+            for p in sorted(root.rglob("*"))}
+
+
+def refused(argv: list[str], capsys, root: Path) -> tuple[str, str]:
+    """``traffic-dqn ARGV`` in this process must exit 2 with one line on stderr, no traceback,
+    and nothing new or changed under ``root``; its (stdout, stderr)."""
+    from traffic_dqn.cli import main
+
+    before = file_tree(root)
+    try:
+        status = main(argv)
+    except SystemExit as stop:  # argparse
+        status = stop.code
+    out, err = capsys.readouterr()
+    assert status == 2, (argv, err)
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    assert file_tree(root) == before, argv
+    return out, err
+
+
+# --- processes a test starts ----------------------------------------------------------------
+
+def is_alive(pid: int) -> bool:
+    """The process runs (a zombie has ended, waiting for its parent to reap it)."""
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return False
+    return state != "Z"
+
+
+def sweep_workers(pid: int) -> list[int]:
+    """A sweep's run processes: its children that multiprocessing's spawn started."""
+    try:
+        children = Path(f"/proc/{pid}/task/{pid}/children").read_text().split()
+    except OSError:
+        return []
+    found = []
+    for child in map(int, children):
+        try:
+            cmdline = Path(f"/proc/{child}/cmdline").read_bytes()
+        except OSError:
+            continue
+        if b"spawn_main" in cmdline and b"resource_tracker" not in cmdline:
+            found.append(child)
+    return found
+
+
 # --- studies --------------------------------------------------------------------------------------
 
 def write_study(path: Path, **keys) -> Path:

@@ -18,7 +18,7 @@ import torch
 
 pytest.importorskip("ray")  # the extra 'ray'; setup.sh installs it, so CI runs these
 
-from tests.helpers import ROOT
+from tests.helpers import ROOT, is_alive
 from traffic_dqn.studies.sweep import load_study, sweep  # noqa: E402
 
 pytestmark = pytest.mark.slow
@@ -252,13 +252,6 @@ def _descendants(pid: int) -> set[int]:
     return found
 
 
-def _alive(pid: int) -> bool:
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().split(") ")[1][0] != "Z"
-    except (OSError, IndexError):
-        return False
-
-
 def test_ctrl_c_on_a_ray_sweep_keeps_finished_runs_lists_the_missing_and_stops_ray(tmp_path):
     from traffic_dqn.training.recipe import to_toml
 
@@ -287,9 +280,9 @@ def test_ctrl_c_on_a_ray_sweep_keeps_finished_runs_lists_the_missing_and_stops_r
     assert proc.returncode == 130, err
     assert stop_seconds < 60  # the sweep and its Ray stop promptly, not after the runs
     deadline = time.monotonic() + 30  # Ray's own processes exit as the driver shuts it down
-    while any(_alive(p) for p in ray_processes) and time.monotonic() < deadline:
+    while any(is_alive(p) for p in ray_processes) and time.monotonic() < deadline:
         time.sleep(0.5)
-    assert not [p for p in ray_processes if _alive(p)], "Ray processes outlived the sweep"
+    assert not [p for p in ray_processes if is_alive(p)], "Ray processes outlived the sweep"
 
     with open(runs / "stop" / "summary.csv", newline="") as f:
         rows = {r["run"]: r["status"] for r in csv.DictReader(f)}

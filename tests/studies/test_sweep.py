@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.helpers import ROOT, summary_rows, write_study
+from tests.helpers import ROOT, summary_rows, sweep_workers, write_study
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.sweep import load_study, plan, sweep
 
@@ -104,27 +104,6 @@ def _sweep_process(study: Path, runs: Path, *extra: str) -> subprocess.Popen:
          *extra], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def _children(pid: int) -> list[int]:
-    try:
-        text = Path(f"/proc/{pid}/task/{pid}/children").read_text()
-    except OSError:
-        return []
-    return [int(p) for p in text.split()]
-
-
-def _workers(pid: int) -> list[int]:
-    """The sweep's run processes (children started by multiprocessing's spawn)."""
-    found = []
-    for child in _children(pid):
-        try:
-            cmdline = Path(f"/proc/{child}/cmdline").read_bytes()
-        except OSError:
-            continue
-        if b"spawn_main" in cmdline and b"resource_tracker" not in cmdline:
-            found.append(child)
-    return found
-
-
 def _wait_for(predicate, timeout: float):
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
@@ -141,7 +120,7 @@ def test_a_killed_worker_is_retried_and_the_sweep_finishes(tmp_path):
                         set=[*TINY, "total_ticks=1500"])
     proc = _sweep_process(study, tmp_path / "runs", "--jobs", "2")
     try:
-        victim = _wait_for(lambda: _workers(proc.pid), 120)[0]
+        victim = _wait_for(lambda: sweep_workers(proc.pid), 120)[0]
         time.sleep(3)  # mid-run: past the imports
         os.kill(victim, signal.SIGKILL)
         out, err = proc.communicate(timeout=600)
