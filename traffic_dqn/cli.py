@@ -7,7 +7,7 @@
     traffic-dqn transfer BRAIN --to SCENARIO [--finetune TICKS] [--recipe R] [--seed N]
     traffic-dqn sand-map SCENARIO -o FILE.png [--recipe-out FILE.toml]
     traffic-dqn sweep STUDY [--jobs N] [--ray [ADDRESS]] [--resume] [--set key=value ...]
-    traffic-dqn recipes
+    traffic-dqn recipes [--show NAME]
 
 Every user mistake (a typo in a recipe, a missing map, a corrupt brain) and every file that cannot
 be written (a full or read-only disk, a path that is a file) ends with one line saying what is
@@ -234,8 +234,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_recipes(args: argparse.Namespace) -> int:
-    from traffic_dqn.training.recipe import RECIPE_DIR
+    from traffic_dqn.training.recipe import RECIPE_DIR, show_recipe
 
+    if args.show:
+        print(show_recipe(args.show), end="")
+        return 0
     for path in sorted(RECIPE_DIR.glob("*.toml")):
         print(path.stem)
     return 0
@@ -337,6 +340,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("recipes", help="list the recipes in train/")
+    p.add_argument("--show", metavar="NAME",
+                   help="print the recipe NAME (or a .toml path) resolved through its bases, "
+                        "as TOML, each value's source file in a comment")
     p.set_defaults(func=cmd_recipes)
     return parser
 

@@ -23,12 +23,33 @@ loss         Huber or squared error, discount, double DQN, target network update
 optim        Adam's learning rate, replay ratio (gradient steps per car-tick), gradient clipping
 logger       score window, how often to log, save the brain and evaluate
 ===========  ===============================================================================
+
+Layers. A recipe file may name a ``base``, a preset or another recipe, and write only what it
+changes: tables merge key by key (``[env]``, ``[env.eval]``, ``[agent]``, ...), and any other
+value, a list included, replaces the base's. ``name`` is never inherited (it names the run
+folder). A base is found as ``train/presets/NAME.toml``, then as the recipe ``train/NAME.toml``,
+then as a ``.toml`` path beside the file that names it; at most ``MAX_BASE_DEPTH`` layers.
+:func:`load_recipe` resolves the layers before anything else reads the recipe, so the trainer,
+the run folder's ``config.toml`` (which keeps every value, resolved, so it needs no base to
+resume), a brain's stored recipe and the studies all see one flat :class:`Recipe`.
+``traffic-dqn recipes --show NAME`` prints it with the file each value came from.
+
+The presets are the three learner families, shipped as files in ``train/presets/``, each a layer
+on the one before: ``faithful`` (the original program's learner, every row written out, so that a
+change of a code default cannot move it), ``default`` (faithful with the measured changes: double
+DQN, a hard target network, repeats allowed in a batch) and ``fast`` (default scaled to many cars,
+large batches and few gradient steps). A preset holds no ``[env]``: the world is the recipe's, as
+the same learner drives the sand maps, SUMO and highway-env. They are files, not the families'
+first recipes, so that tuning one task's recipe never moves its siblings; a recipe takes
+another recipe as its base only where it is that recipe with named changes (``complex_fast`` is
+``task3_fast`` with a nearer waypoint).
 """
 
 from __future__ import annotations
 
 import copy
 import dataclasses
+import difflib
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -47,6 +68,9 @@ from traffic_dqn.config import (
 )
 
 RECIPE_DIR = shipped_folder("traffic_dqn.recipes", "train")
+PRESET_DIR = RECIPE_DIR / "presets"
+#: the most layers one recipe resolves through (itself included): a deeper chain is a mistake
+MAX_BASE_DEPTH = 8
 
 
 @dataclass(frozen=True)
@@ -270,15 +294,94 @@ def resolve_recipe_path(spec: str | Path) -> Path:
     )
 
 
+def _names(folder: Path) -> list[str]:
+    return sorted(p.stem for p in folder.glob("*.toml")) if folder.is_dir() else []
+
+
+def _find_base(base: Any, named_in: Path) -> Path:
+    """The file of ``base`` as written in the recipe file ``named_in``."""
+    if not isinstance(base, str) or not base:
+        raise ConfigError(f"{named_in.name}: base = {base!r}: give the name of a preset or a "
+                          f"recipe, or a .toml path")
+    for candidate in (PRESET_DIR / f"{base}.toml", RECIPE_DIR / f"{base}.toml"):
+        if candidate.is_file():
+            return candidate
+    if base.endswith(".toml") and (named_in.parent / base).is_file():
+        return named_in.parent / base
+    presets, recipes = _names(PRESET_DIR), _names(RECIPE_DIR)
+    close = difflib.get_close_matches(base, presets + recipes, n=1)
+    hint = f" Did you mean {close[0]!r}?" if close else ""
+    raise ConfigError(f"{named_in.name}: base {base!r} is not a preset, a recipe or a .toml path "
+                      f"beside it.{hint} Presets: {', '.join(presets) or '(none)'}; recipes: "
+                      f"{', '.join(recipes) or '(none)'}.")
+
+
+def source_label(path: Path) -> str:
+    """How ``--show`` names a layer's file: relative to ``train/`` when it is shipped there."""
+    try:
+        return path.resolve().relative_to(RECIPE_DIR.resolve()).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def merge_tables(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
+    """``top`` over ``base``: a table in both merges key by key, any other value replaces."""
+    merged = dict(base)
+    for key, value in top.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = merge_tables(merged[key], value)
+        else:
+            merged[key] = copy.deepcopy(value)
+    return merged
+
+
+def _leaves(data: dict[str, Any], prefix: tuple[str, ...] = ()) -> list[tuple[str, ...]]:
+    out = []
+    for key, value in data.items():
+        out += _leaves(value, (*prefix, key)) if isinstance(value, dict) else [(*prefix, key)]
+    return out
+
+
+def resolve_layers(path: Path) -> tuple[dict[str, Any], dict[tuple[str, ...], str]]:
+    """The recipe file ``path`` with its bases merged under it (without ``base``), and the
+    source of every value written in a layer: key path -> the file it came from."""
+    chain = [path]
+    layers = []
+    while True:
+        data = read_toml(chain[-1], "recipe")
+        layers.append((chain[-1], data))
+        if "base" not in data:
+            break
+        base = _find_base(data["base"], chain[-1])
+        names = " -> ".join(source_label(p) for p in [*chain, base])
+        if any(base.resolve() == p.resolve() for p in chain):
+            raise ConfigError(f"recipe {path.name}: its bases make a cycle ({names}): "
+                              f"remove the base that leads back")
+        if len(chain) == MAX_BASE_DEPTH:
+            raise ConfigError(f"recipe {path.name}: more than {MAX_BASE_DEPTH} layers ({names}): "
+                              f"write a deep layer's values in a shallower one")
+        chain.append(base)
+    merged: dict[str, Any] = {}
+    sources: dict[tuple[str, ...], str] = {}
+    for layer_path, data in reversed(layers):
+        merged.pop("name", None)  # the base's run folder is not this recipe's
+        data = {k: v for k, v in data.items() if k != "base"}
+        merged = merge_tables(merged, data)
+        sources |= dict.fromkeys(_leaves(data), source_label(layer_path))
+    return merged, {leaf: sources[leaf] for leaf in _leaves(merged)}
+
+
 def load_recipe(spec: str | Path, overrides: list[str] = ()) -> Recipe:
     path = resolve_recipe_path(spec)
-    data = read_toml(path, "recipe")
+    data, _ = resolve_layers(path)
     data = apply_overrides(data, list(overrides))
     return recipe_from_dict(data, where=path.name)
 
 
-def to_toml(data: dict[str, Any]) -> str:
-    """Write a recipe mapping back as TOML (scalars, lists and nested tables)."""
+def to_toml(data: dict[str, Any], comments: dict[tuple[str, ...], str] | None = None) -> str:
+    """Write a recipe mapping back as TOML (scalars, lists and nested tables); ``comments``
+    puts a trailing comment after the values whose key paths it names."""
+    comments = comments or {}
 
     def value(v: Any) -> str:
         if isinstance(v, bool):
@@ -289,12 +392,25 @@ def to_toml(data: dict[str, Any]) -> str:
             return "[" + ", ".join(value(x) for x in v) + "]"
         return repr(v)
 
-    def table(prefix: str, items: dict[str, Any]) -> list[str]:
-        lines = [f"{k} = {value(v)}" for k, v in items.items() if not isinstance(v, dict)]
+    def line(path: tuple[str, ...], v: Any) -> str:
+        text = f"{path[-1]} = {value(v)}"
+        return f"{text:<32} # {comments[path]}" if path in comments else text
+
+    def table(prefix: tuple[str, ...], items: dict[str, Any]) -> list[str]:
+        lines = [line((*prefix, k), v) for k, v in items.items() if not isinstance(v, dict)]
         for k, v in items.items():
             if isinstance(v, dict):
-                name = f"{prefix}.{k}" if prefix else k
-                lines += [f"\n[{name}]", *table(name, v)]
+                lines += [f"\n[{'.'.join((*prefix, k))}]", *table((*prefix, k), v)]
         return lines
 
-    return "\n".join(table("", data)) + "\n"
+    return "\n".join(table((), data)) + "\n"
+
+
+def show_recipe(spec: str | Path) -> str:
+    """The resolved recipe ``spec`` as TOML, every value followed by the file it came from (or
+    ``built-in default`` where no layer writes it)."""
+    path = resolve_recipe_path(spec)
+    data, sources = resolve_layers(path)
+    resolved = recipe_from_dict(data, where=path.name).to_dict()
+    comments = {leaf: sources.get(leaf, "built-in default") for leaf in _leaves(resolved)}
+    return to_toml(resolved, comments)
