@@ -75,12 +75,19 @@ class GreedyPolicy:
 
 
 @dataclass
-class EvalResult:
-    ticks: int = 0
+class DrivingCounts:
+    """What the cars did, counted alike while they learn (:class:`.trainer.Progress`, over
+    every car of a run) and in a greedy evaluation (:class:`EvalResult`)."""
+
     goals_reached: int = 0
     ticks_on_obstacle: int = 0
+    ticks_touching: int = 0  # ticks a car touched another vehicle (not distinct collisions)
+
+
+@dataclass
+class EvalResult(DrivingCounts):
+    ticks: int = 0
     ticks_at_border: int = 0
-    ticks_touching: int = 0  # ticks touching another vehicle
     collisions: int = 0  # distinct contacts (one lasting several ticks counts once), as info's
     total_reward: float = 0.0
     frames: list[np.ndarray] = field(default_factory=list, repr=False)

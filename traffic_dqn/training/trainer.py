@@ -39,7 +39,7 @@ from traffic_dqn.training import brain as brains
 from traffic_dqn.training.agent import LeanDQNLoss, make_actor, make_exploring_policy, make_qnet
 from traffic_dqn.training.envs import DrivingBatchEnv, EnvFactory
 from traffic_dqn.training.eval_process import EvaluationProcess
-from traffic_dqn.training.evaluate import EvalResult, GreedyDriver
+from traffic_dqn.training.evaluate import DrivingCounts, EvalResult, GreedyDriver
 from traffic_dqn.training.metrics import (
     EVAL_COLUMNS,
     METRIC_COLUMNS,
@@ -47,7 +47,14 @@ from traffic_dqn.training.metrics import (
     ScoreWindow,
     plot_reward_curve,
 )
-from traffic_dqn.training.recipe import BufferConfig, Recipe, recipe_from_dict, to_toml
+from traffic_dqn.training.recipe import (
+    BufferConfig,
+    LossConfig,
+    OptimConfig,
+    Recipe,
+    recipe_from_dict,
+    to_toml,
+)
 from traffic_dqn.training.run_folder import RunFolder
 from traffic_dqn.training.stopping import blocked_in_new_processes, stop_between_steps
 
@@ -149,17 +156,75 @@ def make_collector(recipe: Recipe, spec: EnvSpec, policy, first_env: DrivingBatc
         )
 
 
+def seed_everything(recipe: Recipe) -> None:
+    """torch's CPU threads, and the seed of torch's, Python's and numpy's generators."""
+    torch.set_num_threads(recipe.threads)
+    torch.manual_seed(recipe.seed)
+    random.seed(recipe.seed)
+    np.random.seed(recipe.seed)
+
+
+def make_env(recipe: Recipe, spec: EnvSpec) -> DrivingBatchEnv | None:
+    """The batch env of this process's cars; None when worker processes (or Ray actors)
+    build their own."""
+    cfg = recipe.collector
+    if cfg.workers == 1 and cfg.backend == "local":
+        return DrivingBatchEnv(spec, cfg.envs, recipe.seed)
+    return None
+
+
+def env_sizes(recipe: Recipe, spec: EnvSpec, env: DrivingBatchEnv | None) -> tuple[int, Any]:
+    """The observation's width and one car's action spec, read from ``env``, or from a
+    one-car env made for it and closed (libsumo allows one simulation per process)."""
+    probe = env or DrivingBatchEnv(spec, 1, recipe.seed)
+    n_inputs = probe.observation_spec["observation"].shape[-1]
+    action_spec = probe.action_spec_unbatched
+    if env is None:
+        probe.close()
+    return n_inputs, action_spec
+
+
+def make_loss(qnet: torch.nn.Module, cfg: LossConfig, device: torch.device) -> LeanDQNLoss:
+    return LeanDQNLoss(qnet, cfg).to(device)
+
+
+def make_optimizer(qnet: torch.nn.Module, cfg: OptimConfig) -> torch.optim.Adam:
+    return torch.optim.Adam(qnet.parameters(), lr=cfg.lr)
+
+
+def make_n_step_returns(cfg: LossConfig) -> MultiStepTransform | None:
+    """Turns each car's ticks into n-step transitions (None for one-step targets)."""
+    return MultiStepTransform(cfg.n_steps, cfg.gamma) if cfg.n_steps > 1 else None
+
+
+def make_logger(recipe: Recipe, run_dir: Path):
+    """TorchRL's logger of ``logger.backend`` in ``run_dir/logs`` (None: metrics.csv only)."""
+    if recipe.logger.backend == "none":
+        return None
+    return get_logger(recipe.logger.backend, logger_name=str(run_dir / "logs"),
+                      experiment_name=recipe.name)
+
+
+def make_evaluation(recipe: Recipe,
+                    spec: EnvSpec) -> tuple[EvaluationProcess | None, GreedyDriver | None]:
+    """What drives the greedy evaluations: one of an evaluation process and a driver here.
+
+    libsumo runs one simulation per process, which the training cars may hold: such a backend
+    evaluates in a process of its own (started at the first evaluation)."""
+    if spec.declared.one_per_process:
+        return EvaluationProcess(spec.for_evaluation(), recipe.logger.eval_ticks, recipe.seed), None
+    return None, GreedyDriver(spec.for_evaluation())
+
+
 @dataclasses.dataclass
-class Progress:
-    """Counters that a run carries across saves and ``--resume``."""
+class Progress(DrivingCounts):
+    """Counters that a run carries across saves and ``--resume`` (a brain's ``progress``):
+    the cars' :class:`.evaluate.DrivingCounts` and these."""
 
     tick: int = 0
     updates: int = 0
     sim_seconds: float = 0.0
     wall_seconds: float = 0.0
-    goals_reached: int = 0
-    ticks_on_obstacle: int = 0
-    ticks_touching: int = 0  # ticks a car touched another vehicle (not distinct collisions)
 
     @classmethod
     def from_brain(cls, saved: dict[str, Any], path: str | Path = "the brain") -> Progress:
@@ -179,12 +244,15 @@ class Learner:
     :func:`train` calls ``step()`` until the recipe's ticks are done; the interactive app calls it
     once per frame. ``on_eval(tick, result)`` sees each evaluation and may return True to stop.
     ``init_brain`` starts from another run's network (transfer); ``origin`` is recorded with it.
+    The pieces come from the ``make_*`` factories above, in this order (the order in which they
+    draw from the seeded random generators).
     """
 
     def __init__(
         self,
         recipe: Recipe,
         run_dir: str | Path,
+        *,
         resume: bool = False,
         on_eval: Callable[[int, EvalResult], bool] | None = None,
         origin: dict[str, Any] | None = None,
@@ -196,37 +264,44 @@ class Learner:
         self.on_eval = on_eval
         self.origin = origin
         self.spec = spec = parse_env_table(recipe.env)
-        torch.set_num_threads(recipe.threads)
-        torch.manual_seed(recipe.seed)
-        random.seed(recipe.seed)
-        np.random.seed(recipe.seed)
+        seed_everything(recipe)
 
         # --- env, network, policy, loss: all sized from the env's specs ----------------------
-        self.env = (
-            DrivingBatchEnv(spec, recipe.collector.envs, recipe.seed)
-            if recipe.collector.workers == 1 and recipe.collector.backend == "local"
-            else None
-        )
-        probe = self.env or DrivingBatchEnv(spec, 1, recipe.seed)
-        self.n_inputs = probe.observation_spec["observation"].shape[-1]
-        action_spec = probe.action_spec_unbatched
+        self.env = make_env(recipe, spec)
+        self.n_inputs, action_spec = env_sizes(recipe, spec, self.env)
         self.n_actions = int(action_spec.n)
-        if self.env is None:
-            probe.close()  # workers build their own; libsumo allows one simulation per process
-
         self.device = resolve_device(recipe.device)
         self.qnet = make_qnet(self.n_inputs, self.n_actions, recipe.agent.hidden).to(self.device)
         actor = make_actor(self.qnet, action_spec)
         policy, self.egreedy = make_exploring_policy(self.qnet, actor, action_spec, recipe.agent)
-        self.loss_module = LeanDQNLoss(self.qnet, recipe.loss).to(self.device)
-        self.optimizer = torch.optim.Adam(self.qnet.parameters(), lr=recipe.optim.lr)
+        self.loss_module = make_loss(self.qnet, recipe.loss, self.device)
+        self.optimizer = make_optimizer(self.qnet, recipe.optim)
         self.memory = make_buffer(recipe.buffer, self.device)
-        self.n_step_returns = self._make_n_step_returns()
+        self.n_step_returns = make_n_step_returns(recipe.loss)
 
+        # --- counters and logs: a resumed run's from its brain -------------------------------
         self.progress = Progress()
         self.window = ScoreWindow(recipe.logger.score_window, spec.declared.reward_terms)
         self.metrics = CsvLog(self.run_dir / "metrics.csv", METRIC_COLUMNS)
         self.evals = CsvLog(self.run_dir / "eval.csv", EVAL_COLUMNS)
+        self._open_run_folder(resume, init_brain)
+        self.logger = make_logger(recipe, self.run_dir)
+
+        # --- the cars' collector, the evaluation, and where the loop stands ------------------
+        self.collector = make_collector(recipe, spec, policy, self.env)
+        self._evaluation_process, self._greedy_driver = make_evaluation(recipe, spec)
+        self._batches = iter(self.collector)
+        self._cars = recipe.collector.envs * recipe.collector.workers
+        self._obstacle_index = spec.declared.obstacle_index
+        self._last = dict.fromkeys(("log", "eval", "save"), self.progress.tick)
+        self._since_row = {"tick": self.progress.tick, "wall": self.progress.wall_seconds}
+        self._losses: list[torch.Tensor] = []
+        self._updates_owed = 0.0  # replay_ratio's fraction of a gradient step, carried over
+        self.stopped = False
+
+    def _open_run_folder(self, resume: bool, init_brain: str | Path | None) -> None:
+        """Resume from the folder's brain, or check that the folder holds no run (and start
+        from ``init_brain``'s network if given); then write the resolved recipe there."""
         if resume:
             self._restore(self.brain_path)
         else:
@@ -238,35 +313,7 @@ class Learner:
             if init_brain is not None:
                 self.load_network(init_brain)
         self.run_dir.mkdir(parents=True, exist_ok=True)
-        atomic_write_text(self.run_dir / "config.toml", to_toml(recipe.to_dict()))
-
-        self.logger = (
-            None if recipe.logger.backend == "none"
-            else get_logger(recipe.logger.backend, logger_name=str(self.run_dir / "logs"),
-                            experiment_name=recipe.name)
-        )
-        self.collector = make_collector(recipe, spec, policy, self.env)
-        # libsumo runs one simulation per process, which the training cars may hold: such a
-        # backend evaluates in a process of its own (started at the first evaluation)
-        self._evaluation_process = (
-            EvaluationProcess(spec.for_evaluation(), recipe.logger.eval_ticks, recipe.seed)
-            if spec.declared.one_per_process else None
-        )
-        self._greedy_driver = (GreedyDriver(spec.for_evaluation())
-                               if self._evaluation_process is None else None)
-        self._batches = iter(self.collector)
-        self._cars = recipe.collector.envs * recipe.collector.workers
-        self._obstacle_index = spec.declared.obstacle_index
-        self._last = dict.fromkeys(("log", "eval", "save"), self.progress.tick)
-        self._since_row = {"tick": self.progress.tick, "wall": self.progress.wall_seconds}
-        self._losses: list[torch.Tensor] = []
-        self._updates_owed = 0.0  # replay_ratio's fraction of a gradient step, carried over
-        self.stopped = False
-
-    def _make_n_step_returns(self) -> MultiStepTransform | None:
-        """Turns each car's ticks into n-step transitions (None for one-step targets)."""
-        loss = self.recipe.loss
-        return MultiStepTransform(loss.n_steps, loss.gamma) if loss.n_steps > 1 else None
+        atomic_write_text(self.run_dir / "config.toml", to_toml(self.recipe.to_dict()))
 
     @property
     def done(self) -> bool:
@@ -449,15 +496,10 @@ class Learner:
                     self._evaluation_process.close()
 
 
-def train(
-    recipe: Recipe,
-    run_dir: str | Path,
-    resume: bool = False,
-    on_eval: Callable[[int, EvalResult], bool] | None = None,
-    origin: dict[str, Any] | None = None,
-    init_brain: str | Path | None = None,
-) -> Path:
-    """Train ``recipe`` into ``run_dir`` (see :class:`Learner`); returns the brain's path.
+def train(recipe: Recipe, run_dir: str | Path, **options: Any) -> Path:
+    """Train ``recipe`` into ``run_dir``: a :class:`Learner` made with ``options`` (its keyword
+    arguments: ``resume``, ``on_eval``, ``origin``, ``init_brain``), stepped until it is done;
+    returns the brain's path.
 
     The run holds the folder's lock throughout (:class:`.run_folder.RunFolder`). Ctrl-C or
     SIGTERM stops it after the current step, saving the brain and the logs; further signals do
@@ -465,7 +507,7 @@ def train(
     """
     with RunFolder(run_dir), stop_between_steps() as stop:
         # a signal while the collector starts its workers would leave them waiting for ever
-        learner = Learner(recipe, run_dir, resume, on_eval, origin, init_brain)
+        learner = Learner(recipe, run_dir, **options)
         if stop.requested is not None:  # before the first step: nothing learnt to save
             learner.collector.shutdown()
             raise KeyboardInterrupt
