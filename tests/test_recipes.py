@@ -115,8 +115,10 @@ def test_unknown_keys_in_a_layer_are_still_rejected_with_the_valid_ones(tmp_path
     top = _write(tmp_path, "top", 'name = "top"\nbase = "task1_default"\n[optim]\nlrr = 0.1\n')
     with pytest.raises(ConfigError, match=r"unknown key 'lrr'.*Did you mean 'lr'.*Valid keys: lr"):
         load_recipe(top)
-    top = _write(tmp_path, "top", 'name = "top"\nbase = "task1_default"\nbsae = 1\n')
-    with pytest.raises(ConfigError, match=r"unknown key 'bsae'.*Valid keys: name"):
+    top = _write(tmp_path, "top", 'name = "top"\nbase = "middle.toml"\n')
+    _write(tmp_path, "middle", 'name = "middle"\nbsae = "task1_default"\n')
+    with pytest.raises(ConfigError, match=r"unknown key 'bsae' in middle.toml\. Did you mean "
+                                          r"'base'\? Valid keys: base, name"):
         load_recipe(top)
 
 

@@ -1,8 +1,9 @@
 """Training recipes: one TOML file per experiment, grouped by component.
 
 A recipe has top-level keys (``name``, ``preset``, ``seed``, ``total_ticks``, ``device``,
-``threads``) and one table per component. ``device`` (``cpu``, ``cuda``, ``auto``: a GPU where one
-is visible) holds the Q-network, the replay memory and the loss; the cars always step on the CPU.
+``threads``; in a file also ``base``, see "Layers" below) and one table per component.
+``device`` (``cpu``, ``cuda``, ``auto``: a GPU where one is visible) holds the Q-network, the
+replay memory and the loss; the cars always step on the CPU.
 ``threads`` is torch's CPU threads in the training process: 1, because the network's small
 matrices gain nothing from a second thread, and on shared cores one thread waiting for another
 made a gradient step 4-20 times slower (``bench/overhead.py --threads``). Every key is checked:
@@ -42,7 +43,7 @@ large batches and few gradient steps). A preset holds no ``[env]``: the world is
 the same learner drives the sand maps, SUMO and highway-env. They are files, not the families'
 first recipes, so that tuning one task's recipe never moves its siblings; a recipe takes
 another recipe as its base only where it is that recipe with named changes (``complex_fast`` is
-``task3_fast`` with a nearer waypoint).
+``task3_fast`` with a nearer waypoint). ``seed = 0`` is written once too, in ``faithful``.
 """
 
 from __future__ import annotations
@@ -349,6 +350,10 @@ def resolve_layers(path: Path) -> tuple[dict[str, Any], dict[tuple[str, ...], st
     layers = []
     while True:
         data = read_toml(chain[-1], "recipe")
+        valid = ["base", *(f.name for f in dataclasses.fields(Recipe))]
+        for key in data:
+            if key not in valid:
+                raise ConfigError(unknown_key_message(key, valid, chain[-1].name))
         layers.append((chain[-1], data))
         if "base" not in data:
             break
