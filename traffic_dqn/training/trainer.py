@@ -27,6 +27,7 @@ from torchrl.data import (
     RandomSampler,
     TensorDictPrioritizedReplayBuffer,
     TensorDictReplayBuffer,
+    TensorSpec,
 )
 from torchrl.envs.transforms import MultiStepTransform
 from torchrl.record.loggers import get_logger
@@ -173,7 +174,7 @@ def make_env(recipe: Recipe, spec: EnvSpec) -> DrivingBatchEnv | None:
     return None
 
 
-def env_sizes(recipe: Recipe, spec: EnvSpec, env: DrivingBatchEnv | None) -> tuple[int, Any]:
+def env_sizes(recipe: Recipe, spec: EnvSpec, env: DrivingBatchEnv | None) -> tuple[int, TensorSpec]:
     """The observation's width and one car's action spec, read from ``env``, or from a
     one-car env made for it and closed (libsumo allows one simulation per process)."""
     probe = env or DrivingBatchEnv(spec, 1, recipe.seed)
