@@ -55,7 +55,6 @@ def test_every_result_file_has_the_shape_the_benchmarks_write(path):
     assert isinstance(result["notes"], str)
 
 
-# the recipes in train/ are reworded on their own branch; they join this check at the merge
 OUTSIDE = re.compile(r"\.\./shared|/work\/|shared\/seed|\bSPEC\.md\b|\bNOTES\.md\b")
 
 
@@ -65,7 +64,7 @@ def test_nothing_in_the_repository_names_a_path_outside_it():
     named = []
     for name in files:
         path = ROOT / name
-        if name.startswith("train/") or not path.is_file() or path.suffix in (".png", ".npy"):
+        if not path.is_file() or path.suffix in (".png", ".npy"):
             continue
         try:
             text = path.read_text()
