@@ -13,9 +13,9 @@ from tests.helpers import refused
 from traffic_dqn.config import MAX_TOML_BYTES, MAX_TOML_DEPTH, ConfigError, Range
 from traffic_dqn.driving import DrivingConfig
 from traffic_dqn.sand_env.env import SandConfig
+from traffic_dqn.studies import sweep as sweep_module
 from traffic_dqn.studies.sweep import STUDY_DIR, load_study, plan
 from traffic_dqn.training import recipe as recipe_module
-from traffic_dqn.training import sweep as sweep_module
 from traffic_dqn.training.footprint import check_runnable, machine_memory, memory_estimate
 from traffic_dqn.training.recipe import RECIPE_DIR, load_recipe
 
