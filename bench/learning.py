@@ -29,7 +29,8 @@ from results import add_results_argument, write_results
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.statistics import format_table, table_rows
-from traffic_dqn.studies.sweep import load_study, run_line, sweep
+from traffic_dqn.studies.study import load_study
+from traffic_dqn.studies.sweep import run_line, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -29,7 +29,7 @@ from pathlib import Path
 
 from results import add_results_argument, write_results
 
-from traffic_dqn.studies.sweep import PassStreak
+from traffic_dqn.studies.study import PassStreak
 
 EVAL_EVERY = 500
 EVAL_TICKS = 5000

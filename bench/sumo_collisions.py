@@ -222,7 +222,8 @@ def study_levers(name: str, overrides: list[str], jobs: int, out: Path | None,
     """Run the study, print its table, then every arm's contacts by kind (its seeds pooled);
     return a row per arm."""
     from traffic_dqn.studies.statistics import format_table
-    from traffic_dqn.studies.sweep import load_study, run_line, sweep
+    from traffic_dqn.studies.study import load_study
+    from traffic_dqn.studies.sweep import run_line, sweep
 
     study = load_study(name, overrides)
     if study.score is None:

@@ -39,7 +39,8 @@ from results import add_results_argument, markdown_rows, write_results
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.statistics import arm_summaries, bootstrap_mean, format_table
-from traffic_dqn.studies.sweep import load_study, run_line, sweep
+from traffic_dqn.studies.study import load_study
+from traffic_dqn.studies.sweep import run_line, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 BUDGET_MINUTES = 30
@@ -132,7 +133,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def print_table(args: argparse.Namespace) -> int:
     """The table, goals and figures of the runs finished in ``--out``, and which are missing."""
-    from traffic_dqn.studies.sweep import finished_row, plan, write_figures
+    from traffic_dqn.studies.study import plan
+    from traffic_dqn.studies.sweep import finished_row, write_figures
 
     try:
         study = load_study(args.study, args.set)

@@ -31,7 +31,7 @@ from results import add_results_argument, write_results
 def run_one(job: tuple[str, int, float, int, list[str], str | None]) -> dict:
     import torch
 
-    from traffic_dqn.studies.sweep import PassStreak
+    from traffic_dqn.studies.study import PassStreak
     from traffic_dqn.training.recipe import load_recipe
     from traffic_dqn.training.trainer import Learner
 

@@ -239,7 +239,8 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     from traffic_dqn.studies.statistics import format_table
-    from traffic_dqn.studies.sweep import load_study, run_line, sweep
+    from traffic_dqn.studies.study import load_study
+    from traffic_dqn.studies.sweep import run_line, sweep
 
     study = load_study(args.study, list(args.set or []))
     out = args.runs_dir / study.name

@@ -13,8 +13,8 @@ from tests.helpers import refused
 from traffic_dqn.config import MAX_TOML_BYTES, MAX_TOML_DEPTH, ConfigError, Range
 from traffic_dqn.driving import DrivingConfig
 from traffic_dqn.sand_env.env import SandConfig
-from traffic_dqn.studies import sweep as sweep_module
-from traffic_dqn.studies.sweep import STUDY_DIR, load_study, plan
+from traffic_dqn.studies import study as study_module
+from traffic_dqn.studies.study import STUDY_DIR, load_study, plan
 from traffic_dqn.training import recipe as recipe_module
 from traffic_dqn.training.footprint import check_runnable, machine_memory, memory_estimate
 from traffic_dqn.training.recipe import RECIPE_DIR, load_recipe
@@ -125,7 +125,7 @@ def test_a_grid_of_a_million_runs_is_refused_with_its_count(tmp_path, capsys):
                      f'[grid]\n"optim.lr" = [{", ".join(["0.001"] * 1000)}]\n'
                      f'"seed" = [{values}]\n')
     _, err = refused(["sweep", str(study), "--runs-dir", str(tmp_path / "runs")], capsys, tmp_path)
-    assert "has 1,000,000 runs" in err and f"{sweep_module.MAX_STUDY_RUNS:,}" in err
+    assert "has 1,000,000 runs" in err and f"{study_module.MAX_STUDY_RUNS:,}" in err
 
 
 def test_a_nan_score_mark_is_refused(tmp_path, capsys):

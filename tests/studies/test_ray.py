@@ -19,7 +19,8 @@ import torch
 pytest.importorskip("ray")  # the extra 'ray'; setup.sh installs it, so CI runs these
 
 from tests.helpers import ROOT, is_alive
-from traffic_dqn.studies.sweep import load_study, sweep  # noqa: E402
+from traffic_dqn.studies.study import load_study  # noqa: E402
+from traffic_dqn.studies.sweep import sweep  # noqa: E402
 
 pytestmark = pytest.mark.slow
 RAY = Path(sys.executable).parent / "ray"

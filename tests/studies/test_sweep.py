@@ -14,7 +14,8 @@ import pytest
 
 from tests.helpers import ROOT, summary_rows, sweep_workers, write_study
 from traffic_dqn.config import ConfigError
-from traffic_dqn.studies.sweep import load_study, plan, sweep
+from traffic_dqn.studies.study import load_study, plan
+from traffic_dqn.studies.sweep import sweep
 
 TINY = ["total_ticks=300", "logger.eval_every=100", "logger.eval_ticks=200",
         "logger.progress=false", "logger.save_every=1000000000", "buffer.learning_starts=50"]

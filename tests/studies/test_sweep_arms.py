@@ -15,7 +15,8 @@ from traffic_dqn.studies.statistics import (
     first_tick_reaching,
     last_share_change,
 )
-from traffic_dqn.studies.sweep import Schedule, load_study, plan, sweep
+from traffic_dqn.studies.study import load_study, plan
+from traffic_dqn.studies.sweep import Schedule, sweep
 from traffic_dqn.training.brain import load_brain
 
 TINY = ["total_ticks=300", "logger.eval_every=1000000", "logger.progress=false",

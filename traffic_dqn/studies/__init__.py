@@ -4,8 +4,9 @@ and what their runs add up to.
 =================  ===============================================================================
 module             what it holds
 =================  ===============================================================================
-``sweep``          study files (``train/studies/*.toml``), their plan of runs, and running them on
-                   local worker processes or Ray (``traffic-dqn sweep``)
+``study``          study files (``train/studies/*.toml``): their keys, arms and plan of runs
+``sweep``          running a study's runs on local worker processes or Ray (``traffic-dqn
+                   sweep``), their result files and the summary
 ``recipes``        the recipes that a transfer or a study's arm trains with (a brain's recipe for
                    another backend, a recipe's training on a sand world)
 ``transfer``       a brain driven zero-shot in another backend, and fine-tuned there

@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from traffic_dqn.studies.sweep import Criterion, Study
+    from traffic_dqn.studies.study import Criterion, Study
 
 BOOTSTRAP_RESAMPLES = 10_000
 PLATEAU_SHARE = 0.2  # the last fifth of a run: where a plateaued score is flat
