@@ -111,9 +111,22 @@ def _transfer_rows(result: dict) -> list[dict]:
     return [{**row, "arm": row["arm"].split(" (")[0]} for row in result["rows"]]
 
 
+def _traffic_reference_rows(result: dict) -> list[dict]:
+    """bench/traffic_reference.py's rows, each figure as its mean [95 % interval]."""
+    def interval(figure: dict, digits: int) -> str:
+        return (f"{figure['mean']:,.{digits}f} [{figure['low']:,.{digits}f}, "
+                f"{figure['high']:,.{digits}f}]")
+
+    return [{"world": f"{row['backend']}:{row['scenario']}", "driver": row["driver"],
+             "goals_per_1000": interval(row["goals_per_1000"], 2),
+             "collisions_per_1000": interval(row["collisions_per_1000"], 2),
+             "mean_speed_mps": interval(row["mean_speed_mps"], 2),
+             "metres_per_1000": interval(row["metres_per_1000"], 0)} for row in result["rows"]]
+
+
 DERIVED: dict[str, Callable[[dict], list[dict]]] = {
     "evaluation": _evaluation_rows, "sumo_evaluation": _sumo_evaluation_rows,
-    "transfer": _transfer_rows,
+    "transfer": _transfer_rows, "traffic_reference": _traffic_reference_rows,
 }
 
 TABLES: dict[str, Table] = {
@@ -225,6 +238,15 @@ TABLES: dict[str, Table] = {
         ("goals / 1,000 ticks", "goals_per_1k", ratio)),
         "python bench/sumo_collisions.py --study sumo_collisions --jobs 2",
         numeric=("seeds", "collisions / 1,000 ticks", "goals / 1,000 ticks")),
+    "traffic_reference": Table("traffic_reference", (
+        ("world", "world", text), ("driver", "driver", text),
+        ("goals / 1,000 ticks", "goals_per_1000", text),
+        ("collisions / 1,000 ticks", "collisions_per_1000", text),
+        ("mean speed, m/s", "mean_speed_mps", text),
+        ("metres / 1,000 ticks", "metres_per_1000", text)),
+        "python bench/traffic_reference.py", rows_key="traffic_reference",
+        numeric=("goals / 1,000 ticks", "collisions / 1,000 ticks", "mean speed, m/s",
+                 "metres / 1,000 ticks")),
     "transfer": Table("transfer_study", (
         ("scenario", "group", text), ("arm", "arm", text),
         ("greedy score", "greedy score", text),

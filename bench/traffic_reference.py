@@ -29,20 +29,15 @@ the vehicle is in the network) and the distance driven. Each figure is a mean ov
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from dataclasses import asdict, dataclass
-from pathlib import Path
 
 import numpy as np
-
-from traffic_dqn.io import atomic_write_text
 
 SUMO_SCENARIOS = ("grid", "roundabout", "intersection")
 HIGHWAY_SCENARIOS = ("highway", "roundabout", "intersection")
 REFERENCE = "reference"  # SUMO's driver's vehicle id
-DEFAULT_OUT = Path(__file__).resolve().parents[1] / "docs" / "results" / "traffic_reference.json"
 
 
 @dataclass
@@ -229,7 +224,14 @@ def print_row(row: dict) -> None:
           f"{figure('metres_per_1000', 0)} | {ticks:,} | {lost} |", flush=True)
 
 
+NOTES = ("Means over seeds with 95 % bootstrap intervals; every contact counted once, those the "
+         "traffic causes included. highway-env's roads do not lead back from A: its goals are "
+         "one-way trips to A, and metres per 1,000 ticks stand in for goals on the highway.")
+
+
 def main(argv: list[str] | None = None) -> int:
+    from results import add_results_argument, write_results
+
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sumo", nargs="*", default=list(SUMO_SCENARIOS),
                         choices=SUMO_SCENARIOS, help="SUMO scenarios (none: skip SUMO)")
@@ -242,7 +244,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--highway-ticks", type=int, default=None,
                         help="ticks an episode in highway-env (default: the scenario's max_ticks)")
     parser.add_argument("--vehicles", type=int, default=60, help="SUMO background vehicles")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    add_results_argument(parser, "traffic_reference")
     args = parser.parse_args(argv)
     if args.episodes < 1 or args.ticks < 1 or (args.highway_ticks or 1) < 1:
         parser.error("--episodes, --ticks and --highway-ticks must be >= 1")
@@ -263,13 +265,7 @@ def main(argv: list[str] | None = None) -> int:
                                 episodes=args.episodes, ticks=args.highway_ticks,
                                 driver="highway-env's IDMVehicle (IDM, MOBIL), one way to A"))
         print_row(rows[-1])
-    command = "python bench/traffic_reference.py " + " ".join(sys.argv[1:] if argv is None
-                                                              else argv)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(args.out, json.dumps({"bench": "traffic_reference",
-                                            "command": command.strip(), "rows": rows},
-                                           indent=2) + "\n")
-    print(f"result: {args.out}")
+    write_results(args.results, "traffic_reference", rows, argv=argv, notes=NOTES)
     return 0
 
 

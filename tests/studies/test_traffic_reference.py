@@ -21,18 +21,18 @@ def _bench():
     return module
 
 
-def test_the_sumo_reference_counts_are_reproducible_for_a_seed(tmp_path):
+def test_the_sumo_reference_counts_are_reproducible_for_a_seed(tmp_path, monkeypatch):
+    monkeypatch.syspath_prepend(str(ROOT / "bench"))  # its result writer, bench/results.py
     bench = _bench()
     args = ["--sumo", "grid", "--highway", "--seeds", "4", "--episodes", "1", "--ticks", "400",
             "--vehicles", "40"]
     results = []
     for name in ("first.json", "again.json"):
-        assert bench.main([*args, "--out", str(tmp_path / name)]) == 0
+        assert bench.main([*args, "--results", str(tmp_path / name)]) == 0
         results.append(json.loads((tmp_path / name).read_text()))
     first, again = results
     assert first["bench"] == "traffic_reference"
-    assert first["command"] == "python bench/traffic_reference.py " + " ".join(
-        [*args, "--out", str(tmp_path / "first.json")])
+    assert first["command"] == "python bench/traffic_reference.py " + " ".join(args)
     (row,) = first["rows"]
     assert (row["backend"], row["scenario"], row["vehicles"]) == ("sumo", "grid", 40)
     (seed,) = row["per_seed"]
