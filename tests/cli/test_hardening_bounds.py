@@ -48,6 +48,25 @@ def test_a_value_over_its_bound_is_one_line_before_any_folder(tmp_path, capsys, 
     assert expected in err
 
 
+@pytest.mark.parametrize(("recipe", "override", "expected"), [
+    ("sumo_grid_default", f"env.vehicles={10**9}", "vehicles = 1000000000 is over 10,000"),
+    ("sumo_grid_default", "env.step_length=1e308", "step_length = 1e+308 is over 10.0"),
+    ("sumo_grid_default", "env.warmup_s=inf", "warmup_s = inf is over 86,400.0"),
+    ("sumo_grid_default", "env.view=[100000, 600]", "view must be at most 8,192 x 8,192"),
+    ("highway_default", "env.simulation_steps=1000000", "simulation_steps must be from 1 to 1,000"),
+    ("highway_default", "env.metres_per_cell=1e308", "metres_per_cell must be > 0 and at most"),
+])
+def test_a_world_value_over_its_bound_is_one_line_before_any_folder(tmp_path, capsys,
+                                                                    monkeypatch, recipe,
+                                                                    override, expected):
+    """The worlds' own keys (SUMO's, highway-env's) have upper bounds too, checked before any
+    simulation starts or folder is made."""
+    monkeypatch.chdir(tmp_path)
+    _, err = refused(["train", recipe, *QUIET, "--set", override, "--runs-dir", "runs"], capsys,
+                     tmp_path)
+    assert expected in err
+
+
 def test_two_hundred_thousand_hidden_layers_are_refused_at_once(tmp_path, capsys):
     recipe = tmp_path / "deep.toml"
     recipe.write_text('name = "deep"\ntotal_ticks = 20\n[env]\nbackend = "sand"\nmap = "task1"\n'

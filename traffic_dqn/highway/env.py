@@ -184,12 +184,15 @@ class HighwayConfig:
     highway_config: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        if self.metres_per_cell <= 0:
-            raise ConfigError(f"metres_per_cell must be > 0, got {self.metres_per_cell}")
-        if self.policy_frequency is not None and self.policy_frequency < 1:
-            raise ConfigError(f"policy_frequency must be >= 1 tick/s, got {self.policy_frequency}")
-        if self.simulation_steps < 1:
-            raise ConfigError(f"simulation_steps must be >= 1, got {self.simulation_steps}")
+        if not 0 < self.metres_per_cell <= 100:
+            raise ConfigError(f"metres_per_cell must be > 0 and at most 100, got "
+                              f"{self.metres_per_cell}")
+        if self.policy_frequency is not None and not 1 <= self.policy_frequency <= 1000:
+            raise ConfigError(f"policy_frequency must be from 1 to 1,000 ticks/s, got "
+                              f"{self.policy_frequency}")
+        if not 1 <= self.simulation_steps <= 1000:
+            raise ConfigError(f"simulation_steps must be from 1 to 1,000, got "
+                              f"{self.simulation_steps}")
         if not isinstance(self.highway_config, Mapping):
             raise ConfigError(
                 "highway_config must be a table of highway-env settings, "

@@ -13,6 +13,7 @@ a malformed file can crash SUMO outright, and that must not take the training pr
 from __future__ import annotations
 
 import functools
+import math
 import signal
 import subprocess
 from dataclasses import dataclass
@@ -26,6 +27,12 @@ from traffic_dqn.errors import TrafficDqnError
 
 class SumoError(TrafficDqnError, RuntimeError):
     """SUMO or its network failed; the message names the scenario and, mid-episode, the tick."""
+
+
+#: the most each SumoConfig number may be: what one simulation in one process can honour
+CAPS = {"vehicles": 10_000, "step_length": 10.0, "cell_size": 100.0, "warmup_s": 86_400.0,
+        "reset_jitter_s": 86_400.0, "margin_m": 10_000.0, "route_lookahead": 100_000.0}
+MAX_VIEW = 8192  # cells a side of a rendered frame
 
 
 @dataclass(frozen=True)
@@ -102,8 +109,16 @@ class SumoConfig:
         for name in ("vehicles", "warmup_s", "reset_jitter_s", "margin_m"):
             if getattr(self, name) < 0:
                 raise ConfigError(f"{name} must be >= 0, got {getattr(self, name)}")
+        for name, cap in CAPS.items():
+            value = getattr(self, name)
+            if not math.isfinite(value) or value > cap:
+                raise ConfigError(f"{name} = {value} is over {cap:,}, the most a SUMO scenario "
+                                  f"takes here: give a smaller value")
         if min(self.view) < 64:
             raise ConfigError(f"view must be at least 64 x 64 cells, got {self.view}")
+        if max(self.view) > MAX_VIEW:
+            raise ConfigError(f"view must be at most {MAX_VIEW:,} x {MAX_VIEW:,} cells, got "
+                              f"{self.view}")
 
 
 @dataclass(frozen=True)
