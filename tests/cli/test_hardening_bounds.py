@@ -44,7 +44,7 @@ def test_a_value_over_its_bound_is_one_line_before_any_folder(tmp_path, capsys, 
                                                               override, expected):
     monkeypatch.chdir(tmp_path)
     _, err = refused(["train", "task1_faithful", *QUIET, "--set", override, "--runs-dir", "runs"],
-                  capsys, tmp_path)
+                     capsys, tmp_path)
     assert expected in err
 
 

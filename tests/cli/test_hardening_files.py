@@ -142,7 +142,7 @@ def test_sweep_resume_with_a_hand_edited_result_json_is_one_line(finished_study,
         content = {**row, "seed": 0.5}
     result.write_text(json.dumps(content))
     _, err = refused(["sweep", str(study), "--resume", "--runs-dir", str(tmp_path / "runs")],
-                  capsys, tmp_path)
+                     capsys, tmp_path)
     assert f"{result}" in err and expected in err
 
 

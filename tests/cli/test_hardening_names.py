@@ -28,7 +28,7 @@ def workspace(tmp_path, monkeypatch):
 @pytest.mark.parametrize("name", BAD_NAMES)
 def test_train_name_that_is_not_one_folder_is_refused(workspace, capsys, name):
     _, err = refused(["train", "task1_faithful", *QUIET, "--runs-dir", "runs", "--name", name],
-                  capsys, workspace)
+                     capsys, workspace)
     assert "argument --name" in err and "a plain file name" in err
 
 
