@@ -5,10 +5,12 @@ workers end when their driver is killed, every run is checked before any worker 
 from __future__ import annotations
 
 import csv
+import http.server
 import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -61,6 +63,27 @@ def test_a_ray_address_that_cannot_be_reached_is_one_line(tmp_path, capsys, addr
     _, err = refused(["sweep", str(study), "--ray", address, "--runs-dir",
                       str(tmp_path / "runs")], capsys, tmp_path)
     assert expected in err
+
+
+class QuietHandler(http.server.BaseHTTPRequestHandler):
+    def log_message(self, format, *args) -> None:  # noqa: A002 - the base class's name
+        """No log lines: the test reads stderr."""
+
+
+def test_a_ray_address_where_something_else_answers_is_one_line_at_once(tmp_path, capsys):
+    """A server that is not a Ray head (here an HTTP/1 one on loopback) would keep ray.init
+    retrying for minutes: it is refused at once, naming the address."""
+    pytest.importorskip("ray")
+    server = http.server.HTTPServer(("127.0.0.1", 0), QuietHandler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    address = f"127.0.0.1:{server.server_address[1]}"
+    try:
+        _, err = refused(["sweep", str(write_tiny(tmp_path / "s.toml")), "--ray", address,
+                          "--runs-dir", str(tmp_path / "runs")], capsys, tmp_path)
+    finally:
+        server.shutdown()
+        server.server_close()
+    assert f"--ray {address}: something answers at {address}, but not a Ray head" in err
 
 
 @pytest.mark.slow

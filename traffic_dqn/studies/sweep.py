@@ -396,8 +396,9 @@ def run_ray(tasks: list[RunTask], address: str | None, jobs: int,
 
 def check_ray_address(address: str, timeout: float = 5.0) -> None:
     """A ConfigError unless ``address`` reads as a Ray address, ``HOST:PORT`` (``ray://`` for
-    Ray Client) or ``auto``, and something answers there within ``timeout`` seconds (a TCP
-    connection: whether it is a Ray head shows when Ray connects)."""
+    Ray Client) or ``auto``, and a Ray head answers there within ``timeout`` seconds: a TCP
+    connection, then the first frame of gRPC's HTTP/2 (a head's GCS and Ray Client both speak
+    it; anything else there would keep Ray retrying for minutes)."""
     if address == "auto":
         return
     host, colon, port = address.removeprefix("ray://").rpartition(":")
@@ -411,13 +412,40 @@ def check_ray_address(address: str, timeout: float = 5.0) -> None:
                           f"the cluster's head (e.g. 10.0.0.5:6379), or --ray alone for a local "
                           f"Ray")
     try:
-        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout).close()
+        connection = socket.create_connection((host.strip("[]"), int(port)), timeout=timeout)
     except OSError as err:
         why = f"no answer in {timeout:g} s" if isinstance(err, TimeoutError) else (
             err.strerror or str(err))
         raise ConfigError(f"--ray {address}: nothing answers at {host}:{port} ({why}): check "
                           f"the address and that the cluster's head runs (ray start --head), or "
                           f"give --ray alone for a local Ray") from None
+    with connection:
+        if not _speaks_grpc(connection, timeout):
+            raise ConfigError(f"--ray {address}: something answers at {host}:{port}, but not a "
+                              f"Ray head (no gRPC there): check the port (a head listens on 6379 "
+                              f"unless started with --port; Ray Client is ray://HOST:10001)")
+
+
+#: an HTTP/2 client's first bytes, the preface and an empty SETTINGS frame, to which a gRPC
+#: server (a Ray head) answers with a SETTINGS frame of its own
+HTTP2_HELLO = b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n" + bytes([0, 0, 0, 4, 0, 0, 0, 0, 0])
+SETTINGS_FRAME = 4
+
+
+def _speaks_grpc(connection: socket.socket, timeout: float) -> bool:
+    """The peer answers HTTP/2's hello with a SETTINGS frame within ``timeout`` seconds."""
+    connection.settimeout(timeout)
+    try:
+        connection.sendall(HTTP2_HELLO)
+        header = b""
+        while len(header) < 9:  # a frame's header: length (3), type (1), flags, stream id
+            chunk = connection.recv(9 - len(header))
+            if not chunk:
+                return False
+            header += chunk
+    except OSError:
+        return False
+    return header[3] == SETTINGS_FRAME
 
 
 # --- the driver ------------------------------------------------------------------------------
