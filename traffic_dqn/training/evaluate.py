@@ -91,7 +91,9 @@ class EvalResult(DrivingCounts):
     ticks_at_border: int = 0
     collisions: int = 0  # distinct contacts (one lasting several ticks counts once), as info's
     total_reward: float = 0.0
-    cells_driven: float = 0.0  # the length of the car's path, tick to tick, in cells
+    # the length of the car's path, tick to tick, in cells; the compiled drive sums it from its
+    # positions, so it may differ in its last bit: not part of what makes two results equal
+    cells_driven: float = field(default=0.0, compare=False)
     seconds_per_tick: float = 0.0  # the backend's clock
     metres_per_cell: float | None = None  # None: the world has no metres (the sand map)
     frames: list[np.ndarray] = field(default_factory=list, repr=False)
