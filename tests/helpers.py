@@ -3,6 +3,7 @@ reST tables of docstrings and a few checks. Import as ``from tests.helpers impor
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import os
@@ -10,6 +11,7 @@ import re
 import subprocess
 import sys
 from collections import deque
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -95,6 +97,25 @@ def refused(argv: list[str], capsys, root: Path) -> tuple[str, str]:
     assert err.count("\n") == 1 and "Traceback" not in err, err
     assert file_tree(root) == before, argv
     return out, err
+
+
+# --- file systems ---------------------------------------------------------------------------
+
+@contextlib.contextmanager
+def tmpfs(mount: Path, options: str) -> Iterator[Path]:
+    """A real tmpfs mounted at ``mount`` with ``options`` (needs root, as here; the test is
+    skipped where mounting is not allowed), unmounted afterwards."""
+    import pytest
+
+    mount.mkdir()
+    made = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(mount)],
+                          capture_output=True, text=True)
+    if made.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here: {made.stderr.strip()}")
+    try:
+        yield mount
+    finally:
+        subprocess.run(["umount", "-l", str(mount)], check=True)
 
 
 # --- processes a test starts ----------------------------------------------------------------

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.helpers import ROOT, refused
+from tests.helpers import ROOT, refused, tmpfs
 from traffic_dqn.cli import main
 
 QUIET = ["--set", "logger.progress=false"]
@@ -151,14 +151,8 @@ def test_sweep_resume_with_a_hand_edited_result_json_is_one_line(finished_study,
 @pytest.fixture
 def read_only_folder(tmp_path):
     """A real read-only tmpfs (needs root, as here; skipped where mounting is not allowed)."""
-    mount = tmp_path / "ro"
-    mount.mkdir()
-    made = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m,ro", "tmpfs", str(mount)],
-                          capture_output=True, text=True)
-    if made.returncode != 0:
-        pytest.skip(f"cannot mount a tmpfs here: {made.stderr.strip()}")
-    yield mount
-    subprocess.run(["umount", "-l", str(mount)], check=True)
+    with tmpfs(tmp_path / "ro", "size=1m,ro") as mount:
+        yield mount
 
 
 def test_app_screenshot_onto_a_read_only_folder_is_one_line(read_only_folder, tmp_path, capsys):

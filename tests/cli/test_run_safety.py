@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.helpers import ROOT, one_error_line
+from tests.helpers import ROOT, one_error_line, tmpfs
 from traffic_dqn.cli import main
 from traffic_dqn.training.brain import load_brain
 from traffic_dqn.training.metrics import read_csv
@@ -252,14 +252,8 @@ def test_runs_dir_or_name_that_cannot_be_a_folder(tmp_path, capsys):
 @pytest.fixture
 def small_disk(tmp_path):
     """A real 1 MiB tmpfs (needs root, as here; skipped where mounting is not allowed)."""
-    mount = tmp_path / "disk"
-    mount.mkdir()
-    made = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", str(mount)],
-                          capture_output=True, text=True)
-    if made.returncode != 0:
-        pytest.skip(f"cannot mount a tmpfs here: {made.stderr.strip()}")
-    yield mount
-    subprocess.run(["umount", "-l", str(mount)], check=True)
+    with tmpfs(tmp_path / "disk", "size=1m") as mount:
+        yield mount
 
 
 def fill(disk: Path) -> None:
