@@ -136,22 +136,28 @@ def sumo_episode(env, seed: int, ticks: int) -> Drive:
     return drive
 
 
-def sumo_reference(scenario: str, seeds: list[int], episodes: int, ticks: int,
-                   vehicles: int) -> list[Drive]:
-    """One :class:`Drive` per seed, its ``episodes`` episodes summed."""
-    from traffic_dqn.sumo_env.env import SumoEnv
-
-    env = SumoEnv(scenario, vehicles=vehicles, heading_to="goal")
+def drives_per_seed(env, episode, seeds: list[int], episodes: int, ticks) -> list[Drive]:
+    """One :class:`Drive` per seed: ``episode(env, seed + k, ticks)`` summed over ``episodes``
+    episodes; ``env`` is closed afterwards."""
     try:
         found = []
         for seed in seeds:
             total = Drive()
             for k in range(episodes):
-                total.add(sumo_episode(env, seed + k, ticks))
+                total.add(episode(env, seed + k, ticks))
             found.append(total)
         return found
     finally:
         env.close()
+
+
+def sumo_reference(scenario: str, seeds: list[int], episodes: int, ticks: int,
+                   vehicles: int) -> list[Drive]:
+    """One :class:`Drive` per seed, its ``episodes`` episodes summed."""
+    from traffic_dqn.sumo_env.env import SumoEnv
+
+    return drives_per_seed(SumoEnv(scenario, vehicles=vehicles, heading_to="goal"), sumo_episode,
+                           seeds, episodes, ticks)
 
 
 # --- highway-env's own ego -----------------------------------------------------------------------
@@ -185,17 +191,7 @@ def highway_reference(scenario: str, seeds: list[int], episodes: int,
                       ticks: int | None) -> list[Drive]:
     from traffic_dqn.highway.env import HighwayEnv
 
-    env = HighwayEnv(scenario)
-    try:
-        found = []
-        for seed in seeds:
-            total = Drive()
-            for k in range(episodes):
-                total.add(highway_episode(env, seed + k, ticks))
-            found.append(total)
-        return found
-    finally:
-        env.close()
+    return drives_per_seed(HighwayEnv(scenario), highway_episode, seeds, episodes, ticks)
 
 
 # --- the table ---------------------------------------------------------------------------------
