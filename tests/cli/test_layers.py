@@ -21,7 +21,7 @@ PACKAGE = Path(traffic_dqn.__file__).parent
 #: each room of the package and its floor: a module may import only from lower floors or its own
 FLOORS = {
     "errors": 0, "io": 1, "lazy_names": 1, "config": 1, "grid": 2, "render": 2,
-    "driving": 3, "batch_world": 3,
+    "driving": 3, "batch_world": 3, "following": 3,
     "sand_env": 4, "sumo_env": 5, "highway": 5,  # a SUMO network's sand map is a sand map
     "backends": 6, "training": 7, "studies": 8, "app": 9, "cli": 10,
 }

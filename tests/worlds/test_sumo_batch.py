@@ -76,7 +76,8 @@ def test_arrays_and_info_follow_the_batch_world_contract(make_batch):
 
 #: every rule of the world that a traffic posing turns on (SumoConfig's docstring)
 RULES = {"sumo_sees_speed": True, "free_start": True, "road_raster": "lanes",
-         "wrong_way_obstacle": True, "car_following": "sumo", "sensor_horizon_s": 1.5}
+         "wrong_way_obstacle": True, "car_following": "sumo", "yield_horizon_s": 2.0,
+         "stop_at_red": True, "sensor_horizon_s": 1.5}
 
 
 @pytest.mark.parametrize("rules", [{}, RULES], ids=["today", "rules"])

@@ -481,6 +481,57 @@ def test_a_car_behind_a_standing_vehicle_is_slowed_and_never_touches_it(make_env
     assert all(b <= a + 1e-9 for a, b in zip(speeds, speeds[1:], strict=False))  # slowed only
 
 
+def test_the_path_leader_is_the_nearest_footprint_in_the_car_s_strip():
+    """The car at the origin heading +x (half 10 x 5 cells); vehicles of half 10 x 4 cells."""
+    from traffic_dqn.following import path_leader
+
+    def leader(rows, speeds, sweep=0.0):
+        return path_leader(0.0, 0.0, 0.0, (10.0, 5.0), 2.0, 200.0, np.array(rows, float),
+                           (10.0, 4.0), np.array(speeds, float), sweep)
+
+    # straight ahead, 30 cells between centres: 10 cells from bumper to rear, at its speed
+    assert leader([(30.0, 0.0, 0.0)], [3.0]) == pytest.approx((10.0, 3.0))
+    assert leader([(30.0, 12.0, 0.0)], [3.0]) is None  # the next lane: 12 > 4 + 5 + 2
+    assert leader([(30.0, 10.0, 0.0)], [3.0]) is not None  # within the margin
+    assert leader([(-30.0, 0.0, 0.0)], [3.0]) is None  # behind
+    assert leader([(300.0, 0.0, 0.0)], [3.0]) is None  # beyond the reach
+    # coming towards the car: a standing leader; the nearer of two wins
+    assert leader([(60.0, 0.0, math.pi), (30.0, 0.0, 0.0)], [5.0, 3.0]) == pytest.approx(
+        (10.0, 3.0))
+    assert leader([(60.0, 0.0, math.pi)], [5.0]) == pytest.approx((40.0, 0.0))
+    # crossing ahead, 30 cells to the right, driving left towards the strip at 2 cells/tick:
+    # not in the path now, in it within 10 ticks; its speed along the car's heading is 0
+    crossing = [(40.0, -30.0, math.pi / 2)]
+    assert leader(crossing, [2.0]) is None
+    gap, speed = leader(crossing, [2.0], sweep=10.0)
+    assert gap == pytest.approx(40.0 - 4.0 - 10.0) and speed == pytest.approx(0.0, abs=1e-12)
+    assert leader(crossing, [0.0], sweep=10.0) is None  # a standing one does not sweep
+    assert leader([(5.0, 0.0, 0.0)], [1.0]) == (0.0, pytest.approx(1.0))  # touching: gap 0
+
+
+def test_a_red_light_stops_the_car_at_its_stop_line(make_env):
+    """The intersection's light held red: with stop_at_red the car stops before the stop line
+    and stays on its lane; without it the car drives through the junction."""
+    for stop in (False, True):
+        env = make_env("intersection", vehicles=0, warmup_s=0.0, car_following="sumo",
+                       stop_at_red=stop)
+        env.reset(seed=0)
+        lights = env.sim.sumo.trafficlight
+        light = lights.getIDList()[0]
+        lanes, speeds = [], []
+        for _ in range(200):
+            lights.setRedYellowGreenState(light, "r" * len(lights.getRedYellowGreenState(light)))
+            speeds.append(env.step(0)[4]["speed"])
+            lanes.append(env.sim.sumo.vehicle.getLaneID(env.ego))
+        to_line = env.sim.red_light_ahead(env.ego, decel=4.5)
+        env.close()
+        if stop:  # stopped short of the line, SUMO's minimum gap (2.5 m) before it
+            assert set(lanes) == {"south_in_0"} and speeds[-1] < 0.05
+            assert 2.0 < to_line < 3.0
+        else:
+            assert any(lane.startswith(":") for lane in lanes) and min(speeds) == 15.0
+
+
 def test_an_unknown_car_following_rule_lists_the_valid_ones():
     with pytest.raises(ConfigError, match=r"car_following.*'none', 'sumo', 'idm'"):
         SumoEnv("grid", car_following="krauss")

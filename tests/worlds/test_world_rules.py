@@ -68,6 +68,9 @@ def test_a_negative_horizon_and_a_horizon_beside_a_distance_are_refused():
     ("env.sensor_horizon_s=-0.5", "env.sensor_horizon_s = -0.5 is out of range"),
     ("env.road_raster=dots", "road_raster"),
     ("env.car_following=krauss", "car_following"),
+    ("env.yield_horizon_s=-1", "yield_horizon_s must be >= 0"),
+    ("env.yield_horizon_s=2", "yield_horizon_s = 2.0 needs a car_following rule"),
+    ("env.stop_at_red=true", "stop_at_red = True needs a car_following rule"),
 ])
 def test_bad_rule_values_end_before_any_folder_is_made(tmp_path, capsys, key, said):
     status = main(["train", "sumo_grid_fast", "--set", key, "--runs-dir", str(tmp_path / "runs"),
@@ -75,3 +78,27 @@ def test_bad_rule_values_end_before_any_folder_is_made(tmp_path, capsys, key, sa
     assert status == 2
     assert said in capsys.readouterr().err
     assert not (tmp_path / "runs").exists()
+
+
+# --- the docs: the guide's table of rules is the code's ------------------------------------------
+def test_the_guide_lists_every_rule_with_its_default():
+    """docs/guide.md's "Rules of the world" table names every rule of SumoConfig's docstring
+    (and DrivingConfig's sensor horizon) with the dataclass's default, and nothing else."""
+    import dataclasses
+    import re
+
+    from tests.helpers import ROOT
+    from traffic_dqn.sumo_env.scenario import SumoConfig
+
+    section = SumoConfig.__doc__.split("Rules of the world")[1]
+    rules = re.findall(r"^    ``(\w+)`` \(default", section, flags=re.M)
+    defaults = {f.name: f.default for f in dataclasses.fields(SumoConfig)}
+    defaults["sensor_horizon_s"] = None
+    guide = (ROOT / "docs" / "guide.md").read_text().split("**Rules of the world")[1]
+    rows = re.findall(r"^\| `(\w+)` \| ([^|]+) \|", guide, flags=re.M)
+    assert sorted(key for key, _ in rows) == sorted([*rules, "sensor_horizon_s"])
+    for key, shown in rows:
+        default = defaults[key]
+        expected = ("none" if default is None else f'"{default}"' if isinstance(default, str)
+                    else str(default).lower() if isinstance(default, bool) else f"{default:g}")
+        assert shown.strip() == f"`{expected}`" or (default is None and shown.strip() == "none")

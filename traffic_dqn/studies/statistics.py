@@ -41,6 +41,24 @@ def bootstrap_mean(values: list[float], confidence: float = 0.95,
     return float(data.mean()), float(low), float(high)
 
 
+#: Student's t, two-sided 95 %: the 0.975 quantile for 1 to 30 degrees of freedom
+_T_975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+          2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+          2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
+
+
+def t_interval(values: list[float]) -> tuple[float, float]:
+    """The 95 % Student-t interval of the mean of ``values`` (one per seed): with few seeds it
+    is wider than the percentile bootstrap's, which never reaches beyond the seeds' own range
+    (nan with fewer than 2 values; the normal quantile beyond 30 degrees of freedom)."""
+    data = np.asarray(values, dtype=float)
+    if data.size < 2:
+        return float("nan"), float("nan")
+    quantile = _T_975[data.size - 2] if data.size - 1 <= len(_T_975) else 1.960
+    half = quantile * data.std(ddof=1) / np.sqrt(data.size)
+    return float(data.mean() - half), float(data.mean() + half)
+
+
 def last_share_change(curve: list[list[float]], share: float = PLATEAU_SHARE) -> float | None:
     """How much the training score moved over the last ``share`` of a run's ticks: the slope of
     a least-squares line through those points times their span (None: under 3 points)."""
@@ -106,7 +124,8 @@ def arm_summaries(rows: list[dict[str, Any]], study: Study) -> list[dict[str, An
                                            if (v := last_share_change(c)) is not None],
                      "reference": scratch, "reference_final": target,
                      "reference_ticks": ref_ticks, "reached_at": None}
-            for key in ("greedy_score", "greedy_goals_per_1k", "greedy_collisions_per_1k"):
+            for key in ("greedy_score", "greedy_goals_per_1k", "greedy_collisions_per_1k",
+                        "greedy_metres_per_1k", "greedy_mean_speed"):
                 entry[key] = [r[key] for r in members if r.get(key) is not None]
             if arm.start_from and curves and target is not None:
                 window = members[0].get("score_window", 0)

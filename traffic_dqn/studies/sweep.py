@@ -38,6 +38,8 @@ greedy_score           with ``[score]``: the brain's mean reward per tick, greed
 greedy_goals_per_1k    goals reached per 1,000 of those ticks; ``greedy_collisions_per_1k``:
                        distinct contacts with other vehicles (0 where the env has none);
                        ``greedy_ticks``: ticks driven, all episodes
+greedy_metres_per_1k   distance driven per 1,000 of those ticks (metres; cells on the sand map);
+                       ``greedy_mean_speed``: that distance per simulated second (m/s)
 error                  the exception of a failed run
 =====================  =========================================================================
 """
@@ -145,7 +147,9 @@ def _scored(task: RunTask, brain: Path, recipe, fresh: bool = True) -> dict[str,
     per_1k = 1000 / max(result.ticks, 1)
     return {"greedy_score": result.mean_reward, "greedy_ticks": result.ticks,
             "greedy_goals_per_1k": result.goals_reached * per_1k,
-            "greedy_collisions_per_1k": result.collisions * per_1k}
+            "greedy_collisions_per_1k": result.collisions * per_1k,
+            "greedy_metres_per_1k": result.distance_driven * per_1k,
+            "greedy_mean_speed": result.mean_speed}
 
 
 def _drive(task: RunTask, run_dir: Path, parent: Path | None) -> dict[str, Any]:
@@ -466,6 +470,7 @@ _RESULT_FIELDS = {
     "last_eval_off_road": (_NUMBER, ""), "score_window": (_NUMBER, ""),
     "greedy_score": (_NUMBER, ""), "greedy_goals_per_1k": (_NUMBER, ""),
     "greedy_collisions_per_1k": (_NUMBER, ""), "greedy_ticks": (_NUMBER, ""),
+    "greedy_metres_per_1k": (_NUMBER, ""), "greedy_mean_speed": (_NUMBER, ""),
 }
 _FINISHED = ("passed", "not passed", "driven")
 
@@ -595,7 +600,7 @@ SUMMARY_COLUMNS = ("group", "arm", "env", "recipe", "seed", "run", "status", "pa
                    "train_seconds_to_pass", "score_mark_at", "final_score", "ticks",
                    "train_seconds", "total_seconds", "last_eval_goals", "last_eval_off_road",
                    "greedy_score", "greedy_goals_per_1k", "greedy_collisions_per_1k",
-                   "greedy_ticks", "error")
+                   "greedy_ticks", "greedy_metres_per_1k", "greedy_mean_speed", "error")
 
 
 def run_line(row: dict[str, Any]) -> str:

@@ -90,6 +90,7 @@ from traffic_dqn.driving import (
     DrivingEnv,
     split_config,
 )
+from traffic_dqn.following import LEADER_MARGIN_M, LEADER_RANGE_M, idm_speed, path_leader
 from traffic_dqn.render import TRAFFIC, Box, Frame
 from traffic_dqn.sumo_env.geometry import footprints, runs_against, sense, touches
 from traffic_dqn.sumo_env.gui import check_gui
@@ -104,12 +105,6 @@ from traffic_dqn.sumo_env.scenario import (
 )
 from traffic_dqn.sumo_env.simulation import EGO, Simulation
 
-#: how far ahead of the car (metres, front bumper to the leader's rear) ``car_following``
-#: looks for a leader
-LEADER_RANGE_M = 100.0
-#: the Intelligent Driver Model of ``car_following = "idm"``: maximum acceleration and
-#: comfortable deceleration (m/s^2), jam distance (m), time headway (s), exponent
-IDM = {"accel": 1.5, "decel": 2.0, "jam_gap_m": 2.0, "headway_s": 1.5, "delta": 4.0}
 #: the slowest the car drives behind a leader, cells/tick: its velocity keeps its direction
 #: (the heading input is measured from it)
 CREEP_SPEED = 1e-3
@@ -181,6 +176,7 @@ class SumoEnv(DrivingEnv):
         # cells, heading in radians); every car of the simulation (a batch's egos) as such
         # rows, and which row is this car
         self._vehicles, self._seen = np.empty((0, 3)), np.empty(0, dtype=np.int64)
+        self._vehicle_speeds, self._car_speeds = np.empty(0), np.empty(0)  # m/s, cells/tick
         self._vehicle_half = (0.0, 0.0)
         self._cars, self._row = np.empty((0, 3)), 0
         self._sensors: CarSensors | None = None  # made at the first step (a batch has its own)
@@ -233,6 +229,9 @@ class SumoEnv(DrivingEnv):
                  + math.hypot(*self._car_half))
         # SUMO measures between front bumpers, the reach between centres: add both lengths
         context_m = (reach + CAR_LENGTH) * cfg.cell_size + self.sim.background_size_m[0]
+        if cfg.car_following != "none":  # the leader may lie beyond the sensors
+            context_m = max(context_m, LEADER_RANGE_M + (CAR_LENGTH * cfg.cell_size
+                                                         + self.sim.background_size_m[0]))
         self.sim.begin_episode(self._traffic_seed, jitter, int(rng.integers(2**31 - 1)), context_m)
 
     def _car_start(self, options: dict[str, Any]) -> tuple[float, float, float]:
@@ -241,6 +240,7 @@ class SumoEnv(DrivingEnv):
         length, width = self.sim.background_size_m
         self._vehicle_half = (length / 2 / cfg.cell_size, width / 2 / cfg.cell_size)
         self._seen, self._cars, self._row = np.empty(0, dtype=np.int64), np.empty((0, 3)), 0
+        self._vehicle_speeds, self._car_speeds = np.empty(0), np.empty(0)
         self._touching, self._collisions, self._speed = False, 0, 0.0
         self._touch_pose = None
         self.guide.reset()
@@ -311,14 +311,17 @@ class SumoEnv(DrivingEnv):
         return self.ego, x_m, y_m, (90.0 - car.heading) % 360.0
 
     def _sensed(self, signals: list[float], points: list[list[float]], touching: bool,
-                vehicles: np.ndarray, seen: np.ndarray, cars: np.ndarray, row: int) -> None:
+                vehicles: np.ndarray, vehicle_speeds: np.ndarray, seen: np.ndarray,
+                cars: np.ndarray, car_speeds: np.ndarray, row: int) -> None:
         """After SUMO's step, what :class:`CarSensors` found: the sensors' ``signals`` at
         ``points``, whether the car is ``touching`` another vehicle, the background vehicles
-        near it (rows ``seen`` of ``vehicles``) and every car of the simulation (``cars``, this
-        one in ``row``); then contact and speed."""
+        near it (rows ``seen`` of ``vehicles``, their ``vehicle_speeds`` in m/s) and every car
+        of the simulation (``cars``, this one in ``row``, their ``car_speeds`` in cells/tick);
+        then contact and speed."""
         car, cfg = self.car, self.config
         self._signals, self._sensor_points = tuple(signals), [tuple(p) for p in points]
         self._vehicles, self._seen, self._cars, self._row = vehicles, seen, cars, row
+        self._vehicle_speeds, self._car_speeds = vehicle_speeds, car_speeds
         self._touch_pose = (car.x, car.y, car.heading)  # _obstacle_at asks for it again
         if touching and not self._touching:
             self._collisions += 1
@@ -364,27 +367,58 @@ class SumoEnv(DrivingEnv):
         following = self._following_speed(rule)
         return speed if following is None else max(min(speed, following), CREEP_SPEED)
 
+    def leader(self) -> tuple[float, float] | None:
+        """The vehicle ahead in the car's path, as the sensors last saw the traffic: ``(gap in
+        metres from the car's front bumper, its speed along the car's heading in m/s)``, or None
+        within :data:`LEADER_RANGE_M` (:func:`~traffic_dqn.following.path_leader`; a
+        batch's other egos count as vehicles); with ``stop_at_red``, a red light's stop line
+        on the car's lane counts as a standing vehicle."""
+        car, cfg = self.car, self.config
+        heading, to_cells = math.radians(car.heading), cfg.step_length / cfg.cell_size
+        margin, reach = LEADER_MARGIN_M / cfg.cell_size, LEADER_RANGE_M / cfg.cell_size
+        sweep = cfg.yield_horizon_s / cfg.step_length
+        found = [path_leader(car.x, car.y, heading, self._car_half, margin, reach,
+                             self._vehicles[self._seen], self._vehicle_half,
+                             self._vehicle_speeds[self._seen] * to_cells, sweep)]
+        if len(self._cars) > 1:
+            others = np.ones(len(self._cars), dtype=bool)
+            others[self._row] = False
+            found.append(path_leader(car.x, car.y, heading, self._car_half, margin, reach,
+                                     self._cars[others], self._car_half,
+                                     self._car_speeds[others], sweep))
+        found = [(gap * cfg.cell_size, speed / to_cells) for gap, speed in
+                 (f for f in found if f is not None)]
+        if cfg.stop_at_red:
+            try:
+                red = self.sim.red_light_ahead(self.ego,
+                                               self.sim.sumo.vehicle.getDecel(self.ego))
+            except self.sim.errors:
+                red = None
+            if red is not None and red <= LEADER_RANGE_M:
+                found.append((max(red, 0.0), 0.0))
+        return min(found) if found else None
+
     def _following_speed(self, rule: str) -> float | None:
-        """``car_following``: the speed (cells/tick) the rule allows behind the leader SUMO
-        reports ahead of the car on its lanes; None without one (off the lanes, no leader)."""
+        """``car_following``: the speed (cells/tick) the rule allows behind :meth:`leader`;
+        None without one."""
         cfg, vehicle = self.config, self.sim.sumo.vehicle
-        try:
-            found = vehicle.getLeader(self.ego, LEADER_RANGE_M) if self.sim.has(self.ego) \
-                else None
-            if not found or not found[0]:
-                return None
-            leader, gap = found
-            leader_speed = vehicle.getSpeed(leader)
-            speed = math.hypot(self.car.vx, self.car.vy) * cfg.cell_size / cfg.step_length
-            if rule == "sumo":
-                allowed = vehicle.getFollowSpeed(self.ego, speed, gap, leader_speed,
-                                                 vehicle.getDecel(leader), leader)
-            else:
-                allowed = idm_speed(speed, self.driving.road_speed * cfg.cell_size
-                                    / cfg.step_length, max(gap, 0.0), leader_speed,
-                                    cfg.step_length)
-        except self.sim.errors:
+        found = self.leader()
+        if found is None:
             return None
+        gap, leader_speed = found
+        speed = math.hypot(self.car.vx, self.car.vy) * cfg.cell_size / cfg.step_length
+        if rule == "sumo":
+            if not self.sim.has(self.ego):
+                return None
+            try:  # Krauss's safe speed, the gap less the car's minimum gap as SUMO counts it
+                allowed = vehicle.getFollowSpeed(self.ego, speed,
+                                                 max(gap - vehicle.getMinGap(self.ego), 0.0),
+                                                 leader_speed, vehicle.getDecel(self.ego))
+            except self.sim.errors:
+                return None
+        else:
+            allowed = idm_speed(speed, self.driving.road_speed * cfg.cell_size / cfg.step_length,
+                                gap, leader_speed, cfg.step_length)
         return allowed * cfg.step_length / cfg.cell_size
 
     def _heading_target(self) -> tuple[float, float]:
@@ -442,18 +476,6 @@ class SumoEnv(DrivingEnv):
             self.sim.close()
 
 
-def idm_speed(speed: float, desired: float, gap: float, leader_speed: float,
-              dt: float) -> float:
-    """The Intelligent Driver Model's speed after ``dt`` seconds (m/s, at least 0) for a car at
-    ``speed`` that wants ``desired``, ``gap`` metres behind a leader at ``leader_speed``."""
-    p = IDM
-    wanted = p["jam_gap_m"] + max(0.0, speed * p["headway_s"] + speed * (speed - leader_speed)
-                                  / (2.0 * math.sqrt(p["accel"] * p["decel"])))
-    accel = p["accel"] * (1.0 - (speed / desired) ** p["delta"]
-                          - (wanted / max(gap, 1e-3)) ** 2)
-    return max(0.0, speed + accel * dt)
-
-
 class CarSensors:
     """The sensors and contact of the cars of one simulation (``Sumo-v0``'s one car, a
     ``SumoBatch``'s egos) after each SUMO step, in one call of the compiled kernel
@@ -481,13 +503,14 @@ class CarSensors:
         rows, starts, seen = first.sim.nearby_rows([cars[i].ego for i in chosen])
         vehicles = first._footprints(rows)
         poses = np.array([(c.car.x, c.car.y, math.radians(c.car.heading)) for c in cars])
+        speeds = np.array([math.hypot(c.car.vx, c.car.vy) for c in cars])
         sense(poses, index, vehicles, starts, seen, first._vehicle_half, *self._fixed,
               *self._out)
         signals, points, touching = (out.tolist() for out in self._out)
         starts = starts.tolist()
         for k, i in enumerate(chosen):
-            cars[i]._sensed(signals[k], points[k], touching[k], vehicles,
-                            seen[starts[k]:starts[k + 1]], poses, i)
+            cars[i]._sensed(signals[k], points[k], touching[k], vehicles, rows[:, 3],
+                            seen[starts[k]:starts[k + 1]], poses, speeds, i)
 
 
 __all__ = ["SumoEnv", "SumoConfig", "SumoError", "DrivingConfig"]

@@ -31,7 +31,8 @@ class SumoError(TrafficDqnError, RuntimeError):
 
 #: the most each SumoConfig number may be: what one simulation in one process can honour
 CAPS = {"vehicles": 10_000, "step_length": 10.0, "cell_size": 100.0, "warmup_s": 86_400.0,
-        "reset_jitter_s": 86_400.0, "margin_m": 10_000.0, "route_lookahead": 100_000.0}
+        "reset_jitter_s": 86_400.0, "margin_m": 10_000.0, "route_lookahead": 100_000.0,
+        "yield_horizon_s": 60.0}
 MAX_VIEW = 8192  # cells a side of a rendered frame
 
 
@@ -66,13 +67,25 @@ class SumoConfig:
         is. Junctions have no direction. False: every lane is road whichever way it runs.
     ``car_following`` (default ``"none"``)
         Speed: the world slows the car behind a slower leader, as sand slows it on sand; the
-        agent still only steers. On a lane, the vehicle SUMO reports ahead of the car on its
-        lanes (``vehicle.getLeader``, within :data:`~traffic_dqn.sumo_env.env.LEADER_RANGE_M`)
-        sets the car's next speed, never above ``road_speed``: ``"sumo"`` SUMO's own
+        agent still only steers. The nearest vehicle in the car's path (the strip ahead of
+        it, as wide as the car and :data:`~traffic_dqn.following.LEADER_MARGIN_M` each
+        side, within :data:`~traffic_dqn.following.LEADER_RANGE_M`: on a lane, on a
+        junction, whichever way the vehicle drives; one coming towards the car counts as
+        standing) sets the car's next speed, never above ``road_speed``: ``"sumo"`` SUMO's own
         car-following model for the car's vehicle type (Krauss: ``vehicle.getFollowSpeed``, the
         speed that cannot end in a collision), ``"idm"`` the Intelligent Driver Model
-        (:data:`~traffic_dqn.sumo_env.env.IDM`, the road speed as its desired speed). Off the
+        (:data:`~traffic_dqn.following.IDM`, the road speed as its desired speed). Off the
         road the obstacle's speed holds. ``"none"``: ``road_speed`` whatever lies ahead.
+    ``yield_horizon_s`` (default 0.0)
+        Junctions, with ``car_following``: a vehicle is in the car's path where it will be
+        within this many seconds, driving on at its speed and heading (its footprint swept
+        ahead), so the car yields to one about to cross its path as to a standing leader. 0: only
+        where vehicles are now.
+    ``stop_at_red`` (default False)
+        Traffic lights, with ``car_following``: the stop line of the car's lane (the lane SUMO
+        maps the car to) is a standing leader while its light says stop: every link leaving
+        the lane red, or yellow while the car can still stop there at its vehicle type's
+        deceleration. False: the car drives through red lights.
     ``free_start`` (default False)
         The car starts where its lane is free: a start pose (the scenario's or a random one)
         whose footprint, lengthened by half a car at each end, touches a vehicle moves along
@@ -99,6 +112,8 @@ class SumoConfig:
     road_raster: Literal["lines", "lanes"] = "lines"
     wrong_way_obstacle: bool = False
     car_following: Literal["none", "sumo", "idm"] = "none"
+    yield_horizon_s: float = 0.0
+    stop_at_red: bool = False
     free_start: bool = False
 
     def __post_init__(self) -> None:
@@ -106,7 +121,7 @@ class SumoConfig:
         for name in positive:
             if getattr(self, name) <= 0:
                 raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
-        for name in ("vehicles", "warmup_s", "reset_jitter_s", "margin_m"):
+        for name in ("vehicles", "warmup_s", "reset_jitter_s", "margin_m", "yield_horizon_s"):
             if getattr(self, name) < 0:
                 raise ConfigError(f"{name} must be >= 0, got {getattr(self, name)}")
         for name, cap in CAPS.items():
@@ -114,6 +129,10 @@ class SumoConfig:
             if not math.isfinite(value) or value > cap:
                 raise ConfigError(f"{name} = {value} is over {cap:,}, the most a SUMO scenario "
                                   f"takes here: give a smaller value")
+        for name in ("yield_horizon_s", "stop_at_red"):
+            if getattr(self, name) and self.car_following == "none":
+                raise ConfigError(f"{name} = {getattr(self, name)} needs a car_following rule "
+                                  f"('sumo' or 'idm'): without one nothing slows the car")
         if min(self.view) < 64:
             raise ConfigError(f"view must be at least 64 x 64 cells, got {self.view}")
         if max(self.view) > MAX_VIEW:

@@ -125,6 +125,7 @@ class Simulation:
             )
         self.sumo = _sumo_module(gui)
         self.errors = (self.sumo.TraCIException, self.sumo.FatalTraCIError)
+        self._signals: dict[str, tuple[str, list[int]]] | None = None  # red_light_ahead's
         self.net_path = net_path
         self.roadmap = roadmap
         self.scenario = scenario
@@ -292,7 +293,7 @@ class Simulation:
                 sumo.vehicle.remove(ego)
             sumo.vehicle.add(ego, EGO, typeID=EGO, depart="now")
             sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, self._context_range,
-                                          [tc.VAR_POSITION, tc.VAR_ANGLE])
+                                          [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
             if self.gui and ego == self.ego_ids[0]:
                 self._follow(ego)
         self._present.add(ego)
@@ -348,12 +349,13 @@ class Simulation:
     def nearby_rows(self, egos: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The background vehicles SUMO reports near each of ``egos`` after the step (one
         libsumo call; other egos left out, an ego SUMO dropped sees none) as arrays for the
-        sensing kernel: ``rows`` ``(n, 3)``, front bumper x, y in metres and SUMO angle, one
-        row per vehicle however many egos see it; ego k sees ``rows[seen[starts[k]:starts[k +
-        1]]]``."""
+        sensing kernel: ``rows`` ``(n, 4)``, front bumper x, y in metres, SUMO angle and speed
+        (m/s), one row per vehicle however many egos see it; ego k sees
+        ``rows[seen[starts[k]:starts[k + 1]]]``."""
         with self._failing("reading the vehicles near the egos"):
             nearby = self.sumo.vehicle.getAllContextSubscriptionResults()
-        position, angle = self.sumo.constants.VAR_POSITION, self.sumo.constants.VAR_ANGLE
+        constants = self.sumo.constants
+        position, angle, speed = constants.VAR_POSITION, constants.VAR_ANGLE, constants.VAR_SPEED
         skip = self._ego_set
         index: dict[str, int] = {}
         rows: list[tuple[float, float, float]] = []
@@ -366,18 +368,18 @@ class Simulation:
                     if vehicle in skip:
                         continue
                     row = index[vehicle] = len(rows)
-                    rows.append((*values[position], values[angle]))
+                    rows.append((*values[position], values[angle], values[speed]))
                 seen.append(row)
             starts.append(len(seen))
-        return (np.array(rows, dtype=np.float64).reshape(-1, 3),
+        return (np.array(rows, dtype=np.float64).reshape(-1, 4),
                 np.array(starts, dtype=np.int64), np.array(seen, dtype=np.int64))
 
     def all_vehicles(self) -> np.ndarray:
         """Every background vehicle, as :meth:`nearby_rows`'s ``rows`` (for pictures: slower)."""
         vehicle = self.sumo.vehicle
-        rows = [(*vehicle.getPosition(v), vehicle.getAngle(v))
+        rows = [(*vehicle.getPosition(v), vehicle.getAngle(v), vehicle.getSpeed(v))
                 for v in vehicle.getIDList() if v not in self._ego_set]
-        return np.array(rows, dtype=np.float64).reshape(-1, 3)
+        return np.array(rows, dtype=np.float64).reshape(-1, 4)
 
     def ego_edge(self, ego: str) -> str:
         """The normal edge SUMO maps ``ego`` to (the one it enters when on a junction), or ''
@@ -408,6 +410,33 @@ class Simulation:
 
     def time(self) -> float:
         return self.sumo.simulation.getTime()
+
+    def red_light_ahead(self, ego: str, decel: float) -> float | None:
+        """Metres from ``ego``'s front bumper to the stop line of its lane when that lane's
+        traffic light says stop, else None: every link leaving the lane red (or red-yellow), or
+        yellow while the ego can still stop there at ``decel`` m/s^2 (as SUMO's drivers do)."""
+        if ego not in self._present:
+            return None
+        vehicle, lights = self.sumo.vehicle, self.sumo.trafficlight
+        if self._signals is None:  # lane -> (light, link indices), the same in every episode
+            self._signals = {}
+            for light in lights.getIDList():
+                for index, links in enumerate(lights.getControlledLinks(light)):
+                    for incoming, _, _ in links:
+                        self._signals.setdefault(incoming, (light, []))[1].append(index)
+        lane = vehicle.getLaneID(ego)
+        if lane not in self._signals:
+            return None
+        light, indices = self._signals[lane]
+        state = lights.getRedYellowGreenState(light)
+        shown = {state[i].lower() for i in indices}
+        gap = self.sumo.lane.getLength(lane) - vehicle.getLanePosition(ego)
+        if shown <= {"r", "u"}:
+            return gap
+        speed = vehicle.getSpeed(ego)
+        if shown <= {"r", "u", "y"} and gap >= speed * speed / (2.0 * decel):
+            return gap
+        return None
 
     # --- faults and the end --------------------------------------------------------------------
     def _failing(self, what: str):
