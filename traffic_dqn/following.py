@@ -25,6 +25,9 @@ LEADER_MARGIN_M = 0.5
 #: the Intelligent Driver Model of ``car_following = "idm"``: maximum acceleration and
 #: comfortable deceleration (m/s^2), jam distance (m), time headway (s), exponent
 IDM = {"accel": 1.5, "decel": 2.0, "jam_gap_m": 2.0, "headway_s": 1.5, "delta": 4.0}
+#: the slowest the car drives behind a leader, cells/tick: its velocity keeps its direction
+#: (the heading input is measured from it)
+CREEP_SPEED = 1e-3
 
 
 def path_leader(x: float, y: float, heading: float, car_half: tuple[float, float],

@@ -110,6 +110,45 @@ def test_a_vehicle_ahead_raises_the_front_signal():
     assert obs[1:3].tolist() == bare[1:3].tolist()
 
 
+@pytest.mark.parametrize("following", ["none", "idm"])
+def test_with_car_following_the_car_stops_behind_a_standing_vehicle(following):
+    """A vehicle standing 40 m ahead in the car's lane: today's car drives into it; with
+    car_following = "idm" the world brakes the car behind it (the agent only steers)."""
+    env = empty_highway(car_following=following)
+    parked = Vehicle(env.road, env.ego.position + (40.0, 0.0), heading=0.0, speed=0.0)
+    env.road.vehicles.append(parked)
+    infos = [info for _, _, info in drive(env, [STRAIGHT] * 150)]
+    speeds = [info["speed"] for info in infos]
+    touched = infos[-1]["collisions"]
+    if following == "none":
+        assert touched == 1
+        return
+    assert touched == 0 and speeds[0] < ROAD_SPEED_MPS and speeds[-1] < 0.5
+    assert all(b <= a + 1e-9 for a, b in zip(speeds, speeds[1:], strict=False))  # slowed only
+    gap, leader_speed = env.leader()
+    assert 0.0 < gap < 5.0 and leader_speed == 0.0
+
+
+def test_with_car_following_the_car_follows_a_slower_vehicle_at_its_speed():
+    """A highway-env vehicle driving 12 m/s in the car's lane, 30 m ahead: the car (22.5 m/s on
+    an open road) ends up behind it at its speed, and never touches it."""
+    env = empty_highway(car_following="idm")
+    slow = Vehicle(env.road, env.ego.position + (30.0, 0.0), heading=0.0, speed=12.0)
+    env.road.vehicles.append(slow)
+    infos = [info for _, _, info in drive(env, [STRAIGHT] * 300)]
+    assert infos[-1]["collisions"] == 0
+    assert infos[-1]["speed"] == pytest.approx(12.0, abs=0.5)
+    gap, leader_speed = env.leader()
+    assert gap > 2.0 and leader_speed == pytest.approx(12.0)
+
+
+def test_a_yield_horizon_without_car_following_is_refused():
+    with pytest.raises(ConfigError, match="yield_horizon_s = 2.0 needs a car_following rule"):
+        HighwayEnv("highway", yield_horizon_s=2.0)
+    with pytest.raises(ConfigError, match=r"car_following.*'none', 'idm'"):
+        HighwayEnv("highway", car_following="sumo")
+
+
 def hit_a_parked_vehicle(**config):
     """Drive straight into a stopped highway-env vehicle; (the vehicle, infos, first contact)."""
     env = empty_highway(**config)

@@ -80,7 +80,7 @@ import math
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal
 
 import gymnasium as gym
 import numpy as np
@@ -100,7 +100,20 @@ from highway_env.vehicle.graphics import VehicleGraphics
 from highway_env.vehicle.kinematics import Vehicle
 
 from traffic_dqn.config import ConfigError, unknown_key_message
-from traffic_dqn.driving import TRAFFIC_REWARD_TERMS, DrivingEnv, split_config
+from traffic_dqn.driving import (
+    CAR_LENGTH,
+    CAR_WIDTH,
+    TRAFFIC_REWARD_TERMS,
+    DrivingEnv,
+    split_config,
+)
+from traffic_dqn.following import (
+    CREEP_SPEED,
+    LEADER_MARGIN_M,
+    LEADER_RANGE_M,
+    idm_speed,
+    path_leader,
+)
 from traffic_dqn.grid import ObstacleGrid, fill_convex
 from traffic_dqn.render import GOAL_ACTIVE, GOAL_IDLE, SENSOR_COLOURS, Frame
 
@@ -174,6 +187,20 @@ class HighwayConfig:
     highway-env's own rule, it stops for good). ``highway_config``: overrides of highway-env's
     own scenario config, limited to its road and traffic keys (``Scenario.traffic_keys``) and its
     rendering keys.
+
+    Rules of the world that a traffic posing turns on (each off by default: today's world):
+
+    ``car_following`` (default ``"none"``)
+        Speed: the world slows the car behind the nearest vehicle in its path (the strip ahead
+        of it, as wide as the car and :data:`~traffic_dqn.following.LEADER_MARGIN_M` each side,
+        within :data:`~traffic_dqn.following.LEADER_RANGE_M`; one coming towards the car counts
+        as standing), never above ``road_speed``: ``"idm"`` the Intelligent Driver Model
+        (:data:`~traffic_dqn.following.IDM`, the road speed as its desired speed), the model of
+        highway-env's own vehicles. The agent still only steers; off the road the obstacle's
+        speed holds. ``"none"``: ``road_speed`` whatever lies ahead.
+    ``yield_horizon_s`` (default 0.0)
+        With ``car_following``: a vehicle is in the car's path where it will be within this many
+        seconds at its speed and heading, so the car yields to one about to cross its path.
     """
 
     metres_per_cell: float = 0.25
@@ -182,6 +209,8 @@ class HighwayConfig:
     goal: tuple[float, float] | None = None
     clear_wrecks: bool = True
     highway_config: dict[str, Any] = field(default_factory=dict)
+    car_following: Literal["none", "idm"] = "none"
+    yield_horizon_s: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0 < self.metres_per_cell <= 100:
@@ -193,6 +222,12 @@ class HighwayConfig:
         if not 1 <= self.simulation_steps <= 1000:
             raise ConfigError(f"simulation_steps must be from 1 to 1,000, got "
                               f"{self.simulation_steps}")
+        if not (math.isfinite(self.yield_horizon_s) and 0 <= self.yield_horizon_s <= 60):
+            raise ConfigError(f"yield_horizon_s must be from 0 to 60 s, got "
+                              f"{self.yield_horizon_s}")
+        if self.yield_horizon_s and self.car_following == "none":
+            raise ConfigError(f"yield_horizon_s = {self.yield_horizon_s} needs a car_following "
+                              f"rule ('idm'): without one nothing slows the car")
         if not isinstance(self.highway_config, Mapping):
             raise ConfigError(
                 "highway_config must be a table of highway-env settings, "
@@ -313,6 +348,7 @@ class HighwayEnv(DrivingEnv):
         self._collision = False
         self._collisions = 0
         self._footprints = np.zeros((0, 6))
+        self._speeds = np.zeros(0)  # the footprints' vehicles' speeds, m/s
         super().__init__()
 
     def _check_highway_config(self, overrides: Mapping[str, Any]) -> None:
@@ -425,15 +461,17 @@ class HighwayEnv(DrivingEnv):
             if touched and not self._collision:
                 self._collisions += 1
             self._collision = touched
+        others = [o for o in self.road.vehicles + self.road.objects
+                  if o is not ego and o.solid and o.collidable]
         self._footprints = np.array(
             [
                 (o.position[0], o.position[1], math.cos(o.heading), math.sin(o.heading),
                  o.LENGTH / 2, o.WIDTH / 2)
-                for o in self.road.vehicles + self.road.objects
-                if o is not ego and o.solid and o.collidable
+                for o in others
             ],
             dtype=np.float64,
         ).reshape(-1, 6)
+        self._speeds = np.array([o.speed for o in others], dtype=np.float64)
 
     def step_traffic(self, ego: Vehicle, tick: int) -> bool:
         """Tick ``tick`` of highway-env's traffic around ``ego`` (the car, or in
@@ -458,6 +496,38 @@ class HighwayEnv(DrivingEnv):
 
     def _touching_traffic(self) -> bool:
         return self._collision
+
+    def _next_speed(self, on_obstacle: bool) -> float:
+        speed = super()._next_speed(on_obstacle)
+        if self.world_config.car_following == "none" or on_obstacle:
+            return speed
+        found = self.leader()
+        if found is None:
+            return speed
+        gap, leader_speed = found
+        per_tick = self._metres_per_cell * self.policy_frequency  # m/s of one cell a tick
+        allowed = idm_speed(self.speed_mps, self.driving.road_speed * per_tick, gap,
+                            leader_speed, 1.0 / self.policy_frequency)
+        return max(min(speed, allowed / per_tick), CREEP_SPEED)
+
+    def leader(self) -> tuple[float, float] | None:
+        """The vehicle ahead in the car's path (``car_following``): ``(gap in metres from the
+        car's front bumper, its speed along the car's heading in m/s)``, or None within
+        :data:`~traffic_dqn.following.LEADER_RANGE_M`
+        (:func:`~traffic_dqn.following.path_leader`, in highway-env's metres)."""
+        footprints, car = self._footprints, self.car
+        if not len(footprints):
+            return None
+        x, y = self.to_metres(car.x, car.y)
+        scale, ticks_per_s = self._metres_per_cell, self.policy_frequency
+        centres = np.column_stack((footprints[:, 0], footprints[:, 1],
+                                   np.arctan2(footprints[:, 3], footprints[:, 2])))
+        found = path_leader(float(x), float(y), -math.radians(car.heading),
+                            (CAR_LENGTH / 2 * scale, CAR_WIDTH / 2 * scale), LEADER_MARGIN_M,
+                            LEADER_RANGE_M, centres, (footprints[:, 4], footprints[:, 5]),
+                            self._speeds / ticks_per_s,
+                            self.world_config.yield_horizon_s * ticks_per_s)
+        return None if found is None else (found[0], found[1] * ticks_per_s)
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window

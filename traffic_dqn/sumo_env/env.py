@@ -90,7 +90,13 @@ from traffic_dqn.driving import (
     DrivingEnv,
     split_config,
 )
-from traffic_dqn.following import LEADER_MARGIN_M, LEADER_RANGE_M, idm_speed, path_leader
+from traffic_dqn.following import (
+    CREEP_SPEED,
+    LEADER_MARGIN_M,
+    LEADER_RANGE_M,
+    idm_speed,
+    path_leader,
+)
 from traffic_dqn.render import TRAFFIC, Box, Frame
 from traffic_dqn.sumo_env.geometry import footprints, runs_against, sense, touches
 from traffic_dqn.sumo_env.gui import check_gui
@@ -104,10 +110,6 @@ from traffic_dqn.sumo_env.scenario import (
     networks_dir,
 )
 from traffic_dqn.sumo_env.simulation import EGO, Simulation
-
-#: the slowest the car drives behind a leader, cells/tick: its velocity keeps its direction
-#: (the heading input is measured from it)
-CREEP_SPEED = 1e-3
 
 
 class SumoEnv(DrivingEnv):
