@@ -39,8 +39,8 @@ def path_leader(x: float, y: float, heading: float, car_half: tuple[float, float
     length and width ``car_half``), as wide as the car plus ``margin`` each side, from its front
     bumper ``reach`` cells on. A footprint (rows ``centres`` of x, y, heading; half length and
     width ``half``, numbers or arrays of one per row; ``speeds`` along their headings), swept
-    ahead of itself by ``sweep`` ticks at its speed (where it will be: a vehicle about to cross
-    the path is in it), lies in the
+    ahead of itself by ``sweep`` ticks at its speed where it crosses the car's heading (30 to
+    150 degrees: where it will be, so a vehicle about to cross the path is in it), lies in the
     path where its extent across the car's heading meets the strip and its extent along it
     reaches past the front bumper. ``gap``: from the front bumper to the footprint's nearest
     extent (0 if they overlap); ``speed``: the leader's speed along the car's heading, 0 if it
@@ -48,11 +48,14 @@ def path_leader(x: float, y: float, heading: float, car_half: tuple[float, float
     if not len(centres):
         return None
     cos_h, sin_h = math.cos(heading), math.sin(heading)
-    swept = speeds * sweep / 2.0  # the swept footprint: centre this far on, half as much longer
+    turn = centres[:, 2] - heading
+    # the swept footprint (centre this far on, half as much longer) of vehicles that cross the
+    # car's heading (30 to 150 degrees): one that drives along or against it stays in its lane
+    crossing = np.abs(np.sin(turn)) > 0.5
+    swept = np.where(crossing, speeds * sweep / 2.0, 0.0)
     dx = centres[:, 0] + swept * np.cos(centres[:, 2]) - x
     dy = centres[:, 1] + swept * np.sin(centres[:, 2]) - y
     along, across = dx * cos_h + dy * sin_h, dy * cos_h - dx * sin_h
-    turn = centres[:, 2] - heading
     cos_t, sin_t = np.abs(np.cos(turn)), np.abs(np.sin(turn))
     half_length = half[0] + swept
     extent_along = cos_t * half_length + sin_t * half[1]

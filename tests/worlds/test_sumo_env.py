@@ -481,6 +481,25 @@ def test_a_car_behind_a_standing_vehicle_is_slowed_and_never_touches_it(make_env
     assert all(b <= a + 1e-9 for a, b in zip(speeds, speeds[1:], strict=False))  # slowed only
 
 
+@pytest.mark.parametrize(("rule", "accel"), [("sumo", 2.6), ("idm", 1.5)])
+def test_with_car_following_the_car_speeds_up_no_faster_than_the_model(make_env, rule, accel):
+    """Stopped behind a standing vehicle that then leaves: the car gains at most the model's
+    acceleration (m/s^2) times the 0.1 s tick each tick, back up to its road speed."""
+    env = make_env(vehicles=0, warmup_s=0.0, car_following=rule)
+    env.reset(seed=0)
+    for _ in range(20):
+        env.step(0)
+    place_stopped_vehicle(env, "standing", *ahead(env, 120.0), env.car.heading)
+    for _ in range(150):
+        stopped = env.step(0)[4]["speed"]
+    assert stopped < 0.5
+    env.sim.sumo.vehicle.remove("standing")
+    speeds = [stopped] + [env.step(0)[4]["speed"] for _ in range(150)]
+    gains = np.diff(speeds)
+    assert gains.max() <= accel * 0.1 + 1e-9 and gains.max() > 0.9 * accel * 0.1
+    assert speeds[-1] == pytest.approx(15.0)
+
+
 def test_the_path_leader_is_the_nearest_footprint_in_the_car_s_strip():
     """The car at the origin heading +x (half 10 x 5 cells); vehicles of half 10 x 4 cells."""
     from traffic_dqn.following import path_leader
@@ -506,6 +525,8 @@ def test_the_path_leader_is_the_nearest_footprint_in_the_car_s_strip():
     gap, speed = leader(crossing, [2.0], sweep=10.0)
     assert gap == pytest.approx(40.0 - 4.0 - 10.0) and speed == pytest.approx(0.0, abs=1e-12)
     assert leader(crossing, [0.0], sweep=10.0) is None  # a standing one does not sweep
+    # one driving along or against the car's heading is not swept: it stays in its lane
+    assert leader([(60.0, 0.0, math.pi)], [5.0], sweep=10.0) == pytest.approx((40.0, 0.0))
     assert leader([(5.0, 0.0, 0.0)], [1.0]) == (0.0, pytest.approx(1.0))  # touching: gap 0
 
 

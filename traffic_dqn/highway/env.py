@@ -109,6 +109,7 @@ from traffic_dqn.driving import (
 )
 from traffic_dqn.following import (
     CREEP_SPEED,
+    IDM,
     LEADER_MARGIN_M,
     LEADER_RANGE_M,
     idm_speed,
@@ -196,11 +197,13 @@ class HighwayConfig:
         within :data:`~traffic_dqn.following.LEADER_RANGE_M`; one coming towards the car counts
         as standing), never above ``road_speed``: ``"idm"`` the Intelligent Driver Model
         (:data:`~traffic_dqn.following.IDM`, the road speed as its desired speed), the model of
-        highway-env's own vehicles. The agent still only steers; off the road the obstacle's
-        speed holds. ``"none"``: ``road_speed`` whatever lies ahead.
+        highway-env's own vehicles; the car speeds up no faster than the IDM's acceleration.
+        The agent still only steers; off the road the obstacle's speed holds. ``"none"``:
+        ``road_speed`` whatever lies ahead.
     ``yield_horizon_s`` (default 0.0)
-        With ``car_following``: a vehicle is in the car's path where it will be within this many
-        seconds at its speed and heading, so the car yields to one about to cross its path.
+        With ``car_following``: a vehicle that crosses the car's heading (30 to 150 degrees) is
+        in the car's path where it will be within this many seconds at its speed and heading, so
+        the car yields to one about to cross its path.
     """
 
     metres_per_cell: float = 0.25
@@ -502,13 +505,15 @@ class HighwayEnv(DrivingEnv):
         if self.world_config.car_following == "none" or on_obstacle:
             return speed
         found = self.leader()
-        if found is None:
-            return speed
-        gap, leader_speed = found
         per_tick = self._metres_per_cell * self.policy_frequency  # m/s of one cell a tick
-        allowed = idm_speed(self.speed_mps, self.driving.road_speed * per_tick, gap,
-                            leader_speed, 1.0 / self.policy_frequency)
-        return max(min(speed, allowed / per_tick), CREEP_SPEED)
+        if found is not None:
+            gap, leader_speed = found
+            speed = min(speed, idm_speed(self.speed_mps, self.driving.road_speed * per_tick, gap,
+                                         leader_speed, 1.0 / self.policy_frequency) / per_tick)
+        # the model's own acceleration: no faster than it can speed up in a tick (else a car
+        # that turns its leader out of its path would leap at it)
+        gain = IDM["accel"] / self.policy_frequency / per_tick
+        return max(min(speed, math.hypot(self.car.vx, self.car.vy) + gain), CREEP_SPEED)
 
     def leader(self) -> tuple[float, float] | None:
         """The vehicle ahead in the car's path (``car_following``): ``(gap in metres from the

@@ -74,13 +74,15 @@ class SumoConfig:
         standing) sets the car's next speed, never above ``road_speed``: ``"sumo"`` SUMO's own
         car-following model for the car's vehicle type (Krauss: ``vehicle.getFollowSpeed``, the
         speed that cannot end in a collision), ``"idm"`` the Intelligent Driver Model
-        (:data:`~traffic_dqn.following.IDM`, the road speed as its desired speed). Off the
-        road the obstacle's speed holds. ``"none"``: ``road_speed`` whatever lies ahead.
+        (:data:`~traffic_dqn.following.IDM`, the road speed as its desired speed). The car
+        speeds up no faster than the model's acceleration (SUMO's for the car's vehicle type,
+        2.6 m/s^2; the IDM's). Off the road the obstacle's speed holds. ``"none"``:
+        ``road_speed`` whatever lies ahead, at once.
     ``yield_horizon_s`` (default 0.0)
-        Junctions, with ``car_following``: a vehicle is in the car's path where it will be
-        within this many seconds, driving on at its speed and heading (its footprint swept
-        ahead), so the car yields to one about to cross its path as to a standing leader. 0: only
-        where vehicles are now.
+        Junctions, with ``car_following``: a vehicle that crosses the car's heading (30 to 150
+        degrees) is in the car's path where it will be within this many seconds, driving on at
+        its speed and heading (its footprint swept ahead), so the car yields to one about to
+        cross its path as to a standing leader. 0: only where vehicles are now.
     ``stop_at_red`` (default False)
         Traffic lights, with ``car_following``: the stop line of the car's lane (the lane SUMO
         maps the car to) is a standing leader while its light says stop: every link leaving

@@ -140,6 +140,7 @@ class Simulation:
         self._ego_set = frozenset(ego_ids)
         self._present: set[str] = set()  # egos SUMO has now
         self.background_size_m = (5.0, 1.8)  # SUMO's default car; read from SUMO at warm-up
+        self.ego_accel = 2.6  # m/s^2, the car's vehicle type's (SUMO's default); read at warm-up
         self._scratch = Path(tempfile.mkdtemp(prefix="traffic_dqn_sumo_"))
         self._cleanup = weakref.finalize(self, _release, self.sumo, self._scratch)
         self._states: OrderedDict[int, WarmState] = OrderedDict()
@@ -224,6 +225,7 @@ class Simulation:
             sumo.vehicletype.setLength(EGO, self.ego_size_m[0])
             sumo.vehicletype.setWidth(EGO, self.ego_size_m[1])
             sumo.vehicletype.setColor(EGO, EGO_GUI_COLOUR)
+            self.ego_accel = sumo.vehicletype.getAccel(EGO)
             sumo.route.add(EGO, [next(iter(self.roadmap.edges))])
             self._rng = np.random.default_rng(traffic_seed)
             fill_routes = self._route_pool("fill", list(self.roadmap.edges))
