@@ -124,7 +124,34 @@ def _traffic_reference_rows(result: dict) -> list[dict]:
              "metres_per_1000": interval(row["metres_per_1000"], 0)} for row in result["rows"]]
 
 
+def _traffic_driving_rows(result: dict) -> list[dict]:
+    """bench/traffic_driving.py's rows: each figure as mean [bootstrap] (t-interval), the
+    reference beside it, and the goals met with how many seeds met each."""
+    def shown(figure: dict, digits: int) -> str:
+        return (f"{figure['mean']:,.{digits}f} [{figure['low']:,.{digits}f}, "
+                f"{figure['high']:,.{digits}f}] ({figure['t_low']:,.{digits}f}, "
+                f"{figure['t_high']:,.{digits}f})")
+
+    rows = []
+    for row in result["rows"]:
+        ref = row.get("reference")
+        seeds = len(row["seeds"])
+        rows.append({
+            "world": row["world"], "arm": row["arm"], "seeds": seeds,
+            "goals": shown(row["goals_per_1k"], 2),
+            "collisions": shown(row["collisions_per_1k"], 2),
+            "speed": shown(row["mean_speed_mps"], 2),
+            "metres": shown(row["metres_per_1k"], 0),
+            "reference": (f"{ref['goals_per_1k']:.2f} / {ref['collisions_per_1k']:.2f} / "
+                          f"{ref['mean_speed_mps']:.2f} / {ref['metres_per_1k']:,.0f}"
+                          if ref else "-"),
+            "met": ", ".join(f"{name} {'yes' if ok else 'NO'} ({row['seeds_meeting'][name]}/"
+                             f"{seeds})" for name, ok in row["met"].items())})
+    return rows
+
+
 DERIVED: dict[str, Callable[[dict], list[dict]]] = {
+    "traffic_driving": _traffic_driving_rows,
     "evaluation": _evaluation_rows, "sumo_evaluation": _sumo_evaluation_rows,
     "transfer": _transfer_rows, "traffic_reference": _traffic_reference_rows,
 }
@@ -246,6 +273,16 @@ TABLES: dict[str, Table] = {
         ("metres / 1,000 ticks", "metres_per_1000", text)),
         "python bench/traffic_reference.py", rows_key="traffic_reference",
         numeric=("goals / 1,000 ticks", "collisions / 1,000 ticks", "mean speed, m/s",
+                 "metres / 1,000 ticks")),
+    "traffic_driving": Table("traffic_driving", (
+        ("world", "world", text), ("arm", "arm", text), ("seeds", "seeds", text),
+        ("goals / 1,000 ticks", "goals", text),
+        ("collisions / 1,000 ticks", "collisions", text),
+        ("mean speed, m/s", "speed", text), ("metres / 1,000 ticks", "metres", text),
+        ("reference: goals / collisions / m/s / metres", "reference", text),
+        ("goals met (seeds that meet each)", "met", text)),
+        "python bench/traffic_driving.py", rows_key="traffic_driving",
+        numeric=("seeds", "goals / 1,000 ticks", "collisions / 1,000 ticks", "mean speed, m/s",
                  "metres / 1,000 ticks")),
     "transfer": Table("transfer_study", (
         ("scenario", "group", text), ("arm", "arm", text),
