@@ -74,7 +74,9 @@ def test_every_recipe_in_train_loads():
     for name in names:
         recipe = load_recipe(name)
         parse_env_table(recipe.env)
-        assert recipe.preset in name or recipe.preset == "custom"
+        # a recipe's name says its preset; the traffic recipes say their world and posing
+        # (<backend>_<scenario>_traffic), their preset is their base's
+        assert recipe.preset in name or recipe.preset == "custom" or name.endswith("_traffic")
 
 
 def test_faithful_recipes_match_spec_dqn_rows():
