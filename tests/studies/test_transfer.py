@@ -231,6 +231,19 @@ def test_transfer_drives_zero_shot_then_fine_tunes_and_records_the_origin(study)
     assert config["seed"] == 3 and config["env"]["heading_to"] == "goal"
 
 
+def test_the_grid_s_sand_brain_drives_in_sumo_traffic_under_the_traffic_recipe(study, capsys):
+    """Zero-shot under sumo_grid_traffic (every rule of the traffic posing on): it loads,
+    drives and is counted, the rules as the recipe sets them."""
+    runs = study[0]
+    assert main(["transfer", str(runs / "sand"), "--to", "grid", "--recipe", "sumo_grid_traffic",
+                 "--ticks", "60", "--set", "env.vehicles=10", "--set", "env.warmup_s=2.0",
+                 "--set", "env.random_start=false", *QUIET]) == 0
+    out = capsys.readouterr().out
+    # the recipe's heading (the road route), which it names, over the one the brain learnt
+    assert "on sumo:grid (heading_to=route), zero-shot" in out and "collisions" in out
+    assert "distance driven" in out and "mean speed" in out
+
+
 @pytest.mark.parametrize("to", ["sand:task1", "sumo:grid"])
 @pytest.mark.parametrize("key, size", [("n_inputs", 7), ("n_actions", 4)])
 def test_transfer_refuses_a_brain_of_another_size(study, tmp_path, capsys, to, key, size):
