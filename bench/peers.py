@@ -221,9 +221,17 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_seconds: float,
 
         def greedy_qnet(model):
             return model.q_net.q_net  # the MLP behind SB3's (identity) flatten of the 5 inputs
+
+        def settle(model) -> None:
+            pass
     else:
+        import jax
         from sbx import DQN
         greedy_qnet = sbx_qnet_in_torch
+
+        def settle(model) -> None:
+            # JAX returns before it computes: the gradient steps count where they are done
+            jax.block_until_ready(model.policy.qf_state)
 
     torch.set_num_threads(1)
     settings = vec_settings(task)
@@ -247,13 +255,17 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_seconds: float,
             ticks = self.model.num_timesteps
             if ticks == 0 or ticks % every:
                 return
+            settle(self.model)
             self.train_seconds = self.elapsed()
             result = evaluation.drive(greedy_qnet(self.model), EVAL_TICKS, seed=seed)
             self.passed = streak.see(ticks, result, self.train_seconds)
             self.mark = time.perf_counter()
 
         def _on_step(self) -> bool:
-            return not self.passed and self.elapsed() < budget_seconds
+            if self.passed:
+                return False
+            settle(self.model)
+            return self.elapsed() < budget_seconds
 
     kwargs = {"max_grad_norm": settings["max_grad_norm"] or 1e12} if peer == "sb3" else {}
     model = DQN(
@@ -269,6 +281,7 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_seconds: float,
     judge = Judge()
     started = time.perf_counter()
     model.learn(total_timesteps=settings["total_ticks"], callback=judge)
+    settle(model)
     judge.train_seconds = judge.elapsed()  # with the ticks after the last evaluation
     envs.close()
     return {"learner": VEC_PEERS[peer], "task": task, "seed": seed,
