@@ -15,5 +15,5 @@ fi
 echo "setup: installing traffic_dqn into $venv (first time: a few minutes)" >&2
 [[ -x $venv/bin/python ]] || "$python" -m venv "$venv"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check "$(grep '^torch==' constraints.txt)"
-"$venv/bin/python" -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[dev,highway,video,ray,multiagent,tensorboard]"
+"$venv/bin/python" -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[dev,highway,video,ray,multiagent,tensorboard,peers]"
 echo "$wanted" > "$stamp"

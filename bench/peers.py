@@ -31,6 +31,8 @@ sbx-rl``) is the second peer where it is installed.
 
     python bench/peers.py --vec --tasks task1 task2 task3 complex --seeds 5 --jobs 1
     python bench/peers.py --vec --tasks task1 --peers sb3 --seeds 2
+
+``bench/peers_vec.py ARGS`` is ``bench/peers.py --vec ARGS``, and the command its result file names.
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ import math
 import multiprocessing as mp
 import os
 import statistics
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -339,7 +342,8 @@ def print_table(table: list[dict]) -> None:
               f"{row['total_s']:>8.1f} {row['ticks_per_s']:>9,.0f}")
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
+    argv = sys.argv[1:] if argv is None else argv
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--vec", action="store_true",
                         help="the peers on our vector env with our fast recipes' settings")
@@ -363,14 +367,14 @@ def main() -> None:
     parser.add_argument("--results", type=Path, default=None,
                         help="write the figures here as JSON (default docs/results/peers.json; "
                         "--vec: docs/results/peers_vec.json)")
-    args = parser.parse_args()
-    if args.vec:
-        run_vec(parser, args)
+    args = parser.parse_args(argv)
+    if args.vec:  # its result file is bench/peers_vec.py's, which runs this
+        run_vec(parser, args, [arg for arg in argv if arg != "--vec"])
     else:
         run_scalar(parser, args)
 
 
-def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: list[str]) -> None:
     import importlib.util
 
     peers = [] if args.no_peer else list(dict.fromkeys(args.peers))
@@ -404,7 +408,7 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
         budgets = ", ".join(f"{task} {args.budget_seconds or VEC_BUDGET_SECONDS.get(task, 60.0):g}"
                             for task in args.tasks)
         write_results(
-            path, "peers", rows, runs=results, settings=settings,
+            path, "peers_vec", rows, argv=argv, runs=results, settings=settings,
             runs_done=f"{len(results)} of {len(jobs)}",
             notes=f"on our vector env with our fast recipes' settings (see settings); medians "
             f"over the seeds that passed; budget: the recipe's ticks and training seconds "

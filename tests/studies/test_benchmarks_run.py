@@ -84,3 +84,18 @@ def test_evaluation_benchmark_prints_old_beside_new(tmp_path):
     assert "eval.csv the same in every run: yes" in out
     assert out.count("yes") >= 4 and "NO" not in out  # each comparison counted the same
     assert all(row["same"] for row in _result(tmp_path / "e.json", "evaluation"))
+
+
+def test_peer_benchmark_on_our_vector_env_runs_each_learner(tmp_path):
+    pytest.importorskip("stable_baselines3", reason="Stable-Baselines3 is the optional extra "
+                        "'peers'")
+    out = run_python("bench/peers_vec.py", "--tasks", "task1", "--seeds", "1", "--peers", "sb3",
+                     "--budget-seconds", "20", "--jobs", "1",
+                     "--results", str(tmp_path / "peers_vec.json"))
+    assert "1024 cars, batch 1024, 16 gradient steps per vector step" in out
+    rows = _result(tmp_path / "peers_vec.json", "peers_vec")
+    assert [(row["task"], row["learner"], row["seeds"]) for row in rows] == \
+        [("task1", "fast", 1), ("task1", "sb3-dqn-vec", 1)]
+    result = json.loads((tmp_path / "peers_vec.json").read_text())
+    assert "--vec" not in result["command"] and result["runs_done"] == "2 of 2"
+    assert result["settings"]["task1"]["target_gradient_steps_peers"] == 16
