@@ -25,7 +25,8 @@ Adam step size, gamma, n-step returns, memory, learning start, network, target c
 gradient steps, as near as SB3's once-per-vector-step copy allows) and ``[env]`` table. Both are
 judged on the recipe's evaluation grid (``logger.eval_every``, at least 500 ticks), the peer after
 the gradient steps of the vector step that reached it, as ours. Each run has a budget of training
-seconds (task3 120, complex 600, else 60) and the recipe's ticks; one process per run.
+seconds (task3 120, complex 600, else 60; 10,000,000 ticks at most, as bench/wall_to_pass.py);
+one process per run.
 What is not matched: see :data:`NOT_MATCHED`. SBX (Stable-Baselines-JAX, ``pip install
 sbx-rl``) is the second peer where it is installed.
 
@@ -60,6 +61,7 @@ VEC_PRESET = "fast"
 VEC_PEERS = {"sb3": "sb3-dqn-vec", "sbx": "sbx-dqn-vec"}  # --peers name -> learner
 VEC_PEER_MODULES = {"sb3": "stable_baselines3", "sbx": "sbx"}
 VEC_BUDGET_SECONDS = {"task3": 120.0, "complex": 600.0}  # the issue's budgets; else 60
+VEC_BUDGET_TICKS = 10_000_000  # bench/wall_to_pass.py's: the budget in seconds is what binds
 VEC_EXPLORE_TICKS = 8192  # the peers' epsilon 1 -> 0.05 over this many car-ticks
 # JAX (SBX) computes on one thread, as torch does here
 ONE_THREAD_XLA = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
@@ -208,7 +210,7 @@ def sbx_qnet_in_torch(model):
     return torch.nn.Sequential(*layers[:-1])
 
 
-def run_vec_peer(peer: str, task: str, seed: int, budget_seconds: float,
+def run_vec_peer(peer: str, task: str, seed: int, budget_ticks: int, budget_seconds: float,
                  explore_ticks: int) -> dict:
     if peer == "sbx":
         os.environ["XLA_FLAGS"] = ONE_THREAD_XLA  # before JAX is imported
@@ -277,13 +279,13 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_seconds: float,
         gamma=settings["gamma"], train_freq=1,
         gradient_steps=settings["gradient_steps_per_vector_step"], n_steps=settings["n_steps"],
         target_update_interval=settings["target_update_ticks"],
-        exploration_fraction=min(1.0, explore_ticks / settings["total_ticks"]),
+        exploration_fraction=min(1.0, explore_ticks / budget_ticks),
         exploration_initial_eps=1.0, exploration_final_eps=0.05,
         policy_kwargs={"net_arch": settings["hidden"]}, seed=seed, device="cpu", verbose=0,
         **kwargs)
     judge = Judge()
     started = time.perf_counter()
-    model.learn(total_timesteps=settings["total_ticks"], callback=judge)
+    model.learn(total_timesteps=budget_ticks, callback=judge)
     settle(model)
     judge.train_seconds = judge.elapsed()  # with the ticks after the last evaluation
     envs.close()
@@ -293,9 +295,8 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_seconds: float,
             "total_seconds": time.perf_counter() - started, "evaluations": streak.evaluations}
 
 
-def run_ours_vec(task: str, seed: int, budget_seconds: float) -> dict:
-    settings = vec_settings(task)
-    return run_ours(task, VEC_PRESET, seed, settings["total_ticks"], settings["eval_every"],
+def run_ours_vec(task: str, seed: int, budget_ticks: int, budget_seconds: float) -> dict:
+    return run_ours(task, VEC_PRESET, seed, budget_ticks, vec_settings(task)["eval_every"],
                     budget_seconds)
 
 
@@ -354,8 +355,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--peers", nargs="+", choices=sorted(VEC_PEERS), default=sorted(VEC_PEERS),
                         help="--vec: the peers (sbx needs pip install sbx-rl)")
     parser.add_argument("--seeds", type=int, default=5)
-    parser.add_argument("--budget", type=int, default=50_000,
-                        help="ticks per run at most (--vec: the recipe's total_ticks)")
+    parser.add_argument("--budget", type=int, default=None,
+                        help=f"ticks per run at most (default 50,000; --vec: {VEC_BUDGET_TICKS:,}, "
+                        "as bench/wall_to_pass.py: the seconds are the budget there)")
     parser.add_argument("--budget-seconds", type=float, default=None,
                         help="--vec: training seconds per run at most (default: task3 120, "
                         "complex 600, else 60)")
@@ -389,12 +391,13 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
     settings = {task: vec_settings(task) for task in args.tasks}
     explore = args.explore_ticks or VEC_EXPLORE_TICKS
     learners = [VEC_PRESET] + [VEC_PEERS[peer] for peer in peers]
+    ticks = args.budget or VEC_BUDGET_TICKS
     jobs: list[tuple] = []
     for task in args.tasks:  # task by task, each seed's learners together: a cut-off run is even
         seconds = args.budget_seconds or VEC_BUDGET_SECONDS.get(task, 60.0)
         for seed in range(args.seeds):
-            jobs.append(("vec-ours", task, seed, seconds))
-            jobs += [("vec-peer", peer, task, seed, seconds, explore) for peer in peers]
+            jobs.append(("vec-ours", task, seed, ticks, seconds))
+            jobs += [("vec-peer", peer, task, seed, ticks, seconds, explore) for peer in peers]
     for task, m in settings.items():
         print(f"{task}: {m['recipe']}: {m['cars']} cars, batch {m['batch_size']}, "
               f"{m['gradient_steps_per_vector_step']} gradient steps per vector step, "
@@ -411,7 +414,7 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
             path, "peers_vec", rows, argv=argv, runs=results, settings=settings,
             runs_done=f"{len(results)} of {len(jobs)}",
             notes=f"on our vector env with our fast recipes' settings (see settings); medians "
-            f"over the seeds that passed; budget: the recipe's ticks and training seconds "
+            f"over the seeds that passed; budget: {ticks:,} ticks and training seconds "
             f"({budgets}); {args.jobs} run(s) at a time, each in a fresh process; "
             f"{len(results)} of {len(jobs)} runs done; {NOT_MATCHED}")
 
@@ -442,27 +445,28 @@ def run_scalar(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Non
 
     from traffic_dqn.training.recipe import RECIPE_DIR
 
+    budget = args.budget or 50_000
     jobs: list[tuple] = []
     for task in args.tasks:
         explore = args.explore_ticks or (600 if task == "task1" else 1200)
         for seed in range(args.seeds):
             if not args.no_peer:
-                jobs.append(("peer", task, seed, args.budget, explore))
+                jobs.append(("peer", task, seed, budget, explore))
             for preset in args.presets:
                 if (RECIPE_DIR / f"{task}_{preset}.toml").is_file():
-                    jobs.append(("ours", task, preset, seed, args.budget))
+                    jobs.append(("ours", task, preset, seed, budget))
     results = []
     with mp.get_context("spawn").Pool(args.jobs) as pool:
         for r in pool.imap_unordered(run_job, jobs):
             results.append(r)
             print_run(r)
 
-    print(f"\nmedians over seeds that passed (passed / seeds); budget {args.budget:,} ticks")
+    print(f"\nmedians over seeds that passed (passed / seeds); budget {budget:,} ticks")
     learners = ([] if args.no_peer else [PEER]) + list(args.presets)
     table = summarise(results, args.tasks, learners)
     print_table(table)
     write_results(args.results or RESULTS_DIR / "peers.json", "peers", table, runs=results,
-                  notes=f"medians over the seeds that passed; budget {args.budget:,} ticks; "
+                  notes=f"medians over the seeds that passed; budget {budget:,} ticks; "
                   f"{args.jobs} runs in parallel in one pool, so both learners see the same load")
 
 
