@@ -3,11 +3,14 @@
 Every ``bench/NAME.py`` takes ``--results PATH`` (default ``docs/results/NAME.json``) and writes
 
     {"bench": NAME, "command": "python bench/NAME.py ARGS", "rows": [...], "notes": ...,
-     "measured": {"date": ..., "cores": ..., "load_before": ..., "load_after": ...}, ...}
+     "measured": {"date": ..., "cores": ..., "load_before": ..., "load_after": ...,
+                  "torch_cpu": ...}, ...}
 
 atomically (a reader never sees half a file). ``rows`` are plain dicts, one per table row;
 ``python bench/tables.py`` turns them into the tables of ``docs/``. The command recorded is the
-one that made the file, without its ``--results``.
+one that made the file, without its ``--results``. ``torch_cpu`` is the instruction set torch's
+CPU kernels run on (``AVX2``, ``AVX512``, ``DEFAULT``...): their results differ in the last bits,
+so a training's ticks to pass are exact only between machines that agree on it.
 """
 
 from __future__ import annotations
@@ -46,6 +49,16 @@ def command_line(name: str, argv: list[str]) -> str:
     return shlex.join(["python", f"bench/{name}.py", *kept])
 
 
+def torch_cpu_capability() -> str | None:
+    """The instruction set torch picked for its CPU kernels here (``ATEN_CPU_CAPABILITY`` may
+    lower it); None where torch is not installed."""
+    try:
+        import torch
+    except ImportError:
+        return None
+    return torch.backends.cpu.get_cpu_capability()
+
+
 def write_results(path: Path, name: str, rows: list[dict], notes: str = "",
                   argv: list[str] | None = None, **extra) -> Path:
     """Write ``rows`` (and ``extra`` keys) as NAME's result file at ``path``; return ``path``."""
@@ -56,7 +69,8 @@ def write_results(path: Path, name: str, rows: list[dict], notes: str = "",
         "notes": notes,
         "measured": {"date": datetime.date.today().isoformat(), "cores": os.cpu_count(),
                      "load_before": round(_LOAD_AT_START, 1),
-                     "load_after": round(os.getloadavg()[0], 1)},
+                     "load_after": round(os.getloadavg()[0], 1),
+                     "torch_cpu": torch_cpu_capability()},
         **extra,
     }
     atomic_write_text(path, json.dumps(result, indent=1, default=str) + "\n")

@@ -299,7 +299,10 @@ def render(name: str, results_dir: Path = RESULTS_DIR) -> str:
                        if measured.get(k) is not None)
     caption = f"`{result['command']}`, {measured.get('date', '?')}"
     if measured.get("cores"):
-        caption += f", {measured['cores']} cores" + (f", load {load}" if load else "")
+        caption += f", {measured['cores']} cores"
+        if measured.get("torch_cpu"):  # the ticks of a training are exact on one (results.py)
+            caption += f" (torch's CPU kernels: {measured['torch_cpu']})"
+        caption += f", load {load}" if load else ""
     notes = result.get("notes") if table.notes else ""
     lines += ["", f"*{caption}. {notes}*" if notes else f"*{caption}.*"]
     return "\n".join(lines) + "\n"

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 
 import pytest
+import torch
 
 from tests.helpers import run_python
 
@@ -99,3 +100,4 @@ def test_peer_benchmark_on_our_vector_env_runs_each_learner(tmp_path):
     result = json.loads((tmp_path / "peers_vec.json").read_text())
     assert "--vec" not in result["command"] and result["runs_done"] == "2 of 2"
     assert result["settings"]["task1"]["target_gradient_steps_peers"] == 16
+    assert result["measured"]["torch_cpu"] == torch.backends.cpu.get_cpu_capability()

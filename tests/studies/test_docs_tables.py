@@ -44,6 +44,18 @@ def test_a_table_without_its_result_file_prints_no_figure(tmp_path):
     assert not re.search(r"\d", made.replace("sand_speed", ""))
 
 
+def test_a_caption_names_the_cpu_kernels_its_ticks_are_exact_on(tmp_path):
+    measured = {"date": "2026-12-21", "cores": 2, "load_before": 1.0, "load_after": 2.0}
+    row = {"contender": "x", "steps_per_s_wall": 1.0, "over_bare_wall": 1.0,
+           "steps_per_s_cpu": 1.0}
+    for torch_cpu, caption in ((None, "2 cores, load"), ("AVX2", "2 cores (torch's CPU kernels: "
+                                                        "AVX2), load")):
+        result = {"bench": "sand_speed", "command": "python bench/sand_speed.py", "rows": [row],
+                  "notes": "", "measured": {**measured, "torch_cpu": torch_cpu}}
+        (tmp_path / "sand_speed.json").write_text(json.dumps(result))
+        assert caption in tables.render("sand_speed", results_dir=tmp_path)
+
+
 @pytest.mark.parametrize("path", sorted((ROOT / "docs" / "results").glob("*.json")),
                          ids=lambda p: p.name)
 def test_every_result_file_has_the_shape_the_benchmarks_write(path):
