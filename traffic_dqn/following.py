@@ -70,6 +70,17 @@ def path_leader(x: float, y: float, heading: float, car_half: tuple[float, float
                                                0.0)
 
 
+def followed_speed(speed: float, allowed: float | None, now: float, gain: float) -> float:
+    """The car's next speed under ``car_following`` (cells/tick): the world's ``speed`` (the
+    road's), no faster than the leader ``allowed`` (None: no leader) nor than the car's speed
+    ``now`` plus ``gain``, what the model's acceleration adds in a tick (else a car that turned
+    its leader out of its path for a tick would leap at it: Krauss's min(v + a dt, ...)), and
+    at least :data:`CREEP_SPEED`."""
+    if allowed is not None:
+        speed = min(speed, allowed)
+    return max(min(speed, now + gain), CREEP_SPEED)
+
+
 def idm_speed(speed: float, desired: float, gap: float, leader_speed: float,
               dt: float) -> float:
     """The Intelligent Driver Model's speed after ``dt`` seconds (m/s, at least 0) for a car at

@@ -108,10 +108,10 @@ from traffic_dqn.driving import (
     split_config,
 )
 from traffic_dqn.following import (
-    CREEP_SPEED,
     IDM,
     LEADER_MARGIN_M,
     LEADER_RANGE_M,
+    followed_speed,
     idm_speed,
     path_leader,
 )
@@ -506,14 +506,13 @@ class HighwayEnv(DrivingEnv):
             return speed
         found = self.leader()
         per_tick = self._metres_per_cell * self.policy_frequency  # m/s of one cell a tick
+        allowed = None
         if found is not None:
             gap, leader_speed = found
-            speed = min(speed, idm_speed(self.speed_mps, self.driving.road_speed * per_tick, gap,
-                                         leader_speed, 1.0 / self.policy_frequency) / per_tick)
-        # the model's own acceleration: no faster than it can speed up in a tick (else a car
-        # that turns its leader out of its path would leap at it)
-        gain = IDM["accel"] / self.policy_frequency / per_tick
-        return max(min(speed, math.hypot(self.car.vx, self.car.vy) + gain), CREEP_SPEED)
+            allowed = idm_speed(self.speed_mps, self.driving.road_speed * per_tick, gap,
+                                leader_speed, 1.0 / self.policy_frequency) / per_tick
+        return followed_speed(speed, allowed, math.hypot(self.car.vx, self.car.vy),
+                              IDM["accel"] / self.policy_frequency / per_tick)
 
     def leader(self) -> tuple[float, float] | None:
         """The vehicle ahead in the car's path (``car_following``): ``(gap in metres from the

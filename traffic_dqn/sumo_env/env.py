@@ -91,10 +91,10 @@ from traffic_dqn.driving import (
     split_config,
 )
 from traffic_dqn.following import (
-    CREEP_SPEED,
     IDM,
     LEADER_MARGIN_M,
     LEADER_RANGE_M,
+    followed_speed,
     idm_speed,
     path_leader,
 )
@@ -367,15 +367,10 @@ class SumoEnv(DrivingEnv):
         rule = self.config.car_following
         if rule == "none" or on_obstacle:
             return speed
-        following = self._following_speed(rule)
-        if following is not None:
-            speed = min(speed, following)
-        # the model's own acceleration: no faster than it can speed up in a tick (else a car
-        # that turns its leader out of its path would leap at it: Krauss's min(v + a dt, ...))
         cfg = self.config
         accel = (self.sim.ego_accel if rule == "sumo" else IDM["accel"]) * cfg.step_length ** 2
-        return max(min(speed, math.hypot(self.car.vx, self.car.vy) + accel / cfg.cell_size),
-                   CREEP_SPEED)
+        return followed_speed(speed, self._following_speed(rule),
+                              math.hypot(self.car.vx, self.car.vy), accel / cfg.cell_size)
 
     def leader(self) -> tuple[float, float] | None:
         """The vehicle ahead in the car's path, as the sensors last saw the traffic: ``(gap in
