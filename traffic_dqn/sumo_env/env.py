@@ -170,7 +170,7 @@ class SumoEnv(DrivingEnv):
         self._car_half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
         self.sim = self._simulation(net_path, source.name)
         self.guide = RouteGuide(self.roadmap, self.sim, cfg.route_lookahead,
-                                self.driving.flip_distance, self.ego)
+                                self.driving.flip_distance, self.ego, cfg.route_keeps_direction)
         super().__init__()
         self._traffic_seed: int | None = None
         self._seeded = False
@@ -430,7 +430,7 @@ class SumoEnv(DrivingEnv):
         car = self.car
         if self.config.heading_to == "goal":
             return car.goal
-        return self.guide.waypoint(car.x, car.y, car.goal)
+        return self.guide.waypoint(car.x, car.y, car.goal, car.heading)
 
     def _extra_info(self, info: dict[str, Any]) -> None:
         info["collision"] = self._touching

@@ -234,6 +234,7 @@ class RoadMap:
                                     net.getEdge(e).getFromNode())] or ids
         segment_edges = [i for i, e in enumerate(ids) for _ in range(len(self.edges[e].points) - 1)]
         self._edge_ids = ids
+        self._edge_index = {e: i for i, e in enumerate(ids)}
         self._seg_edge = np.array(segment_edges, dtype=np.int64)
         self._seg_a = np.concatenate([self.edges[e].points[:-1] for e in ids])
         self._seg_b = np.concatenate([self.edges[e].points[1:] for e in ids])
@@ -255,6 +256,31 @@ class RoadMap:
             if edge_id not in found:
                 found[edge_id] = (float(distance[i]), edge_id, float(along[i]))
         return list(found.values())
+
+    def runs_with(self, edge_id: str, x: float, y: float, heading_degrees: float) -> bool:
+        """Whether the edge's centre line, at its point nearest ``(x, y)``, runs within 90
+        degrees of ``heading_degrees``."""
+        own = np.flatnonzero(self._seg_edge == self._edge_index[edge_id])
+        distance, forward = self._segments_from(x, y, heading_degrees, own)
+        return bool(forward[distance.argmin()])
+
+    def nearest_edge_along(self, x: float, y: float, heading_degrees: float,
+                           radius: float) -> str:
+        """The nearest edge within ``radius`` cells of ``(x, y)`` whose centre line there runs
+        within 90 degrees of ``heading_degrees``; '' if none does."""
+        distance, forward = self._segments_from(x, y, heading_degrees, slice(None))
+        distance[~forward] = math.inf
+        nearest = int(distance.argmin())
+        return self._edge_ids[self._seg_edge[nearest]] if distance[nearest] <= radius else ""
+
+    def _segments_from(self, x, y, heading_degrees, segments):
+        """Of the centre lines' ``segments``: the distance of each from ``(x, y)``, and whether
+        each runs within 90 degrees of the heading."""
+        a, d = self._seg_a[segments], self._seg_b[segments] - self._seg_a[segments]
+        t = np.clip(((np.array((x, y)) - a) * d).sum(1) / np.maximum((d * d).sum(1), 1e-12), 0, 1)
+        distance = np.hypot(a[:, 0] + t * d[:, 0] - x, a[:, 1] + t * d[:, 1] - y)
+        heading = math.radians(heading_degrees)
+        return distance, d[:, 0] * math.cos(heading) + d[:, 1] * math.sin(heading) > 0
 
     def pose_on_edge(self, edge_id: str, along: float) -> tuple[float, float, float]:
         """``(x, y, heading in degrees)`` at ``along`` cells down the edge's centre line."""

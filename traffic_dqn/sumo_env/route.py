@@ -4,7 +4,11 @@ The route is SUMO's fastest route (``simulation.findRoute``) from the edge the c
 edge near the goal that is cheapest to reach, drawn as the edges' middle lanes and ending at the
 goal itself. The waypoint lies ``lookahead`` cells further along the route than the point of the
 route nearest the car. The route is planned again when the goal changes or when SUMO maps the car
-onto an edge the rest of the route does not use; off the road the car keeps its route.
+onto an edge the rest of the route does not use; off the road the car keeps its route. With
+``keeps_direction`` the car's edge is one that runs with it: where SUMO maps it onto an edge
+running against it (a car over the centre line is on the opposite edge for SUMO), the nearest
+edge within :data:`ALONG_RADIUS_LANES` lane widths that runs with it stands in, and with none
+the car keeps its route, as off the road.
 
 Following the route each tick (:func:`_project`, :func:`_waypoint_ahead`) is compiled (numba),
 the same arithmetic in the same order as the Python it replaced, with CPython's hypot
@@ -25,14 +29,19 @@ from traffic_dqn.sumo_env.simulation import Simulation
 #: SUMO routes through U-turns (at dead ends too), legal but not how a driver would reach a goal
 #: across the road; between routes to edges near the goal, each U-turn counts as this many metres
 UTURN_PENALTY_M = 1000.0
+#: how far (in widths of the network's widest lane) an edge running with the car may lie when
+#: SUMO maps it onto one running against it: the car's own side of a two-way road is one lane off
+ALONG_RADIUS_LANES = 3.0
 
 
 class RouteGuide:
     """Plans road routes to a goal and hands out the waypoint ahead of the car."""
 
     def __init__(self, roadmap: RoadMap, sim: Simulation, lookahead: float,
-                 goal_radius: float, ego: str) -> None:
+                 goal_radius: float, ego: str, keeps_direction: bool = False) -> None:
         self.roadmap = roadmap
+        self.keeps_direction = keeps_direction
+        self._along_radius = ALONG_RADIUS_LANES * roadmap.widest_lane_m / roadmap.cell_size
         self.sim = sim
         self.ego = ego  # the vehicle whose road position the route follows
         self.lookahead = lookahead
@@ -75,8 +84,13 @@ class RouteGuide:
         ends = [self.roadmap.edges[e].ends for e in edges]
         return sum(a == b[::-1] for a, b in zip(ends[:-1], ends[1:], strict=True))
 
-    def waypoint(self, x: float, y: float, goal: tuple[float, float]) -> tuple[float, float]:
+    def waypoint(self, x: float, y: float, goal: tuple[float, float],
+                 heading: float) -> tuple[float, float]:
+        """The point the heading input aims at for a car at ``(x, y)`` heading ``heading``
+        degrees."""
         edge = self.sim.ego_edge(self.ego)
+        if self.keeps_direction and edge and not self.roadmap.runs_with(edge, x, y, heading):
+            edge = self.roadmap.nearest_edge_along(x, y, heading, self._along_radius)
         ahead = self._edges[self._edge_index:]
         if goal != self._goal:
             self._plan(x, y, goal, edge or self._nearest_edge(x, y))

@@ -88,6 +88,14 @@ class SumoConfig:
         maps the car to) is a standing leader while its light says stop: every link leaving
         the lane red, or yellow while the car can still stop there at its vehicle type's
         deceleration. False: the car drives through red lights.
+    ``route_keeps_direction`` (default False)
+        Route, with ``heading_to = "route"``: the route is planned from the edge the car drives
+        along (running within 90 degrees of its heading), not from the one SUMO maps it onto.
+        SUMO maps a car that drifts over the centre line onto the opposite edge, and a route
+        planned from there turns the car round: its heading input flips, and a greedy grid car
+        went to and fro so on one street for 700 ticks. Where SUMO's edge runs against the car,
+        the nearest edge that runs with it (within three lane widths) stands in; with none the
+        car keeps its route, as off the road. False: the edge SUMO maps the car onto.
     ``free_start`` (default False)
         The car starts where its lane is free: a start pose (the scenario's or a random one)
         whose footprint, lengthened by half a car at each end, touches a vehicle moves along
@@ -116,6 +124,7 @@ class SumoConfig:
     car_following: Literal["none", "sumo", "idm"] = "none"
     yield_horizon_s: float = 0.0
     stop_at_red: bool = False
+    route_keeps_direction: bool = False
     free_start: bool = False
 
     def __post_init__(self) -> None:
@@ -135,6 +144,9 @@ class SumoConfig:
             if getattr(self, name) and self.car_following == "none":
                 raise ConfigError(f"{name} = {getattr(self, name)} needs a car_following rule "
                                   f"('sumo' or 'idm'): without one nothing slows the car")
+        if self.route_keeps_direction and self.heading_to != "route":
+            raise ConfigError(f"route_keeps_direction needs heading_to = 'route' (got "
+                              f"{self.heading_to!r}): with the goal heading no route is planned")
         if min(self.view) < 64:
             raise ConfigError(f"view must be at least 64 x 64 cells, got {self.view}")
         if max(self.view) > MAX_VIEW:
