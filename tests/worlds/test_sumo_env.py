@@ -455,6 +455,38 @@ def test_a_crossing_street_is_no_wrong_way(make_env):
     assert lane_x[int(junction[0]), int(junction[1])] == 0.0
 
 
+# --- Route: planned from the edge the car drives along --------------------------------------------
+@pytest.mark.parametrize("rule", [False, True])
+def test_a_car_over_the_centre_line_keeps_its_route_with_route_keeps_direction(make_env, rule):
+    """The default start drives west on the grid's bottom street (edge D0C0) towards goal A.
+    Moved over the centre line onto the eastbound lanes (edge C0D0 for SUMO), still heading
+    west: with the rule its route and heading input stay those of its own side; without it
+    the route is planned from C0D0 and the heading input turns the car round."""
+    env = make_env(vehicles=0, warmup_s=0.0, route_keeps_direction=rule)
+    env.reset(seed=0)
+    for _ in range(20):  # 30 m along its lane, off junction D0
+        env.step(0)
+    route_before = list(env.guide._edges)
+    assert route_before[0] == "D0C0"
+    lane = env.sim.sumo.lane.getShape("C0D0_0")
+    env.car.y = env.roadmap.to_cells(*lane[0])[1]  # the middle of the eastbound lane beside it
+    obs, *_ = env.step(0)
+    assert env.sim.sumo.vehicle.getLaneID("ego").startswith("C0D0")
+    assert env.roadmap.runs_with("D0C0", env.car.x, env.car.y, env.car.heading)
+    assert not env.roadmap.runs_with("C0D0", env.car.x, env.car.y, env.car.heading)
+    if rule:
+        assert env.guide._edges == route_before
+        assert abs(obs[3]) < 0.5  # still roughly ahead: back over to its own side
+    else:
+        assert env.guide._edges[0] == "C0D0"
+        assert abs(obs[3]) > 0.5  # behind the car: turn round
+
+
+def test_route_keeps_direction_needs_the_route_heading():
+    with pytest.raises(ConfigError, match="route_keeps_direction needs heading_to = 'route'"):
+        SumoEnv("grid", heading_to="goal", route_keeps_direction=True)
+
+
 # --- Speed: the world slows the car behind a slower leader ---------------------------------------
 @pytest.mark.parametrize("rule", ["sumo", "idm"])
 def test_a_car_behind_a_standing_vehicle_is_slowed_and_never_touches_it(make_env, rule):
