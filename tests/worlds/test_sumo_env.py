@@ -482,9 +482,26 @@ def test_a_car_over_the_centre_line_keeps_its_route_with_route_keeps_direction(m
         assert abs(obs[3]) > 0.5  # behind the car: turn round
 
 
-def test_route_keeps_direction_needs_the_route_heading():
-    with pytest.raises(ConfigError, match="route_keeps_direction needs heading_to = 'route'"):
-        SumoEnv("grid", heading_to="goal", route_keeps_direction=True)
+@pytest.mark.parametrize("rule", [False, True])
+def test_a_route_that_turns_left_runs_along_the_lane_the_left_turn_leaves(make_env, rule):
+    """From B (the south arm) to A (the west arm) the intersection's route turns left, and the
+    left turn leaves the south arm from its left lane (south_in_1) only: with route_turn_lanes
+    the route, and so the heading input, runs along that lane; without it along lane 0."""
+    env = make_env("intersection", vehicles=0, warmup_s=0.0, route_turn_lanes=rule)
+    obs = env.reset(seed=0)[0]
+    assert env.guide._edges == ["south_in", "west_out"]
+    lane = "south_in_1" if rule else "south_in_0"
+    x_lane = env.sim.sumo.lane.getShape(lane)[0][0]
+    first_leg = env.guide._points[:2]  # the south arm's part of the route
+    assert np.allclose([env.roadmap.to_metres(*p)[0] for p in first_leg], x_lane)
+    # the car starts on lane 0 heading north: the left lane's route lies to its left
+    assert (obs[3] < -0.05) if rule else (abs(obs[3]) < 1e-9)
+
+
+@pytest.mark.parametrize("key", ["route_keeps_direction", "route_turn_lanes"])
+def test_the_route_rules_need_the_route_heading(key):
+    with pytest.raises(ConfigError, match=f"{key} needs heading_to = 'route'"):
+        SumoEnv("grid", heading_to="goal", **{key: True})
 
 
 # --- Speed: the world slows the car behind a slower leader ---------------------------------------

@@ -170,7 +170,8 @@ class SumoEnv(DrivingEnv):
         self._car_half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
         self.sim = self._simulation(net_path, source.name)
         self.guide = RouteGuide(self.roadmap, self.sim, cfg.route_lookahead,
-                                self.driving.flip_distance, self.ego, cfg.route_keeps_direction)
+                                self.driving.flip_distance, self.ego, cfg.route_keeps_direction,
+                                cfg.route_turn_lanes)
         super().__init__()
         self._traffic_seed: int | None = None
         self._seeded = False

@@ -205,12 +205,19 @@ class RoadMap:
     def _read_edges(self, net) -> None:
         self.edges: dict[str, EdgePath] = {}
         self._successors: dict[str, list[str]] = {}  # the edges each edge's lanes lead onto
+        self._lanes_towards: dict[tuple[str, str], np.ndarray] = {}  # (edge, onto): its lane
         for edge in net.getEdges(withInternal=False):
             usable = [lane for lane in edge.getLanes() if lane.allows("passenger")]
             if not usable:
                 continue
             middle = usable[(len(usable) - 1) // 2]
             points = np.array([self.to_cells(x, y) for x, y, *_ in middle.getShape()])
+            for onto, connections in edge.getOutgoing().items():
+                leading = {c.getFromLane() for c in connections} & set(usable)
+                if leading:
+                    lane = min(leading, key=lambda lane: abs(lane.getIndex() - middle.getIndex()))
+                    self._lanes_towards[edge.getID(), onto.getID()] = np.array(
+                        [self.to_cells(x, y) for x, y, *_ in lane.getShape()])
             steps = np.hypot(*np.diff(points, axis=0).T)
             along = np.concatenate(([0.0], np.cumsum(steps)))
             ends = (edge.getFromNode().getID(), edge.getToNode().getID())
@@ -256,6 +263,11 @@ class RoadMap:
             if edge_id not in found:
                 found[edge_id] = (float(distance[i]), edge_id, float(along[i]))
         return list(found.values())
+
+    def lane_towards(self, edge_id: str, onto: str) -> np.ndarray:
+        """The centre line (cells) of the edge's lane that leads onto edge ``onto``, the one
+        nearest its middle lane if several do; the middle lane's if none does."""
+        return self._lanes_towards.get((edge_id, onto), self.edges[edge_id].points)
 
     def runs_with(self, edge_id: str, x: float, y: float, heading_degrees: float) -> bool:
         """Whether the edge's centre line, at its point nearest ``(x, y)``, runs within 90

@@ -1,14 +1,16 @@
 """The road route to the goal and the waypoint on it that the car's heading error aims at.
 
 The route is SUMO's fastest route (``simulation.findRoute``) from the edge the car is on to the
-edge near the goal that is cheapest to reach, drawn as the edges' middle lanes and ending at the
-goal itself. The waypoint lies ``lookahead`` cells further along the route than the point of the
+edge near the goal that is cheapest to reach, drawn as the edges' middle lanes (see
+``turn_lanes``) and ending at the goal itself. The waypoint lies ``lookahead`` cells further along the route than the point of the
 route nearest the car. The route is planned again when the goal changes or when SUMO maps the car
 onto an edge the rest of the route does not use; off the road the car keeps its route. With
 ``keeps_direction`` the car's edge is one that runs with it: where SUMO maps it onto an edge
 running against it (a car over the centre line is on the opposite edge for SUMO), the nearest
 edge within :data:`ALONG_RADIUS_LANES` lane widths that runs with it stands in, and with none
-the car keeps its route, as off the road.
+the car keeps its route, as off the road. With ``turn_lanes`` the route runs on each edge along
+the lane that leads onto the next edge (the one nearest the middle lane, if several do), so a car
+that turns left is led onto a lane from which the left turn goes.
 
 Following the route each tick (:func:`_project`, :func:`_waypoint_ahead`) is compiled (numba),
 the same arithmetic in the same order as the Python it replaced, with CPython's hypot
@@ -38,9 +40,11 @@ class RouteGuide:
     """Plans road routes to a goal and hands out the waypoint ahead of the car."""
 
     def __init__(self, roadmap: RoadMap, sim: Simulation, lookahead: float,
-                 goal_radius: float, ego: str, keeps_direction: bool = False) -> None:
+                 goal_radius: float, ego: str, keeps_direction: bool = False,
+                 turn_lanes: bool = False) -> None:
         self.roadmap = roadmap
         self.keeps_direction = keeps_direction
+        self.turn_lanes = turn_lanes
         self._along_radius = ALONG_RADIUS_LANES * roadmap.widest_lane_m / roadmap.cell_size
         self.sim = sim
         self.ego = ego  # the vehicle whose road position the route follows
@@ -119,13 +123,18 @@ class RouteGuide:
         keep = last.along < stop_along
         cut = (np.interp(stop_along, last.along, last.points[:, 0]),
                np.interp(stop_along, last.along, last.points[:, 1]))
-        pieces = [p.points for p in paths[:-1]] + [last.points[keep], np.array([cut, goal])]
+        if self.turn_lanes:  # each edge's lane that leads onto the next
+            lines = [self.roadmap.lane_towards(e, onto) for e, onto in zip(edges, edges[1:])]
+        else:
+            lines = [p.points for p in paths[:-1]]
+        pieces = lines + [last.points[keep], np.array([cut, goal])]
         points = np.concatenate(pieces)
         along = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))))
         self._edges = edges
         self._points, self._along = points, along
         # Where the car is along its first edge (it may be anywhere on it).
-        self._progress = _project(points, along, self._progress, x, y, 0, len(paths[0].points))
+        first = len(lines[0]) if lines else len(last.points)
+        self._progress = _project(points, along, self._progress, x, y, 0, first)
 
     def start_pose(self, start: tuple[float, float], goal: tuple[float, float]):
         """``(x, y, heading)`` on the edge near ``start`` from which ``goal`` is cheapest to reach

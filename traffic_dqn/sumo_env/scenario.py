@@ -98,6 +98,12 @@ class SumoConfig:
         went to and fro so on one street for 700 ticks. Where SUMO's edge runs against the car,
         the nearest edge that runs with it (within three lane widths) stands in; with none the
         car keeps its route, as off the road. False: the edge SUMO maps the car onto.
+    ``route_turn_lanes`` (default False)
+        Route, with ``heading_to = "route"``: on each edge the route runs along the lane that
+        leads onto its next edge (of several, the one nearest the middle lane), so the heading
+        input leads a car that turns onto a lane from which its turn goes (at the intersection
+        the left turn leaves from the left lane only; a car led along the right lane turned
+        across the vehicles on its left). False: every edge's middle lane.
     ``free_start`` (default False)
         The car starts where its lane is free: a start pose (the scenario's or a random one)
         whose footprint, lengthened by half a car at each end, touches a vehicle moves along
@@ -127,6 +133,7 @@ class SumoConfig:
     yield_horizon_s: float = 0.0
     stop_at_red: bool = False
     route_keeps_direction: bool = False
+    route_turn_lanes: bool = False
     free_start: bool = False
 
     def __post_init__(self) -> None:
@@ -146,9 +153,10 @@ class SumoConfig:
             if getattr(self, name) and self.car_following == "none":
                 raise ConfigError(f"{name} = {getattr(self, name)} needs a car_following rule "
                                   f"('sumo' or 'idm'): without one nothing slows the car")
-        if self.route_keeps_direction and self.heading_to != "route":
-            raise ConfigError(f"route_keeps_direction needs heading_to = 'route' (got "
-                              f"{self.heading_to!r}): with the goal heading no route is planned")
+        for name in ("route_keeps_direction", "route_turn_lanes"):
+            if getattr(self, name) and self.heading_to != "route":
+                raise ConfigError(f"{name} needs heading_to = 'route' (got {self.heading_to!r}): "
+                                  "with the goal heading no route is planned")
         if min(self.view) < 64:
             raise ConfigError(f"view must be at least 64 x 64 cells, got {self.view}")
         if max(self.view) > MAX_VIEW:
