@@ -530,27 +530,6 @@ def test_a_car_behind_a_standing_vehicle_is_slowed_and_never_touches_it(make_env
     assert all(b <= a + 1e-9 for a, b in zip(speeds, speeds[1:], strict=False))  # slowed only
 
 
-@pytest.mark.parametrize("rule", ["sumo", "idm"])
-def test_a_car_touching_the_vehicle_ahead_stops_behind_it(make_env, rule):
-    """Put onto the back of a standing vehicle: without car_following the car pushes on into
-    it at the obstacle's speed; with it, the car is held where the model allows (stopped)."""
-    speeds = {}
-    for following in ("none", rule):
-        env = make_env(vehicles=0, warmup_s=0.0, car_following=following)
-        env.reset(seed=0)
-        for _ in range(20):
-            env.step(0)
-        # its centre 3.75 m ahead: the car's front overlaps the vehicle's back
-        place_stopped_vehicle(env, "standing", *ahead(env, 15.0), env.car.heading)
-        infos = [env.step(0)[4] for _ in range(10)]
-        assert all(info["collision"] for info in infos)
-        assert infos[-1]["reward_term"] == "collision" and infos[-1]["collisions"] == 1
-        speeds[following] = infos[-1]["speed"]
-        env.close()
-    assert speeds["none"] == pytest.approx(2.5)  # the obstacle's speed, 1 cell a tick
-    assert speeds[rule] < 0.05
-
-
 @pytest.mark.parametrize(("rule", "accel"), [("sumo", 2.6), ("idm", 1.5)])
 def test_with_car_following_the_car_speeds_up_no_faster_than_the_model(make_env, rule, accel):
     """Stopped behind a standing vehicle that then leaves: the car gains at most the model's

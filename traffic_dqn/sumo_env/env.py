@@ -366,8 +366,8 @@ class SumoEnv(DrivingEnv):
     def _next_speed(self, on_obstacle: bool) -> float:
         speed = super()._next_speed(on_obstacle)
         rule = self.config.car_following
-        if rule == "none" or (on_obstacle and not self._touching):
-            return speed  # off the road: the obstacle's speed, whatever lies ahead
+        if rule == "none" or on_obstacle:
+            return speed
         cfg = self.config
         accel = (self.sim.ego_accel if rule == "sumo" else IDM["accel"]) * cfg.step_length ** 2
         return followed_speed(speed, self._following_speed(rule),

@@ -76,9 +76,7 @@ class SumoConfig:
         speed that cannot end in a collision), ``"idm"`` the Intelligent Driver Model
         (:data:`~traffic_dqn.following.IDM`, the road speed as its desired speed). The car
         speeds up no faster than the model's acceleration (SUMO's for the car's vehicle type,
-        2.6 m/s^2; the IDM's). Off the road the obstacle's speed holds; touching a vehicle,
-        the obstacle's speed and no faster than the model allows (a car that touched the one
-        ahead stops behind it, rather than push on into it). ``"none"``:
+        2.6 m/s^2; the IDM's). Off the road the obstacle's speed holds. ``"none"``:
         ``road_speed`` whatever lies ahead, at once.
     ``yield_horizon_s`` (default 0.0)
         Junctions, with ``car_following``: a vehicle that crosses the car's heading (30 to 150
