@@ -2,9 +2,10 @@
 
 The route is SUMO's fastest route (``simulation.findRoute``) from the edge the car is on to the
 edge near the goal that is cheapest to reach, drawn as the edges' middle lanes (see
-``turn_lanes``) and ending at the goal itself. The waypoint lies ``lookahead`` cells further along the route than the point of the
-route nearest the car. The route is planned again when the goal changes or when SUMO maps the car
-onto an edge the rest of the route does not use; off the road the car keeps its route. With
+``turn_lanes``) and ending at the goal itself. The waypoint lies ``lookahead`` cells further
+along the route than the point of the route nearest the car. The route is planned again when the
+goal changes or when SUMO maps the car onto an edge the rest of the route does not use; off the
+road the car keeps its route. With
 ``keeps_direction`` the car's edge is one that runs with it: where SUMO maps it onto an edge
 running against it (a car over the centre line is on the opposite edge for SUMO), the nearest
 edge within :data:`ALONG_RADIUS_LANES` lane widths that runs with it stands in, and with none
@@ -124,7 +125,8 @@ class RouteGuide:
         cut = (np.interp(stop_along, last.along, last.points[:, 0]),
                np.interp(stop_along, last.along, last.points[:, 1]))
         if self.turn_lanes:  # each edge's lane that leads onto the next
-            lines = [self.roadmap.lane_towards(e, onto) for e, onto in zip(edges, edges[1:])]
+            lines = [self.roadmap.lane_towards(e, onto)
+                     for e, onto in zip(edges[:-1], edges[1:], strict=True)]
         else:
             lines = [p.points for p in paths[:-1]]
         pieces = lines + [last.points[keep], np.array([cut, goal])]
