@@ -54,6 +54,12 @@ class EdgePath:
     ends: tuple[str, str]  # the junctions it leaves and enters
 
 
+def _forward(d: np.ndarray, heading_degrees: float) -> np.ndarray:
+    """Whether each segment vector of ``d`` runs within 90 degrees of the heading."""
+    heading = math.radians(heading_degrees)
+    return d[:, 0] * math.cos(heading) + d[:, 1] * math.sin(heading) > 0
+
+
 def load_roadmap(path: Path, cell_size: float, margin_m: float,
                  raster: str = "lines") -> RoadMap:
     """The :class:`RoadMap` of the network file, cached while the file is unchanged."""
@@ -213,7 +219,7 @@ class RoadMap:
             middle = usable[(len(usable) - 1) // 2]
             points = np.array([self.to_cells(x, y) for x, y, *_ in middle.getShape()])
             for onto, connections in edge.getOutgoing().items():
-                leading = {c.getFromLane() for c in connections} & set(usable)
+                leading = {c.getFromLane() for c in connections}.intersection(usable)
                 if leading:
                     lane = min(leading, key=lambda lane: abs(lane.getIndex() - middle.getIndex()))
                     self._lanes_towards[edge.getID(), onto.getID()] = np.array(
@@ -241,8 +247,11 @@ class RoadMap:
                                     net.getEdge(e).getFromNode())] or ids
         segment_edges = [i for i, e in enumerate(ids) for _ in range(len(self.edges[e].points) - 1)]
         self._edge_ids = ids
-        self._edge_index = {e: i for i, e in enumerate(ids)}
         self._seg_edge = np.array(segment_edges, dtype=np.int64)
+        # each edge's segments lie next to each other, in the order of ``ids``
+        ends = np.cumsum([len(self.edges[e].points) - 1 for e in ids])
+        self._edge_segments = {e: slice(end - (len(self.edges[e].points) - 1), end)
+                               for e, end in zip(ids, ends.tolist(), strict=True)}
         self._seg_a = np.concatenate([self.edges[e].points[:-1] for e in ids])
         self._seg_b = np.concatenate([self.edges[e].points[1:] for e in ids])
         self._seg_along = np.concatenate([self.edges[e].along[:-1] for e in ids])
@@ -250,10 +259,7 @@ class RoadMap:
     def nearest_on_edges(self, x: float, y: float, radius: float) -> list[tuple[float, str, float]]:
         """``(distance, edge id, distance along its centre line)`` of the nearest point of each
         edge within ``radius`` cells of ``(x, y)``, nearest first; the nearest edge if none is."""
-        a, d = self._seg_a, self._seg_b - self._seg_a
-        t = np.clip(((np.array((x, y)) - a) * d).sum(1) / np.maximum((d * d).sum(1), 1e-12), 0, 1)
-        nearest = a + t[:, None] * d
-        distance = np.hypot(nearest[:, 0] - x, nearest[:, 1] - y)
+        t, d, distance = self._project_onto_segments(x, y, slice(None))
         along = self._seg_along + t * np.hypot(d[:, 0], d[:, 1])
         found: dict[str, tuple[float, str, float]] = {}
         for i in np.argsort(distance, kind="stable"):
@@ -272,27 +278,25 @@ class RoadMap:
     def runs_with(self, edge_id: str, x: float, y: float, heading_degrees: float) -> bool:
         """Whether the edge's centre line, at its point nearest ``(x, y)``, runs within 90
         degrees of ``heading_degrees``."""
-        own = np.flatnonzero(self._seg_edge == self._edge_index[edge_id])
-        distance, forward = self._segments_from(x, y, heading_degrees, own)
-        return bool(forward[distance.argmin()])
+        _, d, distance = self._project_onto_segments(x, y, self._edge_segments[edge_id])
+        return bool(_forward(d, heading_degrees)[distance.argmin()])
 
     def nearest_edge_along(self, x: float, y: float, heading_degrees: float,
                            radius: float) -> str:
         """The nearest edge within ``radius`` cells of ``(x, y)`` whose centre line there runs
         within 90 degrees of ``heading_degrees``; '' if none does."""
-        distance, forward = self._segments_from(x, y, heading_degrees, slice(None))
-        distance[~forward] = math.inf
+        _, d, distance = self._project_onto_segments(x, y, slice(None))
+        distance[~_forward(d, heading_degrees)] = math.inf
         nearest = int(distance.argmin())
         return self._edge_ids[self._seg_edge[nearest]] if distance[nearest] <= radius else ""
 
-    def _segments_from(self, x, y, heading_degrees, segments):
-        """Of the centre lines' ``segments``: the distance of each from ``(x, y)``, and whether
-        each runs within 90 degrees of the heading."""
+    def _project_onto_segments(self, x: float, y: float, segments: slice):
+        """``(t, d, distance)`` of the centre lines' ``segments``: where along each (0 to 1) its
+        point nearest ``(x, y)`` lies, each segment's vector, and the distance to that point."""
         a, d = self._seg_a[segments], self._seg_b[segments] - self._seg_a[segments]
         t = np.clip(((np.array((x, y)) - a) * d).sum(1) / np.maximum((d * d).sum(1), 1e-12), 0, 1)
-        distance = np.hypot(a[:, 0] + t * d[:, 0] - x, a[:, 1] + t * d[:, 1] - y)
-        heading = math.radians(heading_degrees)
-        return distance, d[:, 0] * math.cos(heading) + d[:, 1] * math.sin(heading) > 0
+        nearest = a + t[:, None] * d
+        return t, d, np.hypot(nearest[:, 0] - x, nearest[:, 1] - y)
 
     def pose_on_edge(self, edge_id: str, along: float) -> tuple[float, float, float]:
         """``(x, y, heading in degrees)`` at ``along`` cells down the edge's centre line."""

@@ -5,13 +5,13 @@ edge near the goal that is cheapest to reach, drawn as the edges' middle lanes (
 ``turn_lanes``) and ending at the goal itself. The waypoint lies ``lookahead`` cells further
 along the route than the point of the route nearest the car. The route is planned again when the
 goal changes or when SUMO maps the car onto an edge the rest of the route does not use; off the
-road the car keeps its route. With
-``keeps_direction`` the car's edge is one that runs with it: where SUMO maps it onto an edge
-running against it (a car over the centre line is on the opposite edge for SUMO), the nearest
-edge within :data:`ALONG_RADIUS_LANES` lane widths that runs with it stands in, and with none
-the car keeps its route, as off the road. With ``turn_lanes`` the route runs on each edge along
-the lane that leads onto the next edge (the one nearest the middle lane, if several do), so a car
-that turns left is led onto a lane from which the left turn goes.
+road the car keeps its route. With ``keeps_direction`` the car's edge is one that runs with it:
+where SUMO maps it onto an edge running against it (a car over the centre line is on the
+opposite edge for SUMO), the nearest edge within :data:`ALONG_RADIUS_LANES` lane widths that runs
+with it stands in, and with none the car keeps its route, as off the road. With ``turn_lanes``
+the route runs on each edge along the lane that leads onto the next edge (the one nearest the
+middle lane, if several do), so a car that turns left is led onto a lane from which the left turn
+goes.
 
 Following the route each tick (:func:`_project`, :func:`_waypoint_ahead`) is compiled (numba),
 the same arithmetic in the same order as the Python it replaced, with CPython's hypot
