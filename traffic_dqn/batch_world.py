@@ -17,6 +17,8 @@ observation_space                           one car's: the shared task's ``Box(-
                                             float32)`` (:mod:`traffic_dqn.driving`)
 action_space                                one car's: ``Discrete(3)``
 seconds_per_tick                            simulated seconds one tick lasts
+metres_per_cell                             metres one cell measures (None: the world has no
+                                            metres, as the sand map)
 reward_terms                                the backend's reward terms; ``info.reward_term``
                                             indexes them
 reset(seed, mask)                           resets the cars ``mask`` picks (a bool array of
@@ -101,10 +103,13 @@ class BatchWorld(abc.ABC):
     """
 
     metadata: ClassVar[dict[str, Any]] = {"autoreset_mode": AutoresetMode.DISABLED}
+    #: whether ``render_mode`` is taken and ``render()`` draws every car in one picture
+    renders: ClassVar[bool] = False
     n_cars: int
     observation_space: gym.spaces.Box
     action_space: gym.spaces.Discrete
     seconds_per_tick: float
+    metres_per_cell: float | None
     reward_terms: tuple[str, ...]
 
     def reset(self, seed: int | None = None,
@@ -173,6 +178,7 @@ class GymBatch(BatchWorld):
         self.observation_space = first.observation_space
         self.action_space = first.action_space
         self.seconds_per_tick = float(first.unwrapped.seconds_per_tick)
+        self.metres_per_cell = first.unwrapped.metres_per_cell
         self.reward_terms = first.unwrapped.reward_terms
         self._term_index = {name: i for i, name in enumerate(self.reward_terms)}
         self._term_row = operator.itemgetter(*self.reward_terms)

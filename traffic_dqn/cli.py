@@ -1,7 +1,8 @@
 """``traffic-dqn``: train, evaluate and compare driving agents.
 
     traffic-dqn train RECIPE [--set section.key=value ...] [--name NAME] [--resume]
-    traffic-dqn evaluate BRAIN [--env BACKEND:WORLD] [--episodes N] [--ticks T] [--video F] [--gui]
+    traffic-dqn evaluate BRAIN [--env BACKEND:WORLD] [--episodes N] [--ticks T] [--cars K]
+                        [--video F] [--gui]
     traffic-dqn compare RUN [RUN ...] [-o curves.png]
     traffic-dqn app [--map NAME|FILE] [--brain FILE] [--recipe NAME] [--save-dir DIR]
     traffic-dqn transfer BRAIN --to SCENARIO [--finetune TICKS] [--recipe R] [--seed N]
@@ -61,6 +62,8 @@ def _at_least(low: int, high: int | None = None):
 
 #: the most episodes one greedy drive (evaluate, transfer) runs; their ticks: MAX_DRIVE_TICKS
 MAX_EPISODES = 10_000
+#: the most cars ``evaluate --cars`` drives at once (a backend may allow fewer: SUMO 64)
+MAX_EVAL_CARS = 1024
 #: the most sweep runs at once (each a process)
 MAX_JOBS = 256
 
@@ -130,6 +133,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from traffic_dqn.training.evaluate import (
         GreedyDriver,
+        batch_rollout,
         check_video_path,
         greedy_rollout,
         write_video,
@@ -142,13 +146,21 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     qnet, brain, spec = qnet_from_brain(args.brain, args.env)
     if args.gui:
         spec = spec.with_gui()
-    if args.video or args.gui:  # frames to record, or a GUI to drive: the Gymnasium env
+    record_every = args.frame_every if args.video else 0
+    if args.cars > 1:  # K cars in the backend's batch world, one picture of them all
+        if args.gui:
+            raise ConfigError("--gui drives one car: drop --cars, or --gui")
+        result = batch_rollout(qnet, spec, args.cars, ticks=args.ticks, episodes=args.episodes,
+                               seed=args.seed, record_every=record_every)
+    elif args.video or args.gui:  # frames to record, or a GUI to drive: the Gymnasium env
         result = greedy_rollout(qnet, spec, ticks=args.ticks, episodes=args.episodes,
-                                seed=args.seed, record_every=args.frame_every if args.video else 0)
+                                seed=args.seed, record_every=record_every)
     else:
         result = GreedyDriver(spec, args.episodes).drive(qnet, args.ticks, seed=args.seed)
+    cars = f"{args.cars} cars at once (random starts), " if args.cars > 1 else ""
     print(f"brain {args.brain} (trained {brain['tick']:,} ticks on {brain.get('env', '?')}) "
-          f"on {spec.label}, greedy, {args.episodes} episode(s) of up to {args.ticks:,} ticks:")
+          f"on {spec.label}, greedy, {cars}{args.episodes} episode(s) of up to {args.ticks:,} "
+          f"ticks{' each' if args.cars > 1 else ''}:")
     print("\n".join(result.report_lines()))
     if args.video:
         print(f"video: {write_video(result.frames, args.video)}")
@@ -296,6 +308,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--ticks", type=_at_least(1, MAX_DRIVE_TICKS), default=5000,
                    help="ticks per episode at most")
     p.add_argument("--seed", type=_seed, default=0)
+    p.add_argument("--cars", type=_at_least(1, MAX_EVAL_CARS), default=1,
+                   help="drive this many cars at once in the backend's batch world, from "
+                   "random starts (SUMO: K egos in one simulation; --video shows them all)")
     p.add_argument("--video", help="write the drive as .gif (or .mp4 with imageio-ffmpeg)")
     p.add_argument("--frame-every", type=_at_least(1, MAX_DRIVE_TICKS), default=4,
                    help="record every Nth tick")

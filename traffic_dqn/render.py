@@ -88,11 +88,14 @@ def import_pygame():
 
 
 class FrameRenderer:
-    """Draws frames; ``human=True`` also shows them in a window at ``fps`` frames a second."""
+    """Draws frames; ``human=True`` also shows them in a window at ``fps`` frames a second.
+    ``fit`` (width, height in pixels): a frame larger than that is scaled down to fit in it,
+    its shape kept (a whole SUMO network is 1,400 cells a side: a GIF of it would be huge)."""
 
-    def __init__(self, human: bool = False, fps: int = 60, caption: str = "traffic_dqn") -> None:
+    def __init__(self, human: bool = False, fps: int = 60, caption: str = "traffic_dqn",
+                 fit: tuple[int, int] | None = None) -> None:
         self.pygame = pygame = import_pygame()
-        self.human, self.fps, self.caption = human, fps, caption
+        self.human, self.fps, self.caption, self.fit = human, fps, caption, fit
         # Only what drawing needs: pygame.init() would also open the audio device (ALSA errors and
         # a slow start on a headless machine) and the joystick subsystem.
         pygame.display.init()
@@ -145,22 +148,32 @@ class FrameRenderer:
             for point, colour in zip(ego.sensors, SENSOR_COLOURS, strict=True):
                 pygame.draw.circle(surface, colour, screen(*point), 5)
 
+    def shown_size(self, size: tuple[int, int]) -> tuple[int, int]:
+        """The picture's size in pixels for a frame of ``size`` cells (see ``fit``)."""
+        if self.fit is None:
+            return size
+        scale = min(1.0, self.fit[0] / size[0], self.fit[1] / size[1])
+        return max(1, round(size[0] * scale)), max(1, round(size[1] * scale))
+
     def draw(self, frame: Frame):
         """Draw ``frame``; returns an (H, W, 3) uint8 picture, or None when shown in a window."""
         pygame = self.pygame
+        shown = self.shown_size(frame.size)
         if self.surface is None or self.surface.get_size() != frame.size:
             self.surface = pygame.Surface(frame.size)
             if self.human:
-                self.window = pygame.display.set_mode(frame.size)
+                self.window = pygame.display.set_mode(shown)
                 pygame.display.set_caption(self.caption)
         self.draw_scene(self.surface, frame)
+        picture = (self.surface if shown == frame.size
+                   else pygame.transform.smoothscale(self.surface, shown))
         if self.human:
             pygame.event.pump()
-            self.window.blit(self.surface, (0, 0))
+            self.window.blit(picture, (0, 0))
             pygame.display.flip()
             self.clock.tick(self.fps)
             return None
-        return np.transpose(pygame.surfarray.array3d(self.surface), (1, 0, 2)).copy()
+        return np.transpose(pygame.surfarray.array3d(picture), (1, 0, 2)).copy()
 
     def close(self) -> None:
         if self.human:

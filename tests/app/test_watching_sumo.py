@@ -129,6 +129,27 @@ def test_evaluate_video_on_sumo_shows_a_drive_that_changes(tmp_path, capsys):
         assert {CAR, TRAFFIC} <= colours
 
 
+def test_evaluate_k_cars_video_shows_every_ego_in_one_simulation(tmp_path, capsys):
+    """``evaluate --cars 3 --video``: three egos of one SumoBatch drive at once, counted
+    together; each frame is the whole network scaled into the recipe's view."""
+    brain, gif = brain_of(tmp_path, "sumo_grid_default"), tmp_path / "cars.gif"
+    assert main(["evaluate", brain, "--cars", "3", "--ticks", "20", "--frame-every", "5",
+                 "--video", str(gif)]) == 0
+    out = capsys.readouterr().out
+    assert "3 cars at once (random starts)" in out and "ticks            60" in out
+    view = load_recipe("sumo_grid_default").env.get("view", (800, 600))
+    frames = [np.asarray(f.convert("RGB")) for f in ImageSequence.Iterator(Image.open(gif))]
+    assert len(frames) == 4
+    for picture in frames:
+        height, width = picture.shape[:2]
+        assert width <= view[0] and height <= view[1] and max(width / view[0],
+                                                              height / view[1]) > 0.99
+        for colour in (CAR, TRAFFIC):  # scaled down, then a GIF's palette: near, not equal
+            near = np.abs(picture.astype(int) - colour).max(axis=2) < 40
+            assert near.sum() >= 3, f"no {colour} in the picture"
+    # (test_sumo_batch.py checks that each ego's body lies where its pose is)
+
+
 def test_sumo_gui_shows_the_ego_in_its_colour_followed_in_real_time(display, tmp_path):
     shot = tmp_path / "gui.png"
     env = SumoEnv("grid", sumo_gui=True, **LIGHT_TRAFFIC)

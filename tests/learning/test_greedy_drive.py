@@ -11,6 +11,7 @@ import torch
 from torchrl.modules import MLP
 
 from traffic_dqn.backends import EnvSpec, get_backend
+from traffic_dqn.config import ConfigError
 from traffic_dqn.sand_env.batch import SandBatch, pack_network
 from traffic_dqn.training import evaluate
 from traffic_dqn.training.brain import BrainError
@@ -137,3 +138,28 @@ def test_the_world_is_left_as_its_steps_leave_it():
         scalar_obs, *_ = env.step(0)
         env.close()
         assert np.array_equal(obs[car], scalar_obs)
+
+
+@pytest.mark.parametrize("max_ticks", [0, 30])
+def test_k_cars_at_once_count_what_k_rollouts_from_their_seeds_count(max_ticks, trained_qnet):
+    """``evaluate --cars K`` (``batch_rollout``): K cars in one batch world from random starts,
+    car i seeded ``seed + i``, counted as K Gymnasium rollouts with those seeds; a car whose
+    episode ended (max_ticks 30 of 50 ticks) stops counting while the others drive on."""
+    spec = EnvSpec("sand", "task2", {"max_ticks": max_ticks})
+    together = evaluate.batch_rollout(trained_qnet, spec, cars=3, ticks=50, episodes=2, seed=7)
+    alone = [greedy_rollout(trained_qnet, EnvSpec("sand", "task2", {**spec.kwargs,
+                                                                     "random_start": True}),
+                            ticks=50, seed=seed) for seed in (7, 8, 9, 10, 11, 12)]
+    assert together.ticks == sum(r.ticks for r in alone) == (180 if max_ticks else 300)
+    for count in ("goals_reached", "ticks_on_obstacle", "ticks_at_border"):
+        assert getattr(together, count) == sum(getattr(r, count) for r in alone), count
+    assert together.total_reward == pytest.approx(sum(r.total_reward for r in alone))
+    assert together.cells_driven == pytest.approx(sum(r.cells_driven for r in alone))
+
+
+def test_k_cars_at_once_need_a_batch_world_and_sand_draws_no_frames_of_them(trained_qnet):
+    with pytest.raises(ConfigError, match="SandBatch of backend 'sand' draws no frames"):
+        evaluate.batch_rollout(trained_qnet, EnvSpec("sand", "task1", {}), cars=2, ticks=5,
+                               record_every=1)
+    with pytest.raises(ConfigError, match="no batch world of its own"):
+        evaluate.batch_rollout(trained_qnet, EnvSpec("highway", "highway", {}), cars=2, ticks=5)

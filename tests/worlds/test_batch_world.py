@@ -86,8 +86,9 @@ def assert_as_the_table_says(world: BatchWorld, **returned) -> None:
 # --- the table is the code -------------------------------------------------------------------
 def test_the_table_lists_every_member_and_info_key_with_the_dtypes_of_the_code():
     assert set(MEMBERS) == {"n_cars", "observation_space", "action_space", "seconds_per_tick",
-                            "reward_terms", "reset(seed, mask)", "step(actions)"}
-    declared = set(BatchWorld.__annotations__) - {"metadata"}
+                            "metres_per_cell", "reward_terms", "reset(seed, mask)",
+                            "step(actions)"}
+    declared = set(BatchWorld.__annotations__) - {"metadata", "renders"}
     assert {m for m in MEMBERS if "(" not in m} == declared
     for method in (m for m in MEMBERS if "(" in m):
         name, args = re.fullmatch(r"(\w+)\((.*)\)", method).groups()
@@ -110,6 +111,7 @@ def test_members_and_every_return_are_as_the_table_says(make_world):
     assert world.observation_space == gym.spaces.Box(-1.0, 1.0, (5,), dtype=np.float32)
     assert world.action_space == gym.spaces.Discrete(3)
     assert isinstance(world.seconds_per_tick, float) and world.seconds_per_tick > 0
+    assert world.metres_per_cell is None or world.metres_per_cell > 0
     assert isinstance(world.reward_terms, tuple) and "closer" in world.reward_terms
 
     observation, info = world.reset(seed=0)

@@ -317,3 +317,35 @@ def test_traffic_reacts_to_an_ego_of_the_batch(make_batch):
     assert info["collisions"][1] == 0
     assert slowest < 0.8 * sumo.lane.getMaxSpeed("D0C0_0")
     assert "D0C0_1" in lanes
+
+
+# --- pictures --------------------------------------------------------------------------------
+def test_a_batch_picture_shows_every_ego_in_the_whole_network(make_batch):
+    """The frame is the whole network with all K egos (white, their goals, their sensors) and
+    the background traffic; the picture is scaled down to fit in ``view`` and has each ego's
+    white body where its pose lies."""
+    from traffic_dqn import render
+
+    batch = make_batch(4, random_start=True, render_mode="rgb_array", view=(300, 200),
+                       **TRAFFIC)
+    _, info = batch.reset(seed=0)
+    frame = batch.frame()
+    first = batch.egos[0]
+    assert frame.origin == (0, 0) and frame.size == (first.world_width, first.world_height)
+    assert [(ego.body.x, ego.body.y) for ego in frame.egos] == list(zip(info["x"], info["y"],
+                                                                         strict=True))
+    assert all(ego.body.colour == render.CAR for ego in frame.egos)
+    assert frame.vehicles and len(frame.vehicles) == len(batch.sim.all_vehicles())
+    picture = batch.render()
+    scale = 200 / first.world_height  # the network is square: the height binds
+    assert picture.shape == (200, round(first.world_width * scale), 3)
+    for x, y in zip(info["x"], info["y"], strict=True):
+        row, col = int((first.world_height - y) * scale), int(x * scale)
+        near = picture[max(row - 3, 0):row + 4, max(col - 3, 0):col + 4].reshape(-1, 3)
+        assert (near.min(axis=1) > 180).any(), f"no white ego body near ({x:.0f}, {y:.0f})"
+
+
+def test_a_batch_without_render_mode_draws_nothing_and_a_bad_mode_is_sumo_v0s_error(make_batch):
+    assert make_batch(1).render() is None
+    with pytest.raises(ConfigError, match="render_mode 'ascii' is not one of"):
+        SumoBatch(2, random_start=True, render_mode="ascii")

@@ -384,6 +384,7 @@ class SandBatch(BatchWorld):
     a batch world (:mod:`traffic_dqn.batch_world`)."""
 
     seconds_per_tick = SandEnv.seconds_per_tick
+    metres_per_cell = SandEnv.metres_per_cell
     reward_terms = SandEnv.reward_terms
 
     def __init__(self, n_cars: int, map: Any = "task1", **config: Any) -> None:  # noqa: A002

@@ -41,6 +41,12 @@ Resets
     (SUMO moves them on its next step); the others keep their state and the returned arrays
     hold their current values. ``seed`` None: each ego's generator continues.
 
+Pictures
+    ``render_mode`` (``rgb_array`` or ``human``, checked as ``Sumo-v0`` checks it): ``render()``
+    draws the whole network with every ego (white, with its sensor points), goals A and B and
+    the background traffic (:meth:`SumoBatch.frame`), scaled down to fit in ``view`` pixels;
+    ``traffic-dqn evaluate BRAIN --cars K --video F`` records it.
+
 Egos removed or moved by SUMO
     SUMO's collision handling is off and each ego is put where its agent drove it every tick;
     should SUMO still drop an ego (the end of a road, a teleport), it is added again at the
@@ -51,6 +57,7 @@ Egos removed or moved by SUMO
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 from pathlib import Path
 from typing import Any
@@ -60,6 +67,7 @@ import numpy as np
 from traffic_dqn.batch_world import CAR_INFO_KEYS, INFO_DTYPES, BatchWorld
 from traffic_dqn.config import ConfigError
 from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH
+from traffic_dqn.render import Frame, FrameRenderer
 from traffic_dqn.sumo_env.env import CarSensors, SumoEnv
 from traffic_dqn.sumo_env.geometry import rectangles_touch
 from traffic_dqn.sumo_env.scenario import SumoError
@@ -121,16 +129,16 @@ class SumoBatch(BatchWorld):
     """K egos in one SUMO simulation, as a batch world (see the module docstring)."""
 
     reward_terms = SumoEnv.reward_terms
+    renders = True
 
-    def __init__(self, n_cars: int, scenario: str = "grid", **config: Any) -> None:
+    def __init__(self, n_cars: int, scenario: str = "grid", render_mode: str | None = None,
+                 **config: Any) -> None:
         n_cars = self.checked_n_cars(n_cars, MAX_EGOS)
-        if "render_mode" in config:
-            raise ConfigError("SumoBatch draws no frames; render one car with "
-                              "gymnasium.make('traffic_dqn/Sumo-v0', render_mode=...)")
         self.n_cars = n_cars
         #: the egos' SUMO vehicle ids (as sumo-gui shows them), ego i's at index i
         self.ego_ids = ids = tuple(f"ego{i}" for i in range(n_cars))
-        first = SumoEgo(ids[0], ids, None, scenario, **config)
+        # the first ego checks render_mode as Sumo-v0 does and keeps the batch's renderer
+        first = SumoEgo(ids[0], ids, None, scenario, render_mode=render_mode, **config)
         self.egos = [first]
         try:
             self._check_room(first)
@@ -142,6 +150,7 @@ class SumoBatch(BatchWorld):
         self.sim = first.sim
         self.scenario = first.scenario
         self.seconds_per_tick = first.seconds_per_tick
+        self.metres_per_cell = first.metres_per_cell
         self.observation_space = first.observation_space
         self.action_space = first.action_space
         d = first.driving
@@ -222,6 +231,25 @@ class SumoBatch(BatchWorld):
             self._record(slice(None), [ego._finish_step() for ego in self.egos])
         return (self._obs.copy(), self._reward.copy(), self._terminated.copy(),
                 self._truncated.copy(), self._info_copy())
+
+    def frame(self) -> Frame:
+        """The picture of this tick (:mod:`traffic_dqn.render`): the whole network, every ego
+        with its sensors, goals A and B, and the background traffic."""
+        return dataclasses.replace(self.egos[0].frame(whole_world=True),
+                                   egos=tuple(ego.ego_view() for ego in self.egos))
+
+    def render(self):
+        """As ``Sumo-v0``'s ``render`` with its ``render_mode``, of :meth:`frame`: the whole
+        network scaled down to fit in the config's ``view`` (pixels)."""
+        first = self.egos[0]
+        if first.render_mode is None:
+            return None
+        if first._renderer is None:
+            first._renderer = FrameRenderer(human=first.render_mode == "human",
+                                            fps=first.metadata["render_fps"],
+                                            caption=f"traffic_dqn: SumoBatch of {self.n_cars}",
+                                            fit=first.config.view)
+        return first._renderer.draw(self.frame())
 
     def close(self) -> None:
         for ego in getattr(self, "egos", ()):

@@ -63,11 +63,19 @@ class GreedyPolicy:
                     "use a network of those layers (agent.hidden), or teach it the layer in "
                     "traffic_dqn.training.evaluate.NUMPY_ACTIVATIONS")
 
-    def __call__(self, obs: np.ndarray) -> int:
+    def q_values(self, obs: np.ndarray) -> np.ndarray:
+        """Q of every action, for one observation or a row per car."""
         h = obs.astype(np.float64)
         for layer in self.layers:
             h = layer(h)
-        return int(h.argmax())
+        return h
+
+    def __call__(self, obs: np.ndarray) -> int:
+        return int(self.q_values(obs).argmax())
+
+    def actions(self, rows: np.ndarray) -> np.ndarray:
+        """The greedy action of each car's observation row."""
+        return self.q_values(rows).argmax(-1)
 
     @property
     def compiles(self) -> bool:
@@ -211,6 +219,68 @@ def greedy_rollout(
     finally:
         if own_env:
             env.close()
+    return result
+
+
+def batch_rollout(
+    qnet: torch.nn.Module,
+    spec: EnvSpec,
+    cars: int,
+    ticks: int = 5000,
+    episodes: int = 1,
+    seed: int = 0,
+    record_every: int = 0,
+) -> EvalResult:
+    """:func:`greedy_rollout` of ``cars`` cars at once in the backend's batch world (SUMO: K egos
+    in one simulation, each an obstacle to the others), counted over every car; frames (every
+    ``record_every`` ticks) show every car. Each starts at a random place (``random_start``: no
+    two can start at one point); an episode resets every car (car i of episode e seeded with
+    ``seed + e * cars + i``) and lasts until each car's episode has ended or ``ticks`` ticks.
+    A car whose episode ended drives on as traffic, uncounted."""
+    backend = spec.declared
+    if backend.batch_world_class is None:
+        raise ConfigError(f"{spec.label}: backend {spec.backend!r} has no batch world of its "
+                          "own to drive several cars in (sand and sumo have one): drive one car "
+                          "(--cars 1)")
+    world_class = backend.batch_world_class
+    if record_every and not world_class.renders:
+        raise ConfigError(f"{spec.label}: the {world_class.__name__} of backend "
+                          f"{spec.backend!r} draws no frames of its cars: record one car's drive "
+                          "(--cars 1 --video F)")
+    options = {**spec.kwargs, "random_start": True}
+    if record_every:
+        options["render_mode"] = "rgb_array"
+    world = world_class(cars, **{backend.world_key: spec.world}, **options)
+    policy = GreedyPolicy(qnet)
+    result = EvalResult(seconds_per_tick=float(world.seconds_per_tick),
+                        metres_per_cell=world.metres_per_cell)
+    reports_collisions = backend.reports_collisions
+    try:
+        for episode in range(episodes):
+            obs, info = world.reset(seed=seed + episode * cars)
+            driving = np.ones(cars, dtype=bool)
+            x, y = info["x"].copy(), info["y"].copy()
+            for t in range(ticks):
+                obs, reward, terminated, truncated, info = world.step(policy.actions(obs))
+                counted = driving.copy()
+                result.cells_driven += float(np.hypot(info["x"] - x, info["y"] - y)[counted].sum())
+                x, y = info["x"].copy(), info["y"].copy()
+                result.ticks += int(counted.sum())
+                result.total_reward += float(reward[counted].sum())
+                result.goals_reached += int(info["goal_reached"][counted].sum())
+                result.ticks_on_obstacle += int(info["on_obstacle"][counted].sum())
+                result.ticks_at_border += int(info["at_border"][counted].sum())
+                if record_every and t % record_every == 0:
+                    result.frames.append(world.render())
+                ended = counted & (terminated | truncated | (t == ticks - 1))
+                if reports_collisions:
+                    result.ticks_touching += int(info["collision"][counted].sum())
+                    result.collisions += int(info["collisions"][ended].sum())
+                driving &= ~ended
+                if not driving.any():
+                    break
+    finally:
+        world.close()
     return result
 
 
