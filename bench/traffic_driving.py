@@ -46,7 +46,7 @@ from traffic_dqn.studies.study import load_study, plan
 from traffic_dqn.studies.sweep import finished_row, run_line, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
-STUDIES = ("traffic", "traffic_highway")
+STUDIES = ("traffic", "traffic_highway", "traffic_highway_junctions")
 #: worlds whose goal lies beyond the episode: distance stands in for goals
 DISTANCE_FOR_GOALS = ("highway:highway",)
 MAX_COLLISIONS_PER_1K = 0.5

@@ -6,7 +6,7 @@
     traffic-dqn compare RUN [RUN ...] [-o curves.png]
     traffic-dqn app [--map NAME|FILE] [--brain FILE] [--recipe NAME] [--save-dir DIR]
     traffic-dqn transfer BRAIN --to SCENARIO [--finetune TICKS] [--recipe R] [--seed N]
-    traffic-dqn sand-map SCENARIO -o FILE.png [--recipe-out FILE.toml]
+    traffic-dqn sand-map [BACKEND:]SCENARIO -o FILE.png [--recipe-out FILE.toml]
     traffic-dqn sweep STUDY [--jobs N] [--ray [ADDRESS]] [--resume] [--set key=value ...]
     traffic-dqn recipes [--show NAME]
 
@@ -220,31 +220,37 @@ def cmd_transfer(args: argparse.Namespace) -> int:
 
 
 def cmd_sand_map(args: argparse.Namespace) -> int:
+    from traffic_dqn.backends import BACKENDS, get_backend
     from traffic_dqn.io import atomic_write_text
-    from traffic_dqn.studies.recipes import sand_map_recipe
-    from traffic_dqn.sumo_env.sand_map import scenario_sand_map
+    from traffic_dqn.studies.recipes import parse_target, sand_map_recipe
     from traffic_dqn.training.recipe import to_toml
 
     check_writable(args.output, "-o")  # both before the map is made: nothing half written
     if args.recipe_out:
         check_writable(args.recipe_out, "--recipe-out")
-    scenario = args.scenario.removeprefix("sumo:")
-    found = scenario_sand_map(scenario)
+    name, world = parse_target(args.scenario)
+    backend = get_backend(name)
+    if backend.sand_map is None:
+        having = [n for n in BACKENDS if n != name and BACKENDS[n].env_class.sand_map]
+        raise ConfigError(f"{args.scenario}: the worlds of backend {name!r} have no "
+                          f"sand map; give a world of {' or '.join(having)} (e.g. sumo:grid)")
+    found = backend.sand_map(world, {})
+    base = args.recipe or backend.transfer_recipe
     path = found.save(args.output).resolve()
     width, height = found.sand.shape
-    print(f"sand map of {found.scenario}: {width} x {height} cells at {found.cell_size} m a cell, "
-          f"{100 * found.road_share:.1f} % road -> {path}")
-    print("train on it with this [env] table (goals A and B and the start as in SUMO):\n")
+    print(f"sand map of {name}:{found.scenario}: {width} x {height} cells at {found.cell_size} m "
+          f"a cell, {100 * found.road_share:.1f} % road -> {path}")
+    print(f"train on it with this [env] table (goals A and B and the start as in {name}):\n")
     print(to_toml({"env": found.env_table(path)}).strip())
     if args.recipe_out:
-        recipe = sand_map_recipe(found, path, args.recipe)
+        recipe = sand_map_recipe(found, path, base)
         out = Path(args.recipe_out)
-        atomic_write_text(out, f"# {recipe.name}: {args.recipe}'s training on the sand map of "
+        atomic_write_text(out, f"# {recipe.name}: {base}'s training on the sand map of "
                           f"{found.scenario} (traffic-dqn sand-map)\n" + to_toml(recipe.to_dict()))
-        print(f"\nrecipe: {out} ({args.recipe}'s training on this map); train it with\n"
+        print(f"\nrecipe: {out} ({base}'s training on this map); train it with\n"
               f"  traffic-dqn train {out}")
     else:
-        print(f"\nor write a whole recipe with --recipe-out FILE.toml ({args.recipe}'s training "
+        print(f"\nor write a whole recipe with --recipe-out FILE.toml ({base}'s training "
               f"on this map, the transfer study's sand arm)")
     return 0
 
@@ -363,14 +369,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs-dir", type=Path, default=RUNS_DIR)
     p.set_defaults(func=cmd_transfer)
 
-    p = sub.add_parser("sand-map", help="a SUMO network as a sand map (road = drivable area)")
+    p = sub.add_parser("sand-map", help="a SUMO network or a highway-env scenario as a sand map "
+                       "(road = drivable area)")
     p.add_argument("scenario", help="a SUMO scenario: a name (grid), sumo:NAME, a scenario "
-                   ".toml or a .net.xml")
+                   ".toml or a .net.xml; or highway:NAME (highway-env's roundabout, ...)")
     p.add_argument("-o", "--output", required=True, help="the map file to write (.png or .npy)")
     p.add_argument("--recipe-out", metavar="FILE.toml",
                    help="also write a recipe that trains on the map")
-    p.add_argument("--recipe", default="sumo_grid_default",
-                   help="the recipe whose training --recipe-out uses (default: %(default)s)")
+    p.add_argument("--recipe", help="the recipe whose training --recipe-out uses (default: the "
+                   "backend's transfer recipe, sumo_grid_default or highway_default)")
     p.set_defaults(func=cmd_sand_map)
 
     p = sub.add_parser("sweep", help="run a study: recipes x seeds x override grid, locally "

@@ -375,12 +375,15 @@ def test_the_sand_map_of_a_world_is_its_backends_declared_conversion(tmp_path):
     """``world = "sand-map"`` asks the recipe's backend for its conversion (``sand_map``, read
     through backends.py); a backend that declares none is one clear error naming those that do."""
     from traffic_dqn.backends import BACKENDS
+    from traffic_dqn.highway import sand_map as highway_sand_map
     from traffic_dqn.studies.recipes import arm_world_recipe
     from traffic_dqn.sumo_env.sand_map import world_sand_map
 
     assert BACKENDS["sumo"].sand_map is world_sand_map
-    assert BACKENDS["sand"].sand_map is None and BACKENDS["highway"].sand_map is None
-    with pytest.raises(ConfigError, match=r"worlds have a sand map \(sumo\), but "
+    assert BACKENDS["highway"].sand_map is highway_sand_map.world_sand_map
+    assert BACKENDS["sand"].sand_map is None
+    having = ", ".join(name for name in BACKENDS if name != "sand")
+    with pytest.raises(ConfigError, match=rf"worlds have a sand map \({having}\), but "
                                           r"'task1_default' runs on 'sand'"):
         arm_world_recipe(load_recipe("task1_default"), "sand-map", tmp_path)
     recipe = arm_world_recipe(load_recipe("sumo_grid_default", ["env.cell_size=2"]), "sand-map",

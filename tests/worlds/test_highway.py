@@ -365,3 +365,34 @@ def test_a_sand_brain_evaluates_here_unchanged(tmp_path, capsys):
         assert status == 0, out
         assert f"on highway:{scenario}" in out and "ticks            100" in out
         assert " m, mean speed " in out and " m/s" in out
+
+
+# --- the sand map of a scenario -------------------------------------------------------------------
+def test_the_sand_map_is_the_road_raster_with_the_scenarios_goals_start_and_episodes(tmp_path):
+    """A scenario's sand map (a study arm's ``world = "sand-map"``): sand exactly where the env's
+    raster is off the road, the env's goals A and B and start after ``reset(seed=0)`` and its
+    episode length; a sand car on it drives as the car in highway-env until traffic comes near."""
+    from traffic_dqn.highway.sand_map import scenario_sand_map
+    from traffic_dqn.sand_env import SandEnv
+
+    found = scenario_sand_map("roundabout")
+    env = HighwayEnv("roundabout")
+    try:
+        _, info = env.reset(seed=0)
+        assert found.sand.shape == (env.world_width, env.world_height)
+        assert 0.02 < found.road_share < 0.2  # a ring and four roads in a square of fields
+        rng = np.random.default_rng(0)
+        for x, y in rng.integers(0, found.sand.shape, size=(5000, 2)):
+            assert bool(found.sand[x, y]) is env._obstacle_at(x + 0.5, y + 0.5), (x, y)
+        assert (found.goal_a, found.goal_b) == (env.goal_a, env.goal_b)
+        assert found.start == (info["x"], info["y"], info["heading"])
+        assert found.env_keys()["max_ticks"] == SCENARIOS["roundabout"].max_ticks == 600
+        sand = SandEnv(map=str(found.save(tmp_path / "roundabout_sand.png")), **found.env_keys())
+        sand.reset(seed=0)
+        for _ in range(15):  # straight towards the ring, before any vehicle is near
+            highway_info, sand_info = env.step(0)[4], sand.step(0)[4]
+            assert not highway_info["collision"]
+            for key in ("x", "y", "heading", "on_obstacle", "distance"):
+                assert sand_info[key] == pytest.approx(highway_info[key]), key
+    finally:
+        env.close()

@@ -312,6 +312,7 @@ class HighwayEnv(DrivingEnv):
     config_class = HighwayConfig
     reports_collisions = True
     reward_terms = TRAFFIC_REWARD_TERMS
+    sand_map = "traffic_dqn.highway.sand_map:world_sand_map"  # its lanes as a sand map
 
     def __init__(
         self, scenario: str = "highway", render_mode: str | None = None, **config: Any
@@ -383,7 +384,8 @@ class HighwayEnv(DrivingEnv):
         # it: a margin of off-road cells keeps every lookup inside the array.
         d = self.driving
         reach = d.sensor_distance + d.sensor_window + max(d.road_speed, d.obstacle_speed)
-        self._pad = math.ceil(reach) + 1
+        #: off-road cells around the world in ``grid`` (cell x, y is ``grid`` cell x + pad, y + pad)
+        self.road_padding = self._pad = math.ceil(reach) + 1
         pad = self._pad
         road = np.zeros(
             (int(self.world_width) + 2 * pad, int(self.world_height) + 2 * pad), dtype=bool

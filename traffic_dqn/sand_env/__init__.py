@@ -11,6 +11,8 @@ load_map, save_map, builtin_map  map sources (built-in names, ``random:N``, ``.p
                                  ``.npy``, ``.toml``) read and written
 BUILTIN_MAPS, MapError           the built-in maps' names; the error of a bad source
 random_map                       generated map number N
+ScenarioSandMap                  another backend's world as a sand map, with its
+                                 goals and start (SUMO's, highway-env's)
 BRUSH, stamp, stamp_stroke       the original's square brush, stamped once or along
                                  a stroke
 ===============================  ====================================================
@@ -26,5 +28,6 @@ __getattr__, __dir__, __all__ = lazy_names(__name__, {
     "vector": ("SandVectorEnv",),
     "maps": ("load_map", "save_map", "builtin_map", "BUILTIN_MAPS", "MapError"),
     "random_maps": ("random_map",),
+    "scenario_map": ("ScenarioSandMap",),
     "painting": ("BRUSH", "stamp", "stamp_stroke"),
 })

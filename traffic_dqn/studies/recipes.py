@@ -32,7 +32,7 @@ from traffic_dqn.driving import DrivingConfig
 from traffic_dqn.training.recipe import Recipe, load_recipe, recipe_from_dict
 
 if TYPE_CHECKING:
-    from traffic_dqn.sumo_env.sand_map import ScenarioSandMap
+    from traffic_dqn.sand_env.scenario_map import ScenarioSandMap
 
 
 def parse_target(text: str) -> tuple[str, str]:

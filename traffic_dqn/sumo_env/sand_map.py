@@ -13,43 +13,9 @@ SumoEnv is open.
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-
-@dataclass(frozen=True)
-class ScenarioSandMap:
-    """The sand map of a scenario and where its task lies on it, in cells (y up, ``[x, y]``)."""
-
-    scenario: str
-    sand: np.ndarray  # (width, height) uint8, 1 = off the road
-    cell_size: float
-    origin: tuple[float, float]  # where cell (0, 0)'s corner lies in the network, metres
-    goal_a: tuple[float, float]
-    goal_b: tuple[float, float]
-    start: tuple[float, float, float]  # x, y, heading in degrees
-
-    @property
-    def road_share(self) -> float:
-        return float(1.0 - self.sand.mean())
-
-    def env_keys(self) -> dict[str, Any]:
-        """The sand env's keys that put the task where SUMO has it (``SandConfig``)."""
-        return {"goal_a": [round(v, 2) for v in self.goal_a],
-                "goal_b": [round(v, 2) for v in self.goal_b],
-                "start": [round(v, 2) for v in self.start]}
-
-    def env_table(self, map_path: str | os.PathLike) -> dict[str, Any]:
-        """A recipe's ``[env]`` table for training on this map saved at ``map_path``."""
-        return {"backend": "sand", "map": str(map_path), **self.env_keys()}
-
-    def save(self, path: str | os.PathLike) -> Path:
-        from traffic_dqn.sand_env import save_map
-
-        return save_map(self.sand, path)
+from traffic_dqn.sand_env.scenario_map import ScenarioSandMap
 
 
 def scenario_sand_map(scenario: str | os.PathLike, **config: Any) -> ScenarioSandMap:
@@ -75,7 +41,7 @@ def scenario_sand_map(scenario: str | os.PathLike, **config: Any) -> ScenarioSan
 
 
 #: the recipe ``[env]`` keys that shape the road raster, and so the sand map
-RASTER_KEYS = ("cell_size", "margin_m")
+RASTER_KEYS = ("cell_size", "margin_m", "road_raster")
 
 
 def world_sand_map(scenario: str, env_kwargs: dict[str, Any]) -> ScenarioSandMap:

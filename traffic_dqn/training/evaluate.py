@@ -240,7 +240,7 @@ def batch_rollout(
     backend = spec.declared
     if backend.batch_world_class is None:
         raise ConfigError(f"{spec.label}: backend {spec.backend!r} has no batch world of its "
-                          "own to drive several cars in (sand and sumo have one): drive one car "
+                          "own to drive several cars in: drive one car "
                           "(--cars 1)")
     world_class = backend.batch_world_class
     if record_every and not world_class.renders:
