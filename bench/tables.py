@@ -156,6 +156,16 @@ DERIVED: dict[str, Callable[[dict], list[dict]]] = {
     "transfer": _transfer_rows, "traffic_reference": _traffic_reference_rows,
 }
 
+#: the transfer studies' arms tables (bench/transfer_study.py's rows)
+TRANSFER_COLUMNS = (
+    ("scenario", "group", text), ("arm", "arm", text),
+    ("greedy score", "greedy score", text),
+    ("goals / 1,000 ticks", "goals / 1,000 ticks", text),
+    ("collisions / 1,000 ticks", "collisions / 1,000 ticks", text),
+    ("training score, change over the last 20 %", "its change over the last 20 %", text))
+TRANSFER_NUMERIC = ("greedy score", "goals / 1,000 ticks", "collisions / 1,000 ticks",
+                    "training score, change over the last 20 %")
+
 TABLES: dict[str, Table] = {
     "sand_speed": Table("sand_speed", (
         ("contender", "contender", text), ("steps/s", "steps_per_s_wall", count),
@@ -293,18 +303,22 @@ TABLES: dict[str, Table] = {
         "python bench/traffic_driving.py", rows_key="traffic_driving",
         numeric=("seeds", "goals / 1,000 ticks", "collisions / 1,000 ticks", "mean speed, m/s",
                  "metres / 1,000 ticks")),
-    "transfer": Table("transfer_study", (
-        ("scenario", "group", text), ("arm", "arm", text),
-        ("greedy score", "greedy score", text),
-        ("goals / 1,000 ticks", "goals / 1,000 ticks", text),
-        ("collisions / 1,000 ticks", "collisions / 1,000 ticks", text),
-        ("training score, change over the last 20 %", "its change over the last 20 %", text)),
-        "python bench/transfer_study.py --docs docs/results", rows_key="transfer",
-        numeric=("greedy score", "goals / 1,000 ticks", "collisions / 1,000 ticks",
-                 "training score, change over the last 20 %")),
+    "transfer": Table("transfer_study", TRANSFER_COLUMNS,
+                      "python bench/transfer_study.py --docs docs/results", rows_key="transfer",
+                      numeric=TRANSFER_NUMERIC),
     "transfer_goals": Table("transfer_study", (("goal", "goal", text),),
                             "python bench/transfer_study.py --docs docs/results",
                             rows_key="transfer_goals", notes=False, as_list=True),
+    "transfer_traffic": Table(
+        "transfer_traffic_study",
+        (*TRANSFER_COLUMNS, ("ticks to scratch's final training score",
+                             "ticks to the reference's final training score", text)),
+        "python bench/transfer_study.py transfer_traffic --docs docs/results",
+        rows_key="transfer", numeric=TRANSFER_NUMERIC),
+    "transfer_traffic_goals": Table(
+        "transfer_traffic_study", (("goal", "goal", text),),
+        "python bench/transfer_study.py transfer_traffic --docs docs/results",
+        rows_key="transfer_goals", notes=False, as_list=True),
 }
 DERIVED["transfer_goals"] = lambda result: [{"goal": goal} for goal in result["goals"]]
 

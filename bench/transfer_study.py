@@ -23,7 +23,11 @@ intervals) and, per scenario, the goals of issue 13 as met or not:
     python bench/transfer_study.py STUDY.toml --out /tmp/study   # another study file
     python bench/transfer_study.py --table --docs docs/results  # those of the runs in --out
 
-The arms table's rows also go to ``--results`` (default ``docs/results/transfer_study.json``).
+The arms table's rows, the goals and each run's figures (:data:`RUN_FIGURES`: what a re-run of
+that seed and arm gives digit for digit) also go to ``--results`` (default
+``docs/results/STUDY_study.json``: ``transfer_study.json``, ``transfer_traffic_study.json``).
+
+    python bench/transfer_study.py transfer_traffic --docs docs/results   # the traffic posing
 """
 
 from __future__ import annotations
@@ -35,7 +39,7 @@ import sys
 import time
 from pathlib import Path
 
-from results import add_results_argument, markdown_rows, write_results
+from results import RESULTS_DIR, markdown_rows, write_results
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.statistics import arm_summaries, bootstrap_mean, format_table
@@ -44,6 +48,11 @@ from traffic_dqn.studies.sweep import run_line, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 BUDGET_MINUTES = 30
+#: what each run's row in the result file keeps: the figures a re-run of that seed and arm must
+#: give digit for digit (its training and greedy drive are seeded; seconds are not kept)
+RUN_FIGURES = ("group", "arm", "recipe", "seed", "run", "env", "ticks", "final_score",
+               "greedy_score", "greedy_ticks", "greedy_goals_per_1k", "greedy_collisions_per_1k",
+               "greedy_metres_per_1k", "greedy_mean_speed")
 
 
 def _mean(values: list[float]) -> float:
@@ -105,8 +114,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--docs", type=Path, help="copy the table and figures to this folder")
     parser.add_argument("--table", action="store_true",
                         help="the table and figures of the runs finished in --out; run nothing")
-    add_results_argument(parser, "transfer_study")
+    parser.add_argument("--results", type=Path,
+                        help="write the figures here as JSON (default docs/results/"
+                        "STUDY_study.json: transfer_study.json for the study transfer)")
     args = parser.parse_args(argv)
+    if args.results is None:
+        args.results = RESULTS_DIR / f"{Path(args.study).stem}_study.json"
     if args.table:
         return print_table(args)
 
@@ -127,7 +140,7 @@ def main(argv: list[str] | None = None) -> int:
                  f"{'met' if minutes <= BUDGET_MINUTES else 'NOT met'} ({minutes:.1f} min"
                  f"{', resumed: earlier runs not counted' if args.resume else ''}; "
                  f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end)")
-    publish(table, goals, done["figures"], out, study.name, args)
+    publish(table, goals, done["figures"], out, study.name, args, done["rows"])
     return 130 if done["interrupted"] else 0
 
 
@@ -151,14 +164,15 @@ def print_table(args: argparse.Namespace) -> int:
     missing = [name for name, row in found.items() if row is None]
     figures = write_figures(tasks, {r["run"]: r for r in rows}, out)
     publish(format_table(rows, study, missing), verdicts(rows, study), figures, out, study.name,
-            args)
+            args, rows)
     return 0
 
 
 def publish(table: str, goals: list[str], figures: list[Path], out: Path, name: str,
-            args: argparse.Namespace) -> None:
-    """Print the table and the goals, write them to ``out/table.md``, the table's rows and the
-    goals to ``args.results``, and copy the table and the figures to ``args.docs``."""
+            args: argparse.Namespace, rows: list[dict]) -> None:
+    """Print the table and the goals, write them to ``out/table.md``, the table's rows, the
+    goals and each run's :data:`RUN_FIGURES` to ``args.results``, and copy the table and the
+    figures to ``args.docs``."""
     text = table + "\n\n" + "\n".join(goals)
     table_file = out / "table.md"
     table_file.write_text(text + "\n")
@@ -167,7 +181,9 @@ def publish(table: str, goals: list[str], figures: list[Path], out: Path, name: 
     write_results(args.results, "transfer_study", markdown_rows(table), study=name,
                   notes=" ".join(line for line in table.splitlines()
                                  if line.strip() and not line.startswith("|")),
-                  goals=[line.strip() for line in goals])
+                  goals=[line.strip() for line in goals],
+                  runs=[{key: row.get(key) for key in RUN_FIGURES}
+                        for row in sorted(rows, key=lambda r: r["run"])])
     docs = args.docs
     if docs:
         docs.mkdir(parents=True, exist_ok=True)
