@@ -310,13 +310,13 @@ TABLES: dict[str, Table] = {
                             "python bench/transfer_study.py --docs docs/results",
                             rows_key="transfer_goals", notes=False, as_list=True),
     "transfer_traffic": Table(
-        "transfer_traffic_study",
+        "transfer_study_transfer_traffic",
         (*TRANSFER_COLUMNS, ("ticks to scratch's final training score",
                              "ticks to the reference's final training score", text)),
         "python bench/transfer_study.py transfer_traffic --docs docs/results",
         rows_key="transfer", numeric=TRANSFER_NUMERIC),
     "transfer_traffic_goals": Table(
-        "transfer_traffic_study", (("goal", "goal", text),),
+        "transfer_study_transfer_traffic", (("goal", "goal", text),),
         "python bench/transfer_study.py transfer_traffic --docs docs/results",
         rows_key="transfer_goals", notes=False, as_list=True),
 }

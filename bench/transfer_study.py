@@ -23,9 +23,10 @@ intervals) and, per scenario, the goals of issue 13 as met or not:
     python bench/transfer_study.py STUDY.toml --out /tmp/study   # another study file
     python bench/transfer_study.py --table --docs docs/results  # those of the runs in --out
 
-The arms table's rows, the goals and each run's figures (:data:`RUN_FIGURES`: what a re-run of
-that seed and arm gives digit for digit) also go to ``--results`` (default
-``docs/results/STUDY_study.json``: ``transfer_study.json``, ``transfer_traffic_study.json``).
+The arms table's rows and the goals also go to ``--results`` (default
+``docs/results/transfer_study.json``, for another study ``transfer_study_STUDY.json``);
+``--docs`` also copies the sweep's ``summary.csv`` there as ``STUDY_runs.csv``: every run's row,
+whose seeded figures a re-run of that seed and arm gives digit for digit.
 
     python bench/transfer_study.py transfer_traffic --docs docs/results   # the traffic posing
 """
@@ -48,11 +49,6 @@ from traffic_dqn.studies.sweep import run_line, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 BUDGET_MINUTES = 30
-#: what each run's row in the result file keeps: the figures a re-run of that seed and arm must
-#: give digit for digit (its training and greedy drive are seeded; seconds are not kept)
-RUN_FIGURES = ("group", "arm", "recipe", "seed", "run", "env", "ticks", "final_score",
-               "greedy_score", "greedy_ticks", "greedy_goals_per_1k", "greedy_collisions_per_1k",
-               "greedy_metres_per_1k", "greedy_mean_speed")
 
 
 def _mean(values: list[float]) -> float:
@@ -116,10 +112,13 @@ def main(argv: list[str] | None = None) -> int:
                         help="the table and figures of the runs finished in --out; run nothing")
     parser.add_argument("--results", type=Path,
                         help="write the figures here as JSON (default docs/results/"
-                        "STUDY_study.json: transfer_study.json for the study transfer)")
+                        "transfer_study.json for the study transfer, else "
+                        "transfer_study_STUDY.json)")
     args = parser.parse_args(argv)
     if args.results is None:
-        args.results = RESULTS_DIR / f"{Path(args.study).stem}_study.json"
+        study_name = Path(args.study).stem
+        args.results = RESULTS_DIR / ("transfer_study.json" if study_name == "transfer"
+                                      else f"transfer_study_{study_name}.json")
     if args.table:
         return print_table(args)
 
@@ -140,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
                  f"{'met' if minutes <= BUDGET_MINUTES else 'NOT met'} ({minutes:.1f} min"
                  f"{', resumed: earlier runs not counted' if args.resume else ''}; "
                  f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end)")
-    publish(table, goals, done["figures"], out, study.name, args, done["rows"])
+    publish(table, goals, done["figures"], out, study.name, args)
     return 130 if done["interrupted"] else 0
 
 
@@ -164,15 +163,15 @@ def print_table(args: argparse.Namespace) -> int:
     missing = [name for name, row in found.items() if row is None]
     figures = write_figures(tasks, {r["run"]: r for r in rows}, out)
     publish(format_table(rows, study, missing), verdicts(rows, study), figures, out, study.name,
-            args, rows)
+            args)
     return 0
 
 
 def publish(table: str, goals: list[str], figures: list[Path], out: Path, name: str,
-            args: argparse.Namespace, rows: list[dict]) -> None:
-    """Print the table and the goals, write them to ``out/table.md``, the table's rows, the
-    goals and each run's :data:`RUN_FIGURES` to ``args.results``, and copy the table and the
-    figures to ``args.docs``."""
+            args: argparse.Namespace) -> None:
+    """Print the table and the goals, write them to ``out/table.md``, the table's rows and the
+    goals to ``args.results``, and copy the table, the figures and the runs' summary (every
+    run's row: ``NAME_runs.csv``) to ``args.docs``."""
     text = table + "\n\n" + "\n".join(goals)
     table_file = out / "table.md"
     table_file.write_text(text + "\n")
@@ -181,13 +180,12 @@ def publish(table: str, goals: list[str], figures: list[Path], out: Path, name: 
     write_results(args.results, "transfer_study", markdown_rows(table), study=name,
                   notes=" ".join(line for line in table.splitlines()
                                  if line.strip() and not line.startswith("|")),
-                  goals=[line.strip() for line in goals],
-                  runs=[{key: row.get(key) for key in RUN_FIGURES}
-                        for row in sorted(rows, key=lambda r: r["run"])])
+                  goals=[line.strip() for line in goals])
     docs = args.docs
     if docs:
         docs.mkdir(parents=True, exist_ok=True)
         shutil.copy(table_file, docs / f"{name}.md")
+        shutil.copy(out / "summary.csv", docs / f"{name}_runs.csv")
         for figure in figures:
             for source in (figure, figure.with_suffix(".csv")):
                 shutil.copy(source, docs / f"{name}_{source.name}")

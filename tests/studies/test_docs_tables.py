@@ -60,9 +60,10 @@ def test_a_caption_names_the_cpu_kernels_its_ticks_are_exact_on(tmp_path):
                          ids=lambda p: p.name)
 def test_every_result_file_has_the_shape_the_benchmarks_write(path):
     result = json.loads(path.read_text())
-    assert result["bench"] == path.stem
-    assert result["command"].startswith(f"python bench/{path.stem}.py")
-    assert (ROOT / "bench" / f"{path.stem}.py").is_file()
+    bench = result["bench"]  # the script's name: the file's, or its prefix (one file a study)
+    assert path.stem == bench or path.stem.startswith(f"{bench}_")
+    assert result["command"].startswith(f"python bench/{bench}.py")
+    assert (ROOT / "bench" / f"{bench}.py").is_file()
     assert isinstance(result["rows"], list) and result["rows"]
     assert isinstance(result["notes"], str)
 

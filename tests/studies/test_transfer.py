@@ -339,45 +339,48 @@ def test_the_transfer_study_runs_end_to_end_on_a_tiny_budget(tmp_path):
     assert any(goal.startswith("scratch plateaus: ") for goal in result["goals"])
     rows = list(csv.DictReader((tmp_path / "out" / "summary.csv").open()))
     assert len(rows) == 8 and all(r["greedy_ticks"] == "100" for r in rows)
-    runs = {row["run"]: row for row in result["runs"]}
-    assert sorted(runs) == sorted(r["run"] for r in rows)
-    for row in rows:  # each run's figures, as its summary has them (the CSV rounds nothing)
-        kept = runs[row["run"]]
-        assert kept["greedy_ticks"] == 100 and "train_seconds" not in kept
-        assert kept["greedy_score"] == pytest.approx(float(row["greedy_score"]), abs=1e-12)
+    runs = tmp_path / "docs" / "tiny_transfer_runs.csv"  # every run's row, for a re-run to match
+    assert runs.read_text() == (tmp_path / "out" / "summary.csv").read_text()
 
 
 #: the run of the committed traffic-posing transfer study that a re-run checks digit for digit:
 #: a sand arm (a sand map made from SUMO, 100,000 ticks of training, a greedy score) in a minute
 RERUN = ("transfer_traffic", "sumo_roundabout_traffic", "sand", 0)
+#: the columns of a run's row that its seeds decide (not its seconds)
+SEEDED_COLUMNS = ("group", "arm", "env", "recipe", "seed", "run", "status", "passed_at",
+                  "score_mark_at", "final_score", "ticks", "last_eval_goals",
+                  "last_eval_off_road", "greedy_score", "greedy_goals_per_1k",
+                  "greedy_collisions_per_1k", "greedy_ticks", "greedy_metres_per_1k",
+                  "greedy_mean_speed")
 
 
 @pytest.mark.slow
 def test_one_seed_of_one_arm_of_the_committed_study_reruns_digit_for_digit(tmp_path):
     """The study tables come from runs that a re-run gives again: seed 0 of the sand arm of
-    ``transfer_traffic``'s roundabout, run again through the sweep, has every figure of its row in
-    ``docs/results/transfer_traffic_study.json`` to the last digit (training and the greedy drive
-    are seeded; the file says on which torch CPU kernels it was measured, as ticks are exact
-    there)."""
+    ``transfer_traffic``'s SUMO roundabout, run again through the sweep, writes its row of
+    ``docs/results/transfer_traffic_runs.csv`` again, every seeded figure to the last digit
+    (training and the greedy drive are seeded; the study's result file says on which torch CPU
+    kernels it ran, as floats are exact there)."""
     import torch
 
     from traffic_dqn.studies.study import load_study
     from traffic_dqn.studies.sweep import sweep
 
     name, recipe, arm, seed = RERUN
-    committed = json.loads((ROOT / "docs" / "results" / f"{name}_study.json").read_text())
-    kernels = committed["measured"]["torch_cpu"]
+    results = ROOT / "docs" / "results"
+    measured = json.loads((results / f"transfer_study_{name}.json").read_text())["measured"]
+    kernels = measured["torch_cpu"]
     if kernels != torch.backends.cpu.get_cpu_capability():
         pytest.skip(f"the committed figures were measured on torch's {kernels} CPU kernels, this "
                     f"machine has {torch.backends.cpu.get_cpu_capability()}: floats may differ")
-    (row,) = [r for r in committed["runs"]
-              if (r["recipe"], r["arm"], r["seed"]) == (recipe, arm, seed)]
-    arms = load_study(name).arms
+    (committed,) = [row for row in csv.DictReader((results / f"{name}_runs.csv").open())
+                    if (row["recipe"], row["arm"], row["seed"]) == (recipe, arm, str(seed))]
+    world = load_study(name).arms[arm].world
     study = load_study(name, [f"seeds=[{seed}]", f'recipes=["{recipe}"]',
-                              f'arms={{{arm}={{world="{arms[arm].world}"}}}}'])
-    done = sweep(study, tmp_path / "out", jobs=1)
-    (again,) = done["rows"]
-    assert {key: again.get(key) for key in row} == row
+                              f'arms={{{arm}={{world="{world}"}}}}'])
+    sweep(study, tmp_path / "out", jobs=1)
+    (again,) = csv.DictReader((tmp_path / "out" / "summary.csv").open())
+    assert {k: again[k] for k in SEEDED_COLUMNS} == {k: committed[k] for k in SEEDED_COLUMNS}
 
 
 @pytest.mark.parametrize("world", ["sand-map", "sand:task2"])
