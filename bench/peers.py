@@ -32,6 +32,12 @@ sbx-rl``) is the second peer where it is installed.
 
     python bench/peers.py --vec --tasks task1 task2 task3 complex --seeds 5 --jobs 1
     python bench/peers.py --vec --tasks task1 --peers sb3 --seeds 2
+    python bench/peers_vec.py --tasks task1 task2 task3 complex --seeds 5 --jobs 1 \
+        --set agent.exploration=epsilon --set agent.epsilon_ticks=8192 \
+        --results docs/results/peers_vec_epsilon.json   # ours with the peers' exploration
+
+``--set KEY=VALUE`` overrides our recipes, and the peers' matched settings follow it; with our
+exploration epsilon-greedy on the peers' schedule, exploration leaves the not-matched list.
 
 ``bench/peers_vec.py ARGS`` is ``bench/peers.py --vec ARGS``, and the command its result file names.
 """
@@ -65,15 +71,23 @@ VEC_BUDGET_TICKS = 10_000_000  # bench/wall_to_pass.py's: the budget in seconds 
 VEC_EXPLORE_TICKS = 8192  # the peers' epsilon 1 -> 0.05 over this many car-ticks
 # JAX (SBX) computes on one thread, as torch does here
 ONE_THREAD_XLA = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
-NOT_MATCHED = (
-    "not matched: exploration (ours samples softmax(100 Q); the peers are epsilon-greedy, "
-    f"1 -> 0.05 over {VEC_EXPLORE_TICKS:,} car-ticks); double DQN (ours; the peers' targets are "
-    "plain DQN's); the target copy (SB3 and SBX copy once per vector step, every "
-    "max(interval // cars, 1) steps: the gradient steps between copies are in the settings); "
-    "SBX's network (two hidden layers of the recipe's first layer's width: SBX's DQN has no "
-    "other); the learning start (ours: memory holds more than learning_starts n-step "
-    "transitions; SB3: more than learning_starts car-ticks done)"
+#: what the comparison does not match, beside the settings it does
+NOT_MATCHED_EXPLORATION = (
+    "exploration (ours samples softmax(100 Q); the peers are epsilon-greedy, "
+    f"1 -> 0.05 over {VEC_EXPLORE_TICKS:,} car-ticks)")
+NOT_MATCHED_REST = (
+    "double DQN (ours; the peers' targets are plain DQN's); the target copy (SB3 and SBX copy "
+    "once per vector step, every max(interval // cars, 1) steps: the gradient steps between "
+    "copies are in the settings); SBX's network (two hidden layers of the recipe's first "
+    "layer's width: SBX's DQN has no other); the learning start (ours: memory holds more than "
+    "learning_starts n-step transitions; SB3: more than learning_starts car-ticks done)"
 )
+
+
+def not_matched(settings: dict[str, dict]) -> str:
+    """The note of what is not matched, for the tasks' ``vec_settings``."""
+    same = all(m["exploration_matched"] for m in settings.values())
+    return "not matched: " + ("" if same else NOT_MATCHED_EXPLORATION + "; ") + NOT_MATCHED_REST
 
 
 def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
@@ -125,7 +139,7 @@ def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
 
 
 def run_ours(task: str, preset: str, seed: int, budget: int, eval_every: int = EVAL_EVERY,
-             budget_seconds: float = math.inf) -> dict:
+             budget_seconds: float = math.inf, overrides: tuple[str, ...] = ()) -> dict:
     import torch
 
     from traffic_dqn.training.recipe import load_recipe
@@ -135,7 +149,7 @@ def run_ours(task: str, preset: str, seed: int, budget: int, eval_every: int = E
     recipe = load_recipe(f"{task}_{preset}", [
         f"seed={seed}", f"total_ticks={budget}", f"logger.eval_every={eval_every}",
         f"logger.eval_ticks={EVAL_TICKS}", "logger.progress=false",
-        "logger.save_every=1000000000"])
+        "logger.save_every=1000000000", *overrides])
     streak = PassStreak()
     holder: dict = {}
 
@@ -155,11 +169,12 @@ def run_ours(task: str, preset: str, seed: int, budget: int, eval_every: int = E
             "evaluations": streak.evaluations}
 
 
-def vec_settings(task: str) -> dict:
-    """What the peers get from our ``<task>_fast`` recipe (``--vec``), and what ours does."""
+def vec_settings(task: str, overrides: tuple[str, ...] = ()) -> dict:
+    """What the peers get from our ``<task>_fast`` recipe with ``overrides`` (``--vec``, ``--set``),
+    and what ours does."""
     from traffic_dqn.training.recipe import load_recipe
 
-    recipe = load_recipe(f"{task}_{VEC_PRESET}")
+    recipe = load_recipe(f"{task}_{VEC_PRESET}", list(overrides))
     cars = recipe.collector.envs * recipe.collector.workers
     per_tick = recipe.optim.replay_ratio
     gradient_steps = cars * per_tick
@@ -187,7 +202,13 @@ def vec_settings(task: str) -> dict:
         "target_gradient_steps_peers": max(target_ticks // cars, 1) * int(gradient_steps),
         "eval_every": eval_every, "total_ticks": recipe.total_ticks,
         "exploration_ours": f"{recipe.agent.exploration} (beta {recipe.agent.softmax_beta:g})"
-        if recipe.agent.exploration == "softmax" else recipe.agent.exploration,
+        if recipe.agent.exploration == "softmax" else
+        f"epsilon {recipe.agent.epsilon_start:g} -> {recipe.agent.epsilon_end:g} over "
+        f"{recipe.agent.epsilon_ticks:,} car-ticks",
+        # the peers' epsilon-greedy rule is ours where ours is epsilon-greedy on their schedule
+        "exploration_matched": (recipe.agent.exploration, recipe.agent.epsilon_start,
+                                recipe.agent.epsilon_end, recipe.agent.epsilon_ticks)
+        == ("epsilon", 1.0, 0.05, VEC_EXPLORE_TICKS),
         "double_dqn_ours": recipe.loss.double_dqn, "env": recipe.env,
     }
 
@@ -295,9 +316,10 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_ticks: int, budget_seco
             "total_seconds": time.perf_counter() - started, "evaluations": streak.evaluations}
 
 
-def run_ours_vec(task: str, seed: int, budget_ticks: int, budget_seconds: float) -> dict:
-    return run_ours(task, VEC_PRESET, seed, budget_ticks, vec_settings(task)["eval_every"],
-                    budget_seconds)
+def run_ours_vec(task: str, seed: int, budget_ticks: int, budget_seconds: float,
+                 overrides: tuple[str, ...] = ()) -> dict:
+    return run_ours(task, VEC_PRESET, seed, budget_ticks,
+                    vec_settings(task, overrides)["eval_every"], budget_seconds, overrides)
 
 
 def run_job(job: tuple) -> dict:
@@ -366,10 +388,16 @@ def main(argv: list[str] | None = None) -> None:
                         f"--vec: {VEC_EXPLORE_TICKS:,})")
     parser.add_argument("--jobs", type=int, default=2, help="runs in parallel (processes)")
     parser.add_argument("--no-peer", action="store_true", help="only our recipes")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="--vec: an override of our recipes (e.g. agent.exploration=epsilon); "
+                        "the peers' matched settings follow it")
     parser.add_argument("--results", type=Path, default=None,
                         help="write the figures here as JSON (default docs/results/peers.json; "
                         "--vec: docs/results/peers_vec.json)")
     args = parser.parse_args(argv)
+    if args.set and not args.vec:
+        parser.error("--set overrides our recipes of --vec: add --vec (the scalar comparison "
+                     "runs the original's settings)")
     if args.vec:  # its result file is bench/peers_vec.py's, which runs this
         run_vec(parser, args, [arg for arg in argv if arg != "--vec"])
     else:
@@ -388,7 +416,13 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
     if peers and importlib.util.find_spec("stable_baselines3") is None:
         parser.error("the peers need Stable-Baselines3: pip install -e '.[peers]'")
     path = args.results or RESULTS_DIR / "peers_vec.json"
-    settings = {task: vec_settings(task) for task in args.tasks}
+    from traffic_dqn.config import ConfigError
+
+    overrides = tuple(args.set)
+    try:
+        settings = {task: vec_settings(task, overrides) for task in args.tasks}
+    except ConfigError as err:
+        parser.error(f"--set: {err}")
     explore = args.explore_ticks or VEC_EXPLORE_TICKS
     learners = [VEC_PRESET] + [VEC_PEERS[peer] for peer in peers]
     ticks = args.budget or VEC_BUDGET_TICKS
@@ -396,7 +430,7 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
     for task in args.tasks:  # task by task, each seed's learners together: a cut-off run is even
         seconds = args.budget_seconds or VEC_BUDGET_SECONDS.get(task, 60.0)
         for seed in range(args.seeds):
-            jobs.append(("vec-ours", task, seed, ticks, seconds))
+            jobs.append(("vec-ours", task, seed, ticks, seconds, overrides))
             jobs += [("vec-peer", peer, task, seed, ticks, seconds, explore) for peer in peers]
     for task, m in settings.items():
         print(f"{task}: {m['recipe']}: {m['cars']} cars, batch {m['batch_size']}, "
@@ -413,10 +447,11 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
         write_results(
             path, "peers_vec", rows, argv=argv, runs=results, settings=settings,
             runs_done=f"{len(results)} of {len(jobs)}",
-            notes=f"on our vector env with our fast recipes' settings (see settings); medians "
+            notes="on our vector env with our fast recipes' settings (see settings)"
+            + (f", ours with {', '.join(overrides)}" if overrides else "") + "; medians "
             f"over the seeds that passed; budget: {ticks:,} ticks and training seconds "
             f"({budgets}); {args.jobs} run(s) at a time, each in a fresh process; "
-            f"{len(results)} of {len(jobs)} runs done; {NOT_MATCHED}")
+            f"{len(results)} of {len(jobs)} runs done; {not_matched(settings)}")
 
     with mp.get_context("spawn").Pool(args.jobs, maxtasksperchild=1) as pool:
         for r in pool.imap_unordered(run_job, jobs):

@@ -4,11 +4,13 @@ and write their result files (``--results``, here under ``tmp_path``: never ``do
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 
 import pytest
 import torch
 
-from tests.helpers import run_python
+from tests.helpers import ROOT, run_python
 
 pytestmark = pytest.mark.slow
 
@@ -101,3 +103,27 @@ def test_peer_benchmark_on_our_vector_env_runs_each_learner(tmp_path):
     assert "--vec" not in result["command"] and result["runs_done"] == "2 of 2"
     assert result["settings"]["task1"]["target_gradient_steps_peers"] == 16
     assert result["measured"]["torch_cpu"] == torch.backends.cpu.get_cpu_capability()
+    assert result["notes"].count("not matched: exploration") == 1  # ours samples softmax(Q)
+
+
+def test_the_vector_peer_comparison_overrides_ours_and_matches_the_peers_to_it(tmp_path):
+    """``--set``: our recipes with the peers' epsilon-greedy rule; exploration is then matched
+    (it leaves the note), and a bad key is one error before any run."""
+    pytest.importorskip("stable_baselines3", reason="Stable-Baselines3 is the optional extra "
+                        "'peers'")
+    out = run_python("bench/peers_vec.py", "--tasks", "task1", "--seeds", "1", "--peers", "sb3",
+                     "--budget-seconds", "20", "--jobs", "1", "--set", "agent.exploration=epsilon",
+                     "--set", "agent.epsilon_ticks=8192",
+                     "--results", str(tmp_path / "peers_vec_epsilon.json"))
+    assert "task1    fast" in out
+    result = json.loads((tmp_path / "peers_vec_epsilon.json").read_text())
+    settings = result["settings"]["task1"]
+    assert settings["exploration_matched"] and settings["exploration_ours"].startswith("epsilon")
+    assert "not matched: double DQN" in result["notes"] and "exploration (" not in result["notes"]
+    assert "ours with agent.exploration=epsilon, agent.epsilon_ticks=8192" in result["notes"]
+    proc = subprocess.run([sys.executable, "bench/peers_vec.py", "--tasks", "task1", "--peers",
+                           "sb3", "--set", "agent.exploraton=epsilon", "--results",
+                           str(tmp_path / "x.json")], cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode != 0 and "exploration" in proc.stderr
+    assert not (tmp_path / "x.json").exists()
+
