@@ -33,11 +33,11 @@ sbx-rl``) is the second peer where it is installed.
     python bench/peers.py --vec --tasks task1 task2 task3 complex --seeds 5 --jobs 1
     python bench/peers.py --vec --tasks task1 --peers sb3 --seeds 2
     python bench/peers_vec.py --tasks task1 task2 task3 complex --seeds 5 --jobs 1 \
-        --set agent.exploration=epsilon --set agent.epsilon_ticks=8192 \
-        --results docs/results/peers_vec_epsilon.json   # ours with the peers' exploration
+        --set agent.exploration=epsilon --set agent.epsilon_ticks=8192   # the peers' exploration
 
 ``--set KEY=VALUE`` overrides our recipes, and the peers' matched settings follow it; with our
-exploration epsilon-greedy on the peers' schedule, exploration leaves the not-matched list.
+exploration epsilon-greedy on the peers' schedule, exploration leaves the not-matched list. Such
+a run writes ``docs/results/peers_vec_VALUES.json`` (``peers_vec_epsilon_8192.json`` above).
 
 ``bench/peers_vec.py ARGS`` is ``bench/peers.py --vec ARGS``, and the command its result file names.
 """
@@ -48,6 +48,7 @@ import argparse
 import math
 import multiprocessing as mp
 import os
+import re
 import statistics
 import sys
 import tempfile
@@ -404,6 +405,15 @@ def main(argv: list[str] | None = None) -> None:
         run_scalar(parser, args)
 
 
+def vec_results_name(overrides: list[str]) -> str:
+    """The default result file of ``--vec``: ``peers_vec.json``, and with ``--set`` overrides a
+    name of their values (``agent.exploration=epsilon --set agent.epsilon_ticks=8192``:
+    ``peers_vec_epsilon_8192.json``), so that a run with overrides keeps the plain one's file."""
+    values = [re.sub(r"[^a-z0-9]+", "_", item.partition("=")[2].lower()).strip("_")
+              for item in overrides]
+    return "_".join(["peers_vec", *values]) + ".json"
+
+
 def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: list[str]) -> None:
     import importlib.util
 
@@ -415,7 +425,7 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
                             "pip install sbx-rl") + f" (or leave {peer} out of --peers)")
     if peers and importlib.util.find_spec("stable_baselines3") is None:
         parser.error("the peers need Stable-Baselines3: pip install -e '.[peers]'")
-    path = args.results or RESULTS_DIR / "peers_vec.json"
+    path = args.results or RESULTS_DIR / vec_results_name(args.set)
     from traffic_dqn.config import ConfigError
 
     overrides = tuple(args.set)

@@ -269,15 +269,14 @@ TABLES: dict[str, Table] = {
         "python bench/peers_vec.py --tasks task1 task2 task3 complex --seeds 5 --jobs 1",
         numeric=("passes", "ticks to pass (median)", "training s to pass (median)",
                  "training ticks/s")),
-    "peers_vec_epsilon": Table("peers_vec_epsilon", (
+    "peers_vec_epsilon": Table("peers_vec_epsilon_8192", (
         ("map", "task", text), ("learner", "learner", text), ("passes", "passes_of_seeds", text),
         ("ticks to pass (median)", "ticks_to_pass", count),
         ("training s to pass (median)", "train_s_to_pass", seconds),
         ("training ticks/s", "ticks_per_s", count),
         ("ticks to pass, per seed", "ticks_to_pass_per_seed", text)),
         "python bench/peers_vec.py --tasks task1 task2 task3 complex --seeds 5 --jobs 1 "
-        "--set agent.exploration=epsilon --set agent.epsilon_ticks=8192 --results "
-        "docs/results/peers_vec_epsilon.json",
+        "--set agent.exploration=epsilon --set agent.epsilon_ticks=8192",
         numeric=("passes", "ticks to pass (median)", "training s to pass (median)",
                  "training ticks/s")),
     "wall_to_pass": Table("wall_to_pass", (

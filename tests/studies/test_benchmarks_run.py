@@ -106,6 +106,17 @@ def test_peer_benchmark_on_our_vector_env_runs_each_learner(tmp_path):
     assert result["notes"].count("not matched: exploration") == 1  # ours samples softmax(Q)
 
 
+def test_a_vector_peer_run_with_overrides_has_a_result_file_of_its_own(monkeypatch):
+    """Its recorded command (``--results`` left out) writes where it came from, beside the plain
+    comparison's file, not over it."""
+    monkeypatch.syspath_prepend(str(ROOT / "bench"))
+    from peers import vec_results_name
+
+    assert vec_results_name([]) == "peers_vec.json"
+    assert vec_results_name(["agent.exploration=epsilon", "agent.epsilon_ticks=8192"]) == \
+        "peers_vec_epsilon_8192.json"
+
+
 def test_the_vector_peer_comparison_overrides_ours_and_matches_the_peers_to_it(tmp_path):
     """``--set``: our recipes with the peers' epsilon-greedy rule; exploration is then matched
     (it leaves the note), and a bad key is one error before any run."""
