@@ -238,11 +238,10 @@ def batch_rollout(
     ``seed + e * cars + i``) and lasts until each car's episode has ended or ``ticks`` ticks.
     A car whose episode ended drives on as traffic, uncounted."""
     backend = spec.declared
-    if backend.batch_world_class is None:
-        raise ConfigError(f"{spec.label}: backend {spec.backend!r} has no batch world of its "
-                          "own to drive several cars in: drive one car "
-                          "(--cars 1)")
     world_class = backend.batch_world_class
+    if world_class is None:
+        raise ConfigError(f"{spec.label}: backend {spec.backend!r} has no batch world of its "
+                          "own to drive several cars in: drive one car (--cars 1)")
     if record_every and not world_class.renders:
         raise ConfigError(f"{spec.label}: the {world_class.__name__} of backend "
                           f"{spec.backend!r} draws no frames of its cars: record one car's drive "
@@ -262,19 +261,18 @@ def batch_rollout(
             x, y = info["x"].copy(), info["y"].copy()
             for t in range(ticks):
                 obs, reward, terminated, truncated, info = world.step(policy.actions(obs))
-                counted = driving.copy()
-                result.cells_driven += float(np.hypot(info["x"] - x, info["y"] - y)[counted].sum())
+                result.cells_driven += float(np.hypot(info["x"] - x, info["y"] - y)[driving].sum())
                 x, y = info["x"].copy(), info["y"].copy()
-                result.ticks += int(counted.sum())
-                result.total_reward += float(reward[counted].sum())
-                result.goals_reached += int(info["goal_reached"][counted].sum())
-                result.ticks_on_obstacle += int(info["on_obstacle"][counted].sum())
-                result.ticks_at_border += int(info["at_border"][counted].sum())
+                result.ticks += int(driving.sum())
+                result.total_reward += float(reward[driving].sum())
+                result.goals_reached += int(info["goal_reached"][driving].sum())
+                result.ticks_on_obstacle += int(info["on_obstacle"][driving].sum())
+                result.ticks_at_border += int(info["at_border"][driving].sum())
                 if record_every and t % record_every == 0:
                     result.frames.append(world.render())
-                ended = counted & (terminated | truncated | (t == ticks - 1))
+                ended = driving & (terminated | truncated | (t == ticks - 1))
                 if reports_collisions:
-                    result.ticks_touching += int(info["collision"][counted].sum())
+                    result.ticks_touching += int(info["collision"][driving].sum())
                     result.collisions += int(info["collisions"][ended].sum())
                 driving &= ~ended
                 if not driving.any():
