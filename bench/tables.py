@@ -156,6 +156,15 @@ DERIVED: dict[str, Callable[[dict], list[dict]]] = {
     "transfer": _transfer_rows, "traffic_reference": _traffic_reference_rows,
 }
 
+#: the vector-env peer comparisons' tables (bench/peers_vec.py's rows)
+PEERS_VEC_COLUMNS = (
+    ("map", "task", text), ("learner", "learner", text), ("passes", "passes_of_seeds", text),
+    ("ticks to pass (median)", "ticks_to_pass", count),
+    ("training s to pass (median)", "train_s_to_pass", seconds),
+    ("training ticks/s", "ticks_per_s", count),
+    ("ticks to pass, per seed", "ticks_to_pass_per_seed", text))
+PEERS_VEC_NUMERIC = ("passes", "ticks to pass (median)", "training s to pass (median)",
+                     "training ticks/s")
 #: the transfer studies' arms tables (bench/transfer_study.py's rows)
 TRANSFER_COLUMNS = (
     ("scenario", "group", text), ("arm", "arm", text),
@@ -260,25 +269,13 @@ TABLES: dict[str, Table] = {
         "python bench/peers.py --tasks task1 task2 --presets fast --seeds 5 --budget 100000",
         numeric=("passes", "ticks to pass (median)", "training s to pass (median)",
                  "training ticks/s")),
-    "peers_vec": Table("peers_vec", (
-        ("map", "task", text), ("learner", "learner", text), ("passes", "passes_of_seeds", text),
-        ("ticks to pass (median)", "ticks_to_pass", count),
-        ("training s to pass (median)", "train_s_to_pass", seconds),
-        ("training ticks/s", "ticks_per_s", count),
-        ("ticks to pass, per seed", "ticks_to_pass_per_seed", text)),
+    "peers_vec": Table("peers_vec", PEERS_VEC_COLUMNS,
         "python bench/peers_vec.py --tasks task1 task2 task3 complex --seeds 5 --jobs 1",
-        numeric=("passes", "ticks to pass (median)", "training s to pass (median)",
-                 "training ticks/s")),
-    "peers_vec_epsilon": Table("peers_vec_epsilon_8192", (
-        ("map", "task", text), ("learner", "learner", text), ("passes", "passes_of_seeds", text),
-        ("ticks to pass (median)", "ticks_to_pass", count),
-        ("training s to pass (median)", "train_s_to_pass", seconds),
-        ("training ticks/s", "ticks_per_s", count),
-        ("ticks to pass, per seed", "ticks_to_pass_per_seed", text)),
+        numeric=PEERS_VEC_NUMERIC),
+    "peers_vec_epsilon": Table("peers_vec_epsilon_8192", PEERS_VEC_COLUMNS,
         "python bench/peers_vec.py --tasks task1 task2 task3 complex --seeds 5 --jobs 1 "
         "--set agent.exploration=epsilon --set agent.epsilon_ticks=8192",
-        numeric=("passes", "ticks to pass (median)", "training s to pass (median)",
-                 "training ticks/s")),
+        numeric=PEERS_VEC_NUMERIC),
     "wall_to_pass": Table("wall_to_pass", (
         ("recipe", "recipe", text), ("passes", "passes", text),
         ("ticks to pass, per seed", "ticks_to_pass", text),
