@@ -220,9 +220,9 @@ def cmd_transfer(args: argparse.Namespace) -> int:
 
 
 def cmd_sand_map(args: argparse.Namespace) -> int:
-    from traffic_dqn.backends import BACKENDS, get_backend
+    from traffic_dqn.backends import get_backend
     from traffic_dqn.io import atomic_write_text
-    from traffic_dqn.studies.recipes import parse_target, sand_map_recipe
+    from traffic_dqn.studies.recipes import parse_target, sand_map_backends, sand_map_recipe
     from traffic_dqn.training.recipe import to_toml
 
     check_writable(args.output, "-o")  # both before the map is made: nothing half written
@@ -231,9 +231,8 @@ def cmd_sand_map(args: argparse.Namespace) -> int:
     name, world = parse_target(args.scenario)
     backend = get_backend(name)
     if backend.sand_map is None:
-        having = [n for n in BACKENDS if n != name and BACKENDS[n].env_class.sand_map]
-        raise ConfigError(f"{args.scenario}: the worlds of backend {name!r} have no "
-                          f"sand map; give a world of {' or '.join(having)} (e.g. sumo:grid)")
+        raise ConfigError(f"{args.scenario}: the worlds of backend {name!r} have no sand map; "
+                          f"give a world of {' or '.join(sand_map_backends())} (e.g. sumo:grid)")
     found = backend.sand_map(world, {})
     base = args.recipe or backend.transfer_recipe
     path = found.save(args.output).resolve()

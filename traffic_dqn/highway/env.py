@@ -385,8 +385,7 @@ class HighwayEnv(DrivingEnv):
         d = self.driving
         reach = d.sensor_distance + d.sensor_window + max(d.road_speed, d.obstacle_speed)
         #: off-road cells around the world in ``grid`` (cell x, y is ``grid`` cell x + pad, y + pad)
-        self.road_padding = self._pad = math.ceil(reach) + 1
-        pad = self._pad
+        self.road_padding = pad = math.ceil(reach) + 1
         road = np.zeros(
             (int(self.world_width) + 2 * pad, int(self.world_height) + 2 * pad), dtype=bool
         )
@@ -496,7 +495,7 @@ class HighwayEnv(DrivingEnv):
 
     def _obstacle_at(self, x: float, y: float) -> bool:
         """DrivingEnv asks this at the car's position: off the road, or touching a vehicle."""
-        pad = self._pad
+        pad = self.road_padding
         return self._collision or self.grid.blocked(math.floor(x) + pad, math.floor(y) + pad)
 
     def _touching_traffic(self) -> bool:
@@ -537,8 +536,8 @@ class HighwayEnv(DrivingEnv):
 
     def _signal(self, x: float, y: float) -> float:
         window = self.driving.sensor_window
-        x0 = math.floor(x) - window // 2 + self._pad
-        y0 = math.floor(y) - window // 2 + self._pad
+        x0 = math.floor(x) - window // 2 + self.road_padding
+        y0 = math.floor(y) - window // 2 + self.road_padding
         footprints = self._footprints
         if len(footprints):
             scale = self._metres_per_cell
@@ -550,7 +549,7 @@ class HighwayEnv(DrivingEnv):
             )
             near = footprints[np.hypot(footprints[:, 0] - cx, footprints[:, 1] - cy) < reach]
             if len(near):
-                offsets = np.arange(window) + 0.5 - self._pad
+                offsets = np.arange(window) + 0.5 - self.road_padding
                 xs = (self._x_min + (x0 + offsets) * scale)[:, None]
                 ys = (self._y_max - (y0 + offsets) * scale)[None, :]
                 free = self.grid.cells[x0 : x0 + window, y0 : y0 + window] == 0

@@ -32,11 +32,12 @@ def scenario_sand_map(scenario: str, **config: Any) -> ScenarioSandMap:
         car = env.car
         width, height = int(env.world_width), int(env.world_height)
         pad = env.road_padding
+        corner_x, corner_y = env.to_metres(0.0, 0.0)
         return ScenarioSandMap(
             scenario=scenario,
             sand=env.grid.cells[pad:pad + width, pad:pad + height].copy(),
             cell_size=env.metres_per_cell,
-            origin=(float(env.to_metres(0.0, 0.0)[0]), float(env.to_metres(0.0, 0.0)[1])),
+            origin=(float(corner_x), float(corner_y)),
             goal_a=(float(env.goal_a[0]), float(env.goal_a[1])),
             goal_b=(float(env.goal_b[0]), float(env.goal_b[1])),
             start=(float(car.x), float(car.y), float(car.heading)),

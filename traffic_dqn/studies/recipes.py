@@ -146,13 +146,18 @@ def arm_world_recipe(recipe: Recipe, world: str, folder: str | os.PathLike) -> R
     spec = parse_env_table(recipe.env)
     convert = spec.declared.sand_map
     if convert is None:
-        having = [name for name, backend in BACKENDS.items() if _has_sand_map(backend)]
         raise ConfigError(f"world = \"{SCENARIO_SAND_MAP}\" needs a recipe on a backend whose "
-                          f"worlds have a sand map ({', '.join(having)}), but {recipe.name!r} "
+                          f"worlds have a sand map ({', '.join(sand_map_backends())}), but "
+                          f"{recipe.name!r} "
                           f"runs on {spec.backend!r}")
     found = convert(spec.world, spec.kwargs)
     path = found.save(Path(folder) / f"{Path(spec.world).stem.removesuffix('.net')}_sand.png")
     return sand_world_recipe(recipe, found.env_table(path.resolve()))
+
+
+def sand_map_backends() -> list[str]:
+    """The backends whose worlds have a sand map (``sand_map``), of those installed here."""
+    return [name for name, backend in BACKENDS.items() if _has_sand_map(backend)]
 
 
 def _has_sand_map(backend: Backend) -> bool:
