@@ -70,12 +70,10 @@ VEC_PEER_MODULES = {"sb3": "stable_baselines3", "sbx": "sbx"}
 VEC_BUDGET_SECONDS = {"task3": 120.0, "complex": 600.0}  # the issue's budgets; else 60
 VEC_BUDGET_TICKS = 10_000_000  # bench/wall_to_pass.py's: the budget in seconds is what binds
 VEC_EXPLORE_TICKS = 8192  # the peers' epsilon 1 -> 0.05 over this many car-ticks
+VEC_EPSILON = (1.0, 0.05)  # the peers' epsilon at the start and from the end of its decay
 # JAX (SBX) computes on one thread, as torch does here
 ONE_THREAD_XLA = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
 #: what the comparison does not match, beside the settings it does
-NOT_MATCHED_EXPLORATION = (
-    "exploration (ours samples softmax(100 Q); the peers are epsilon-greedy, "
-    f"1 -> 0.05 over {VEC_EXPLORE_TICKS:,} car-ticks)")
 NOT_MATCHED_REST = (
     "double DQN (ours; the peers' targets are plain DQN's); the target copy (SB3 and SBX copy "
     "once per vector step, every max(interval // cars, 1) steps: the gradient steps between "
@@ -85,10 +83,16 @@ NOT_MATCHED_REST = (
 )
 
 
-def not_matched(settings: dict[str, dict]) -> str:
+def not_matched(settings: dict[str, dict], explore_ticks: int) -> str:
     """The note of what is not matched, for the tasks' ``vec_settings``."""
-    same = all(m["exploration_matched"] for m in settings.values())
-    return "not matched: " + ("" if same else NOT_MATCHED_EXPLORATION + "; ") + NOT_MATCHED_REST
+    if all(m["exploration_matched"] for m in settings.values()):
+        return "not matched: " + NOT_MATCHED_REST
+    start, end = VEC_EPSILON
+    rules = sorted({m["exploration_ours"] for m in settings.values()})
+    ours = ("samples softmax(100 Q)" if rules == ["softmax (beta 100)"]
+            else "explores by " + " / ".join(rules))
+    return (f"not matched: exploration (ours {ours}; the peers are epsilon-greedy, {start:g} -> "
+            f"{end:g} over {explore_ticks:,} car-ticks); " + NOT_MATCHED_REST)
 
 
 def run_peer(task: str, seed: int, budget: int, explore_ticks: int) -> dict:
@@ -170,9 +174,10 @@ def run_ours(task: str, preset: str, seed: int, budget: int, eval_every: int = E
             "evaluations": streak.evaluations}
 
 
-def vec_settings(task: str, overrides: tuple[str, ...] = ()) -> dict:
+def vec_settings(task: str, overrides: tuple[str, ...] = (),
+                 explore_ticks: int = VEC_EXPLORE_TICKS) -> dict:
     """What the peers get from our ``<task>_fast`` recipe with ``overrides`` (``--vec``, ``--set``),
-    and what ours does."""
+    and what ours does; ``explore_ticks``: the peers' epsilon decay."""
     from traffic_dqn.training.recipe import load_recipe
 
     recipe = load_recipe(f"{task}_{VEC_PRESET}", list(overrides))
@@ -209,7 +214,7 @@ def vec_settings(task: str, overrides: tuple[str, ...] = ()) -> dict:
         # the peers' epsilon-greedy rule is ours where ours is epsilon-greedy on their schedule
         "exploration_matched": (recipe.agent.exploration, recipe.agent.epsilon_start,
                                 recipe.agent.epsilon_end, recipe.agent.epsilon_ticks)
-        == ("epsilon", 1.0, 0.05, VEC_EXPLORE_TICKS),
+        == ("epsilon", *VEC_EPSILON, explore_ticks),
         "double_dqn_ours": recipe.loss.double_dqn, "env": recipe.env,
     }
 
@@ -233,7 +238,7 @@ def sbx_qnet_in_torch(model):
 
 
 def run_vec_peer(peer: str, task: str, seed: int, budget_ticks: int, budget_seconds: float,
-                 explore_ticks: int) -> dict:
+                 explore_ticks: int, overrides: tuple[str, ...] = ()) -> dict:
     if peer == "sbx":
         os.environ["XLA_FLAGS"] = ONE_THREAD_XLA  # before JAX is imported
     import torch
@@ -261,7 +266,7 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_ticks: int, budget_seco
             jax.block_until_ready(model.policy.qf_state)
 
     torch.set_num_threads(1)
-    settings = vec_settings(task)
+    settings = vec_settings(task, overrides, explore_ticks)
     spec = parse_env_table(settings["env"])
     envs = make_sb3_vec_env(settings["cars"], map=spec.world, **spec.kwargs)
     evaluation = GreedyDriver(spec.for_evaluation())
@@ -302,7 +307,7 @@ def run_vec_peer(peer: str, task: str, seed: int, budget_ticks: int, budget_seco
         gradient_steps=settings["gradient_steps_per_vector_step"], n_steps=settings["n_steps"],
         target_update_interval=settings["target_update_ticks"],
         exploration_fraction=min(1.0, explore_ticks / budget_ticks),
-        exploration_initial_eps=1.0, exploration_final_eps=0.05,
+        exploration_initial_eps=VEC_EPSILON[0], exploration_final_eps=VEC_EPSILON[1],
         policy_kwargs={"net_arch": settings["hidden"]}, seed=seed, device="cpu", verbose=0,
         **kwargs)
     judge = Judge()
@@ -429,11 +434,11 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
     from traffic_dqn.config import ConfigError
 
     overrides = tuple(args.set)
+    explore = args.explore_ticks or VEC_EXPLORE_TICKS
     try:
-        settings = {task: vec_settings(task, overrides) for task in args.tasks}
+        settings = {task: vec_settings(task, overrides, explore) for task in args.tasks}
     except ConfigError as err:
         parser.error(f"--set: {err}")
-    explore = args.explore_ticks or VEC_EXPLORE_TICKS
     learners = [VEC_PRESET] + [VEC_PEERS[peer] for peer in peers]
     ticks = args.budget or VEC_BUDGET_TICKS
     jobs: list[tuple] = []
@@ -441,7 +446,8 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
         seconds = args.budget_seconds or VEC_BUDGET_SECONDS.get(task, 60.0)
         for seed in range(args.seeds):
             jobs.append(("vec-ours", task, seed, ticks, seconds, overrides))
-            jobs += [("vec-peer", peer, task, seed, ticks, seconds, explore) for peer in peers]
+            jobs += [("vec-peer", peer, task, seed, ticks, seconds, explore, overrides)
+                     for peer in peers]
     for task, m in settings.items():
         print(f"{task}: {m['recipe']}: {m['cars']} cars, batch {m['batch_size']}, "
               f"{m['gradient_steps_per_vector_step']} gradient steps per vector step, "
@@ -461,7 +467,7 @@ def run_vec(parser: argparse.ArgumentParser, args: argparse.Namespace, argv: lis
             + (f", ours with {', '.join(overrides)}" if overrides else "") + "; medians "
             f"over the seeds that passed; budget: {ticks:,} ticks and training seconds "
             f"({budgets}); {args.jobs} run(s) at a time, each in a fresh process; "
-            f"{len(results)} of {len(jobs)} runs done; {not_matched(settings)}")
+            f"{len(results)} of {len(jobs)} runs done; {not_matched(settings, explore)}")
 
     with mp.get_context("spawn").Pool(args.jobs, maxtasksperchild=1) as pool:
         for r in pool.imap_unordered(run_job, jobs):

@@ -117,6 +117,20 @@ def test_a_vector_peer_run_with_overrides_has_a_result_file_of_its_own(monkeypat
         "peers_vec_epsilon_8192.json"
 
 
+def test_the_peers_settings_follow_our_overrides_and_their_own_epsilon_decay(monkeypatch):
+    """The peers' matched settings come from our recipe with ``--set``; exploration counts as
+    matched only on the peers' own schedule (``--explore-ticks``)."""
+    monkeypatch.syspath_prepend(str(ROOT / "bench"))
+    from peers import not_matched, vec_settings
+
+    assert vec_settings("task1", ("optim.lr=0.002",))["lr"] == 0.002
+    epsilon = ("agent.exploration=epsilon", "agent.epsilon_ticks=8192")
+    assert vec_settings("task1", epsilon)["exploration_matched"]
+    slower = {"task1": vec_settings("task1", epsilon, explore_ticks=4096)}
+    assert not slower["task1"]["exploration_matched"]
+    assert "over 4,096 car-ticks" in not_matched(slower, 4096)
+
+
 def test_the_vector_peer_comparison_overrides_ours_and_matches_the_peers_to_it(tmp_path):
     """``--set``: our recipes with the peers' epsilon-greedy rule; exploration is then matched
     (it leaves the note), and a bad key is one error before any run."""
