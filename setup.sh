@@ -13,6 +13,15 @@ if [[ -f $stamp && $(cat "$stamp") == "$wanted" && -x $venv/bin/traffic-dqn ]]; 
     exit 0
 fi
 echo "setup: installing traffic_dqn into $venv (first time: a few minutes)" >&2
+# torch 2.14.1 is a CUDA build (the CPU build of that release is not on PyPI): the venv takes
+# about 7.2 GB. Say so before pip fills the disk halfway (a venv that has torch needs little more).
+need_kb=$((8 * 1024 * 1024))
+free_kb=$(df -Pk "$(dirname "$(realpath -m "$venv")")" | awk 'NR == 2 {print $4}')
+if ! compgen -G "$venv/lib/python3*/site-packages/torch" >/dev/null && (( free_kb < need_kb )); then
+    echo "setup: $venv needs about 8 GB free, $((free_kb / 1024)) MB is: free some disk," \
+        "or set TRAFFIC_DQN_VENV to a folder on a larger one" >&2
+    exit 2
+fi
 [[ -x $venv/bin/python ]] || "$python" -m venv "$venv"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check "$(grep '^torch==' constraints.txt)"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[dev,highway,video,ray,multiagent,tensorboard,peers]"
