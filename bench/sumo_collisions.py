@@ -44,7 +44,6 @@ from results import add_results_argument, write_results
 
 from traffic_dqn.backends import parse_env_table
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH
 from traffic_dqn.training.brain import brain_file, load
 from traffic_dqn.training.evaluate import GreedyPolicy
 from traffic_dqn.training.recipe import load_recipe
@@ -83,7 +82,7 @@ def touched(env) -> list[tuple[str, tuple[float, float, float]]]:
     sumo, car = env.sim.sumo, env.car
     tc = sumo.constants
     vl, vw = vehicle_half(env)
-    mine = (car.x, car.y, math.radians(car.heading), CAR_LENGTH / 2, CAR_WIDTH / 2)
+    mine = (car.x, car.y, math.radians(car.heading), *env._car_half)
     nearby = {vid: values for vid, values in
               sumo.vehicle.getContextSubscriptionResults(env.ego).items() if vid != env.ego}
     rows = np.array([(*values[tc.VAR_POSITION], values[tc.VAR_ANGLE])

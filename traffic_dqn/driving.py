@@ -244,6 +244,9 @@ class DrivingEnv(gym.Env):
     #: metres one cell spans (the evaluation's distances and speeds); None: the world has no
     #: metres (the sand map)
     metres_per_cell: float | None = None
+    #: the car's body, length and width in cells, as a picture draws it (and, in a world with
+    #: traffic, as it touches vehicles)
+    car_size: tuple[float, float] = (CAR_LENGTH, CAR_WIDTH)
 
     driving: DrivingConfig
     world_width: float
@@ -337,7 +340,7 @@ class DrivingEnv(gym.Env):
     def ego_view(self) -> Ego:
         """The car as a picture shows it: body, sensor points and readings, goal."""
         car = self.car
-        body = Box(car.x, car.y, car.heading, CAR_LENGTH, CAR_WIDTH, CAR)
+        body = Box(car.x, car.y, car.heading, *self.car_size, CAR)
         return Ego(body, tuple(car.sensor_points), car.signals, car.goal)
 
     def frame(self, trace: tuple[tuple[float, float], ...] = (), whole_world: bool = True) -> Frame:

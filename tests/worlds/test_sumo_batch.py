@@ -116,7 +116,7 @@ def test_random_starts_never_overlap_and_seeds_pick_them(make_batch):
     obs, info = batch.reset(seed=3)
     poses = list(zip(info["x"], info["y"], info["heading"], strict=True))
     for i, a in enumerate(poses):
-        assert not any(footprints_touch(a, b) for b in poses[i + 1:])
+        assert not any(footprints_touch(a, b, batch.egos[0]._car_half) for b in poses[i + 1:])
     assert not info["collision"].any()
     again = batch.reset(seed=3)[1]
     other = batch.reset(seed=4)[1]
@@ -195,7 +195,8 @@ def test_masked_reset_replaces_only_those_egos_in_the_running_traffic(make_batch
     assert (info_r["tick"] == [5, 0, 5, 0]).all()
     assert (info_r["reward_term"][mask] == -1).all()
     poses = list(zip(info_r["x"], info_r["y"], info_r["heading"], strict=True))
-    assert not any(footprints_touch(poses[1], p) for k, p in enumerate(poses) if k != 1)
+    half = batch.egos[0]._car_half
+    assert not any(footprints_touch(poses[1], p, half) for k, p in enumerate(poses) if k != 1)
     # the same seed re-places them alike
     again = batch.reset(seed=10, mask=mask)[1]
     assert np.array_equal(again["x"][mask], info_r["x"][mask])

@@ -412,6 +412,36 @@ def test_free_start_moves_the_start_along_its_lane_off_a_standing_vehicle(make_e
                    np.empty((0, 3)), (CAR_LENGTH, 5.0))
 
 
+# --- The car's size: a passenger car among passenger cars ---------------------------------------
+@pytest.mark.parametrize("car_size_m", [None, [5.0, 1.8]])
+def test_a_vehicle_beside_the_car_touches_the_sand_car_not_a_passenger_car(make_env, car_size_m):
+    """A vehicle (5 x 1.8 m) stands parallel to the car's next pose, its centre 2 m to the left:
+    the sand car's 2.5 m body reaches it (1.25 + 0.9 > 2), a 1.8 m car does not (0.9 + 0.9 < 2).
+    SUMO's drivers see the car at that size, and a picture draws it so."""
+    env = make_env(vehicles=0, warmup_s=0.0, car_size_m=car_size_m)
+    env.reset(seed=0)
+    x, y = ahead(env, 6.0)  # where the next tick moves the car
+    rad = math.radians(env.car.heading + 90.0)
+    beside = 2.0 / env.config.cell_size
+    place_stopped_vehicle(env, "beside", x + beside * math.cos(rad), y + beside * math.sin(rad),
+                          env.car.heading)
+    info = env.step(0)[4]
+    wide = car_size_m is None
+    assert info["collision"] == wide and info["on_obstacle"] == wide
+    length, width = (5.0, 2.5) if wide else car_size_m
+    sumo = env.sim.sumo
+    assert (sumo.vehicle.getLength("ego"), sumo.vehicle.getWidth("ego")) == pytest.approx(
+        (length, width))
+    body = env.ego_view().body
+    assert (body.length, body.width) == pytest.approx((length / 0.25, width / 0.25))
+
+
+@pytest.mark.parametrize("size", [[5.0, -1.0], [1.8, 5.0], [25.0, 2.0], [0.0, 0.0]])
+def test_a_bad_car_size_is_one_clear_error(size):
+    with pytest.raises(ConfigError, match=r"car_size_m must be \[length, width\].*\[5.0, 1.8\]"):
+        SumoEnv("grid", car_size_m=size)
+
+
 # --- Direction: the wrong side of the road is sand ----------------------------------------------
 def test_a_car_on_the_wrong_lane_sees_obstacle_there_with_wrong_way_obstacle(make_env):
     """The default start drives west on the grid's bottom street (edge D0C0, the two lanes of

@@ -71,6 +71,7 @@ def test_a_negative_horizon_and_a_horizon_beside_a_distance_are_refused():
     ("env.yield_horizon_s=-1", "yield_horizon_s must be >= 0"),
     ("env.yield_horizon_s=2", "yield_horizon_s = 2.0 needs a car_following rule"),
     ("env.stop_at_red=true", "stop_at_red = True needs a car_following rule"),
+    ("env.car_size_m=[1.8,5.0]", "car_size_m must be [length, width]"),
 ])
 def test_bad_rule_values_end_before_any_folder_is_made(tmp_path, capsys, key, said):
     status = main(["train", "sumo_grid_fast", "--set", key, "--runs-dir", str(tmp_path / "runs"),

@@ -83,8 +83,6 @@ import numpy as np
 
 from traffic_dqn.config import ConfigError, from_dict
 from traffic_dqn.driving import (
-    CAR_LENGTH,
-    CAR_WIDTH,
     TRAFFIC_REWARD_TERMS,
     DrivingConfig,
     DrivingEnv,
@@ -167,7 +165,9 @@ class SumoEnv(DrivingEnv):
         self.seconds_per_tick = cfg.step_length
         self.metres_per_cell = cfg.cell_size
         self.metadata = {**DrivingEnv.metadata, "render_fps": round(1 / cfg.step_length)}
-        self._car_half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
+        if cfg.car_size_m is not None:
+            self.car_size = (cfg.car_size_m[0] / cfg.cell_size, cfg.car_size_m[1] / cfg.cell_size)
+        self._car_half = (self.car_size[0] / 2, self.car_size[1] / 2)
         self.sim = self._simulation(net_path, source.name)
         self.guide = RouteGuide(self.roadmap, self.sim, cfg.route_lookahead,
                                 self.driving.flip_distance, self.ego, cfg.route_keeps_direction,
@@ -197,7 +197,7 @@ class SumoEnv(DrivingEnv):
         return Simulation(
             net_path, self.roadmap, scenario,
             step_length=cfg.step_length, vehicles=cfg.vehicles, warmup_s=cfg.warmup_s,
-            ego_size_m=(CAR_LENGTH * cfg.cell_size, CAR_WIDTH * cfg.cell_size),
+            ego_size_m=(self.car_size[0] * cfg.cell_size, self.car_size[1] * cfg.cell_size),
             gui=cfg.sumo_gui, **options,
         )
 
@@ -232,9 +232,10 @@ class SumoEnv(DrivingEnv):
         reach = (self.driving.sensor_distance + self.driving.sensor_window / math.sqrt(2)
                  + math.hypot(*self._car_half))
         # SUMO measures between front bumpers, the reach between centres: add both lengths
-        context_m = (reach + CAR_LENGTH) * cfg.cell_size + self.sim.background_size_m[0]
+        length = self.car_size[0]
+        context_m = (reach + length) * cfg.cell_size + self.sim.background_size_m[0]
         if cfg.car_following != "none":  # the leader may lie beyond the sensors
-            context_m = max(context_m, LEADER_RANGE_M + (CAR_LENGTH * cfg.cell_size
+            context_m = max(context_m, LEADER_RANGE_M + (length * cfg.cell_size
                                                          + self.sim.background_size_m[0]))
         self.sim.begin_episode(self._traffic_seed, jitter, int(rng.integers(2**31 - 1)), context_m)
 
@@ -264,7 +265,8 @@ class SumoEnv(DrivingEnv):
         if not len(rows):
             return pose
         vehicles, no_egos = self._footprints(rows), np.empty((0, 3))
-        room = (CAR_LENGTH, CAR_WIDTH / 2)
+        car_length = self.car_size[0]
+        room = (car_length, self._car_half[1])
 
         def free(p):
             return not touches(p[0], p[1], math.radians(p[2]), vehicles, self._vehicle_half,
@@ -273,10 +275,10 @@ class SumoEnv(DrivingEnv):
         if free(pose):
             return pose
         _, edge_id, along = self.roadmap.nearest_on_edges(pose[0], pose[1], 0.0)[0]
-        length, step = self.roadmap.edges[edge_id].along[-1], CAR_LENGTH / 2
+        length, step = self.roadmap.edges[edge_id].along[-1], car_length / 2
         for k in range(1, int(length / step) + 1):
             for candidate in (along - k * step, along + k * step):
-                if CAR_LENGTH / 2 <= candidate <= length - CAR_LENGTH / 2:
+                if step <= candidate <= length - step:
                     shifted = self.roadmap.pose_on_edge(edge_id, candidate)
                     if free(shifted):
                         return shifted

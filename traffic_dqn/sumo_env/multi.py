@@ -66,7 +66,6 @@ import numpy as np
 
 from traffic_dqn.batch_world import CAR_INFO_KEYS, INFO_DTYPES, BatchWorld
 from traffic_dqn.config import ConfigError
-from traffic_dqn.driving import CAR_LENGTH, CAR_WIDTH
 from traffic_dqn.render import Frame, FrameRenderer
 from traffic_dqn.sumo_env.env import CarSensors, SumoEnv
 from traffic_dqn.sumo_env.geometry import rectangles_touch
@@ -106,7 +105,7 @@ class SumoEgo(SumoEnv):
             self._restore_traffic()
         for _ in range(START_DRAWS):
             pose = self._car_start(options)
-            if not any(footprints_touch(pose, other) for other in self.avoid):
+            if not any(footprints_touch(pose, other, self._car_half) for other in self.avoid):
                 return pose
         raise SumoError(
             f"scenario {self.scenario!r}: no start for {self.ego!r} overlaps none of the other "
@@ -118,9 +117,10 @@ class SumoEgo(SumoEnv):
         self._place()  # the batch steps SUMO once for every ego, then lets each one see
 
 
-def footprints_touch(a: tuple[float, float, float], b: tuple[float, float, float]) -> bool:
-    """Whether two egos' rectangles at poses ``(x, y, heading in degrees)`` overlap."""
-    half = (CAR_LENGTH / 2, CAR_WIDTH / 2)
+def footprints_touch(a: tuple[float, float, float], b: tuple[float, float, float],
+                     half: tuple[float, float]) -> bool:
+    """Whether two egos' rectangles (half length and width ``half``, in cells) at poses
+    ``(x, y, heading in degrees)`` overlap."""
     return rectangles_touch((a[0], a[1], math.radians(a[2]), *half),
                             (b[0], b[1], math.radians(b[2]), *half))
 
@@ -178,7 +178,7 @@ class SumoBatch(BatchWorld):
                 "overlapping), or use n_cars=1"
             )
         road = sum(path.along[-1] for path in first.roadmap.edges.values())
-        fit = int(road // (2 * CAR_LENGTH))  # a car's length and as much room again
+        fit = int(road // (2 * first.car_size[0]))  # a car's length and as much room again
         if self.n_cars > fit:
             raise SumoError(
                 f"scenario {first.scenario!r}: {self.n_cars} egos do not fit on its roads "

@@ -34,6 +34,7 @@ CAPS = {"vehicles": 10_000, "step_length": 10.0, "cell_size": 100.0, "warmup_s":
         "reset_jitter_s": 86_400.0, "margin_m": 10_000.0, "route_lookahead": 100_000.0,
         "yield_horizon_s": 60.0}
 MAX_VIEW = 8192  # cells a side of a rendered frame
+MAX_CAR_LENGTH_M = 20.0  # car_size_m: a long truck
 
 
 @dataclass(frozen=True)
@@ -107,6 +108,14 @@ class SumoConfig:
         whose footprint, lengthened by half a car at each end, touches a vehicle moves along
         its edge, half a car length at a time, to the nearest pose that does not (kept where it
         is if none on the edge does). False: the start is taken whatever stands there.
+    ``car_size_m`` (default None)
+        The car's body in metres, ``[length, width]``, wherever it meets traffic: the footprint
+        that touches a vehicle (and another ego), the vehicle SUMO's drivers see, the strip of
+        its path that ``car_following`` reads, the room ``free_start`` looks for, and the body
+        a picture draws. ``[5.0, 1.8]`` is SUMO's passenger car, the size of the vehicles around
+        it. None: the sand car's 20 x 10 cells (5 x 2.5 m at 0.25 m a cell: as wide as a bus,
+        with 0.35 m to spare each side of a 3.2 m lane). On sand the body touches nothing (the
+        car's centre meets the sand), so the sand env has no such key.
     """
 
     network: str = ""
@@ -133,6 +142,7 @@ class SumoConfig:
     route_keeps_direction: bool = False
     route_turn_lanes: bool = False
     free_start: bool = False
+    car_size_m: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         positive = ("step_length", "cell_size", "route_lookahead")
@@ -155,6 +165,13 @@ class SumoConfig:
             if getattr(self, name) and self.heading_to != "route":
                 raise ConfigError(f"{name} needs heading_to = 'route' (got {self.heading_to!r}): "
                                   "with the goal heading no route is planned")
+        if self.car_size_m is not None:
+            length, width = self.car_size_m
+            if not (0 < width <= length <= MAX_CAR_LENGTH_M):
+                raise ConfigError(
+                    f"car_size_m must be [length, width] in metres with 0 < width <= length <= "
+                    f"{MAX_CAR_LENGTH_M:g}, got {list(self.car_size_m)}: e.g. [5.0, 1.8], "
+                    "SUMO's passenger car")
         if min(self.view) < 64:
             raise ConfigError(f"view must be at least 64 x 64 cells, got {self.view}")
         if max(self.view) > MAX_VIEW:
