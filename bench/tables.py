@@ -150,7 +150,21 @@ def _traffic_driving_rows(result: dict) -> list[dict]:
     return rows
 
 
+def _highway_peer_rows(result: dict) -> list[dict]:
+    """bench/highway_peer.py's rows, each figure as its mean [95 % bootstrap interval]."""
+    def interval(figure: dict, digits: int) -> str:
+        return (f"{figure['mean']:,.{digits}f} [{figure['low']:,.{digits}f}, "
+                f"{figure['high']:,.{digits}f}]")
+
+    return [{"learner": row["learner"], "seeds": row["seeds"],
+             "crashes_per_km": interval(row["crashes_per_km"], 2),
+             "km_per_episode": interval(row["km_per_episode"], 2),
+             "mean_speed_mps": interval(row["mean_speed_mps"], 2),
+             "train_seconds": interval(row["train_seconds"], 0)} for row in result["rows"]]
+
+
 DERIVED: dict[str, Callable[[dict], list[dict]]] = {
+    "highway_peer": _highway_peer_rows,
     "traffic_driving": _traffic_driving_rows,
     "evaluation": _evaluation_rows, "sumo_evaluation": _sumo_evaluation_rows,
     "transfer": _transfer_rows, "traffic_reference": _traffic_reference_rows,
@@ -165,6 +179,15 @@ PEERS_VEC_COLUMNS = (
     ("ticks to pass, per seed", "ticks_to_pass_per_seed", text))
 PEERS_VEC_NUMERIC = ("passes", "ticks to pass (median)", "training s to pass (median)",
                      "training ticks/s")
+#: the traffic studies' tables (bench/traffic_driving.py's rows)
+TRAFFIC_DRIVING_COLUMNS = (
+    ("world", "world", text), ("arm", "arm", text), ("seeds", "seeds", text),
+    ("goals / 1,000 ticks", "goals", text), ("collisions / 1,000 ticks", "collisions", text),
+    ("mean speed, m/s", "speed", text), ("metres / 1,000 ticks", "metres", text),
+    ("reference: goals / collisions / m/s / metres", "reference", text),
+    ("goals met (seeds that meet each)", "met", text))
+TRAFFIC_DRIVING_NUMERIC = ("seeds", "goals / 1,000 ticks", "collisions / 1,000 ticks",
+                           "mean speed, m/s", "metres / 1,000 ticks")
 #: the transfer studies' arms tables (bench/transfer_study.py's rows)
 TRANSFER_COLUMNS = (
     ("scenario", "group", text), ("arm", "arm", text),
@@ -300,16 +323,24 @@ TABLES: dict[str, Table] = {
         "python bench/traffic_reference.py", rows_key="traffic_reference",
         numeric=("goals / 1,000 ticks", "collisions / 1,000 ticks", "mean speed, m/s",
                  "metres / 1,000 ticks")),
-    "traffic_driving": Table("traffic_driving", (
-        ("world", "world", text), ("arm", "arm", text), ("seeds", "seeds", text),
-        ("goals / 1,000 ticks", "goals", text),
-        ("collisions / 1,000 ticks", "collisions", text),
-        ("mean speed, m/s", "speed", text), ("metres / 1,000 ticks", "metres", text),
-        ("reference: goals / collisions / m/s / metres", "reference", text),
-        ("goals met (seeds that meet each)", "met", text)),
-        "python bench/traffic_driving.py", rows_key="traffic_driving",
-        numeric=("seeds", "goals / 1,000 ticks", "collisions / 1,000 ticks", "mean speed, m/s",
-                 "metres / 1,000 ticks")),
+    "highway_peer": Table("highway_peer", (
+        ("learner", "learner", text), ("seeds", "seeds", text),
+        ("crashes / km", "crashes_per_km", text), ("km / 30 s episode", "km_per_episode", text),
+        ("mean speed, m/s", "mean_speed_mps", text),
+        ("training s", "train_seconds", text)),
+        "python bench/highway_peer.py", rows_key="highway_peer",
+        numeric=("seeds", "crashes / km", "km / 30 s episode", "mean speed, m/s",
+                 "training s")),
+    "traffic_driving": Table("traffic_driving", TRAFFIC_DRIVING_COLUMNS,
+                             "python bench/traffic_driving.py", rows_key="traffic_driving",
+                             numeric=TRAFFIC_DRIVING_NUMERIC),
+    "traffic_levers": Table("traffic_driving_traffic_levers", TRAFFIC_DRIVING_COLUMNS,
+                            "python bench/traffic_driving.py traffic_levers",
+                            rows_key="traffic_driving", numeric=TRAFFIC_DRIVING_NUMERIC),
+    "traffic_levers_junctions": Table(
+        "traffic_driving_traffic_levers_junctions", TRAFFIC_DRIVING_COLUMNS,
+        "python bench/traffic_driving.py traffic_levers_junctions", rows_key="traffic_driving",
+        numeric=TRAFFIC_DRIVING_NUMERIC),
     "transfer": Table("transfer_study", TRANSFER_COLUMNS,
                       "python bench/transfer_study.py --docs docs/results", rows_key="transfer",
                       numeric=TRANSFER_NUMERIC),
