@@ -163,7 +163,23 @@ def _highway_peer_rows(result: dict) -> list[dict]:
              "train_seconds": interval(row["train_seconds"], 0)} for row in result["rows"]]
 
 
+CONTACT_KINDS = ("ego rear-ends", "rear-ended", "head-on", "ego hits side", "side hit",
+                 "at start")
+
+
+def _contact_kind_rows(result: dict) -> list[dict]:
+    """bench/sumo_collisions.py --study's rows: each arm's contacts, how many of each kind."""
+    rows = []
+    for row in result["rows"]:
+        kinds = {kind["kind"]: kind["contacts"] for kind in row["kinds"]}
+        rows.append({"arm": row["arm"], "seeds": row["seeds"], "contacts": row["collisions"],
+                     "off_road": f"{100 * row['off_road_ticks'] / row['ticks']:.1f}",
+                     **{kind: kinds.get(kind, 0) for kind in CONTACT_KINDS}})
+    return rows
+
+
 DERIVED: dict[str, Callable[[dict], list[dict]]] = {
+    "contact_kinds": _contact_kind_rows,
     "highway_peer": _highway_peer_rows,
     "traffic_driving": _traffic_driving_rows,
     "evaluation": _evaluation_rows, "sumo_evaluation": _sumo_evaluation_rows,
@@ -337,6 +353,13 @@ TABLES: dict[str, Table] = {
     "traffic_levers": Table("traffic_driving_traffic_levers", TRAFFIC_DRIVING_COLUMNS,
                             "python bench/traffic_driving.py traffic_levers",
                             rows_key="traffic_driving", numeric=TRAFFIC_DRIVING_NUMERIC),
+    "traffic_levers_contacts": Table(
+        "sumo_collisions_traffic_levers",
+        (("arm", "arm", text), ("seeds", "seeds", text), ("contacts", "contacts", text),
+         ("ticks off the road, %", "off_road", text),
+         *((kind, kind, text) for kind in CONTACT_KINDS)),
+        "python bench/sumo_collisions.py --study traffic_levers", rows_key="contact_kinds",
+        numeric=("seeds", "contacts", "ticks off the road, %", *CONTACT_KINDS)),
     "traffic_levers_junctions": Table(
         "traffic_driving_traffic_levers_junctions", TRAFFIC_DRIVING_COLUMNS,
         "python bench/traffic_driving.py traffic_levers_junctions", rows_key="traffic_driving",
