@@ -77,7 +77,7 @@ def test_arrays_and_info_follow_the_batch_world_contract(make_batch):
 #: every rule of the world that a traffic posing turns on (SumoConfig's docstring)
 RULES = {"sumo_sees_speed": True, "free_start": True, "road_raster": "lanes",
          "wrong_way_obstacle": True, "car_following": "sumo", "yield_horizon_s": 2.0,
-         "stop_at_red": True, "sensor_horizon_s": 1.5}
+         "stop_at_red": True, "sensor_horizon_s": 1.5, "car_size_m": (5.0, 1.8)}
 
 
 @pytest.mark.parametrize("rules", [{}, RULES], ids=["today", "rules"])
@@ -155,6 +155,24 @@ def test_egos_sense_and_touch_each_other(make_batch):
         info = batch.step(np.array([0, 0]))[4]
     assert info["collision"].all() and (info["collisions"] == 1).all()
     assert {"ego0", "ego1"} <= set(batch.sim.sumo.vehicle.getIDList())
+
+
+@pytest.mark.parametrize("car_size_m", [None, [5.0, 1.8]])
+def test_egos_touch_each_other_at_their_size(make_batch, car_size_m):
+    """Two egos side by side, centres 2 m apart: the sand car's 2.5 m bodies overlap, those of
+    a 1.8 m passenger car (car_size_m) do not; SUMO has every ego at that size."""
+    batch = make_batch(2, random_start=True, vehicles=0, warmup_s=0.0, car_size_m=car_size_m)
+    batch.reset(seed=0)
+    length, width = (5.0, 2.5) if car_size_m is None else car_size_m
+    sumo = batch.sim.sumo
+    assert all((sumo.vehicle.getLength(ego), sumo.vehicle.getWidth(ego))
+               == pytest.approx((length, width)) for ego in batch.ego_ids)
+    car = batch.egos[0].car
+    rad = math.radians(car.heading)
+    beside = 2.0 / batch.metres_per_cell
+    put(batch, 1, car.x - beside * math.sin(rad), car.y + beside * math.cos(rad), car.heading)
+    info = batch.step(np.array([0, 0]))[4]
+    assert info["collision"].tolist() == [car_size_m is None] * 2
 
 
 def test_sumo_has_every_ego_where_its_agent_drove_it(make_batch):
