@@ -3,9 +3,10 @@
 The same 5 inputs, 3 actions and reward terms as the sand map (:mod:`traffic_dqn.driving`), so a
 brain trained there drives here unchanged. The world is in sand cells of ``cell_size`` metres
 (default 0.25: the road speed of 6 cells per 0.1 s tick is 15 m/s, the 20 x 10 cell car is
-5 x 2.5 m, the sensors look 7.5 m ahead); SUMO's metres are converted at its edge. The obstacle
-is everything off the drivable area (lanes with their widths and junctions, rasterised once) and
-every other vehicle's footprint (read from SUMO each tick). Background traffic is SUMO's own.
+5 x 2.5 m unless ``car_size_m`` says otherwise, the sensors look 7.5 m ahead); SUMO's metres are
+converted at its edge. The obstacle is everything off the drivable area (lanes with their
+widths and junctions, rasterised once) and every other vehicle's footprint (read from SUMO each
+tick). Background traffic is SUMO's own.
 
     gymnasium.make("traffic_dqn/Sumo-v0", scenario="grid")   # or highway, roundabout, intersection
     gymnasium.make("traffic_dqn/Sumo-v0", scenario="my.toml", vehicles=150, end_on_collision=True)
