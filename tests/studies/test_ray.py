@@ -80,6 +80,10 @@ def _wait_for_nodes(address: str, nodes: int, timeout: float) -> None:
 def cluster():
     """A head and one worker node on 127.0.0.1, one CPU each, no dashboard."""
     logs = Path(tempfile.mkdtemp(prefix="traffic_dqn_ray_"))
+    # Ray 2.61 runs with token authentication: every node and the driver read one token,
+    # ~/.ray/auth_token, made here if missing (as a local ray.init() makes it); without it the
+    # head refuses to start ("no authentication token was found")
+    subprocess.run([str(RAY), "get-auth-token", "--generate"], check=True, capture_output=True)
     port = _free_port()
     address = f"127.0.0.1:{port}"
     nodes = [_start_node(["--head", f"--port={port}", "--include-dashboard=false"],
