@@ -30,10 +30,29 @@ RESULTS_DIR = ROOT / "docs" / "results"
 _LOAD_AT_START = os.getloadavg()[0]
 
 
-def add_results_argument(parser: argparse.ArgumentParser, name: str) -> None:
-    """``--results PATH``, by default ``docs/results/NAME.json``."""
-    parser.add_argument("--results", type=Path, default=RESULTS_DIR / f"{name}.json",
-                        help=f"write the figures here as JSON (default docs/results/{name}.json)")
+def add_results_argument(parser: argparse.ArgumentParser, name: str,
+                         per_study: bool = False) -> None:
+    """``--results PATH``, by default ``docs/results/NAME.json``; ``per_study``: a script that
+    runs studies leaves the default to :func:`study_results` (``--results`` is then None)."""
+    if per_study:
+        parser.add_argument("--results", type=Path,
+                            help=f"write the figures here as JSON (default docs/results/"
+                                 f"{name}.json for the script's own studies, "
+                                 f"{name}_STUDY.json for another)")
+    else:
+        parser.add_argument("--results", type=Path, default=RESULTS_DIR / f"{name}.json",
+                            help=f"write the figures here as JSON (default docs/results/"
+                                 f"{name}.json)")
+
+
+def study_results(name: str, studies: list[str], own: tuple[str, ...]) -> Path:
+    """Where a script that runs studies writes by default: ``docs/results/NAME.json`` when every
+    study (a name or a ``.toml`` path) is one of its ``own``, else ``NAME_STUDY[_STUDY...].json``,
+    so that no other study's rows overwrite the script's own table."""
+    names = [Path(study).stem for study in studies]
+    if set(names) <= set(own):
+        return RESULTS_DIR / f"{name}.json"
+    return RESULTS_DIR / f"{name}_{'_'.join(names)}.json"
 
 
 def command_line(name: str, argv: list[str]) -> str:

@@ -40,7 +40,7 @@ from collections import Counter, defaultdict
 from pathlib import Path
 
 import numpy as np
-from results import RESULTS_DIR, write_results
+from results import add_results_argument, study_results, write_results
 
 from traffic_dqn.backends import parse_env_table
 from traffic_dqn.config import ConfigError
@@ -264,16 +264,13 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=2, help="--study: runs in parallel")
     parser.add_argument("--out", type=Path, help="--study: the runs' folder (runs/<name>)")
     parser.add_argument("--resume", action="store_true", help="--study: only missing runs")
-    parser.add_argument("--results", type=Path,
-                        help="write the figures here as JSON (default docs/results/"
-                             "sumo_collisions.json; --study STUDY: sumo_collisions_STUDY.json)")
+    add_results_argument(parser, "sumo_collisions", per_study=True)
     args = parser.parse_args()
     if (args.brain is None) == (args.study is None):
         parser.error("give a brain (a run folder) or --study, not both")
-    if args.results is None:  # a study of its own never overwrites another's rows
-        named = args.study not in (None, "sumo_collisions")
-        args.results = RESULTS_DIR / (f"sumo_collisions_{args.study}.json" if named
-                                      else "sumo_collisions.json")
+    if args.results is None:
+        args.results = study_results("sumo_collisions", [args.study] if args.study else [],
+                                     ("sumo_collisions",))
     try:
         if args.study:
             rows = study_levers(args.study, args.overrides, args.jobs, args.out, args.resume)

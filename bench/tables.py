@@ -111,12 +111,14 @@ def _transfer_rows(result: dict) -> list[dict]:
     return [{**row, "arm": row["arm"].split(" (")[0]} for row in result["rows"]]
 
 
+def interval(figure: dict, digits: int) -> str:
+    """A figure of a result file (``mean``, ``low``, ``high``) as ``mean [low, high]``."""
+    return (f"{figure['mean']:,.{digits}f} [{figure['low']:,.{digits}f}, "
+            f"{figure['high']:,.{digits}f}]")
+
+
 def _traffic_reference_rows(result: dict) -> list[dict]:
     """bench/traffic_reference.py's rows, each figure as its mean [95 % interval]."""
-    def interval(figure: dict, digits: int) -> str:
-        return (f"{figure['mean']:,.{digits}f} [{figure['low']:,.{digits}f}, "
-                f"{figure['high']:,.{digits}f}]")
-
     return [{"world": f"{row['backend']}:{row['scenario']}", "driver": row["driver"],
              "goals_per_1000": interval(row["goals_per_1000"], 2),
              "collisions_per_1000": interval(row["collisions_per_1000"], 2),
@@ -152,10 +154,6 @@ def _traffic_driving_rows(result: dict) -> list[dict]:
 
 def _highway_peer_rows(result: dict) -> list[dict]:
     """bench/highway_peer.py's rows, each figure as its mean [95 % bootstrap interval]."""
-    def interval(figure: dict, digits: int) -> str:
-        return (f"{figure['mean']:,.{digits}f} [{figure['low']:,.{digits}f}, "
-                f"{figure['high']:,.{digits}f}]")
-
     return [{"learner": row["learner"], "seeds": row["seeds"],
              "crashes_per_km": interval(row["crashes_per_km"], 2),
              "km_per_episode": interval(row["km_per_episode"], 2),

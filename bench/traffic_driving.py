@@ -40,7 +40,7 @@ import sys
 import time
 from pathlib import Path
 
-from results import RESULTS_DIR, write_results
+from results import RESULTS_DIR, add_results_argument, study_results, write_results
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.statistics import bootstrap_mean, t_interval
@@ -64,15 +64,6 @@ def reference_rows(path: Path) -> dict[str, dict]:
                           f"first (or give --reference)")
     rows = json.loads(path.read_text())["rows"]
     return {f"{row['backend']}:{row['scenario']}": row for row in rows}
-
-
-def results_name(studies: list[str]) -> str:
-    """The result file's name: ``traffic_driving.json`` for the issue's studies (all or some of
-    :data:`STUDIES`), ``traffic_driving_STUDY.json`` for others, so that no study's rows
-    overwrite the main table's."""
-    if set(studies) <= set(STUDIES):
-        return "traffic_driving.json"
-    return "traffic_driving_" + "_".join(studies) + ".json"
 
 
 def figure(values: list[float]) -> dict:
@@ -158,13 +149,10 @@ def main(argv: list[str] | None = None) -> int:
                         help="summarize the runs finished in --out; run nothing")
     parser.add_argument("--reference", type=Path, default=RESULTS_DIR / "traffic_reference.json",
                         help="the reference drivers' result file")
-    parser.add_argument("--results", type=Path,
-                        help="write the figures here as JSON (default docs/results/"
-                             "traffic_driving.json; for other studies "
-                             "traffic_driving_STUDY[_STUDY...].json)")
+    add_results_argument(parser, "traffic_driving", per_study=True)
     args = parser.parse_args(argv)
     if args.results is None:
-        args.results = RESULTS_DIR / results_name(args.studies)
+        args.results = study_results("traffic_driving", args.studies, STUDIES)
     started = time.perf_counter()
     rows, missing, scored = [], 0, []
     try:

@@ -40,7 +40,7 @@ import sys
 import time
 from pathlib import Path
 
-from results import RESULTS_DIR, markdown_rows, write_results
+from results import add_results_argument, markdown_rows, study_results, write_results
 
 from traffic_dqn.config import ConfigError
 from traffic_dqn.studies.statistics import arm_summaries, bootstrap_mean, format_table
@@ -110,15 +110,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--docs", type=Path, help="copy the table and figures to this folder")
     parser.add_argument("--table", action="store_true",
                         help="the table and figures of the runs finished in --out; run nothing")
-    parser.add_argument("--results", type=Path,
-                        help="write the figures here as JSON (default docs/results/"
-                        "transfer_study.json for the study transfer, else "
-                        "transfer_study_STUDY.json)")
+    add_results_argument(parser, "transfer_study", per_study=True)
     args = parser.parse_args(argv)
     if args.results is None:
-        study_name = Path(args.study).stem
-        args.results = RESULTS_DIR / ("transfer_study.json" if study_name == "transfer"
-                                      else f"transfer_study_{study_name}.json")
+        args.results = study_results("transfer_study", [args.study], ("transfer",))
     if args.table:
         return print_table(args)
 

@@ -117,6 +117,23 @@ def test_a_vector_peer_run_with_overrides_has_a_result_file_of_its_own(monkeypat
         "peers_vec_epsilon_8192.json"
 
 
+def test_a_study_of_its_own_has_a_result_file_of_its_own(monkeypatch):
+    """A script that runs studies writes its own studies' rows to its file, another study's
+    beside it (the recorded command, ``--results`` left out, writes where it came from)."""
+    monkeypatch.syspath_prepend(str(ROOT / "bench"))
+    from results import RESULTS_DIR, study_results
+
+    own = ("traffic", "traffic_highway")
+    assert study_results("traffic_driving", ["traffic_highway"], own) == \
+        RESULTS_DIR / "traffic_driving.json"
+    assert study_results("traffic_driving", ["traffic_levers"], own) == \
+        RESULTS_DIR / "traffic_driving_traffic_levers.json"
+    assert study_results("transfer_study", ["train/studies/transfer.toml"], ("transfer",)) == \
+        RESULTS_DIR / "transfer_study.json"
+    assert study_results("sumo_collisions", [], ("sumo_collisions",)) == \
+        RESULTS_DIR / "sumo_collisions.json"
+
+
 def test_the_peers_settings_follow_our_overrides_and_their_own_epsilon_decay(monkeypatch):
     """The peers' matched settings come from our recipe with ``--set``; exploration counts as
     matched only on the peers' own schedule (``--explore-ticks``)."""
